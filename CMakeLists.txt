@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(snookie VERSION 0.1.0 LANGUAGES CXX)
+
+option(SNOOKIE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SNOOKIE_BUILD_RENDER "Build the offscreen rendering library" ON)
+option(SNOOKIE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SNOOKIE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SNOOKIE_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Warnings and sanitizers apply to the project's own targets through this interface library.
+add_library(snookie_flags INTERFACE)
+target_compile_options(snookie_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${SNOOKIE_WERROR}>:-Werror>
+                       # gcc 12 at -O3 warns falsely on std::string concatenation (GCC PR 105329)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(SNOOKIE_SANITIZE)
+  target_compile_options(snookie_flags INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(snookie_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: the float build loses millimetres at millisecond steps.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+get_target_property(_bt_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_bt_inc}")
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(src)
+if(SNOOKIE_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(tools)
+
+if(SNOOKIE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# Offscreen rendering (OSMesa) arrives with the rendering work; physics never depends on it.

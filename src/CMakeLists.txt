@@ -1,0 +1,32 @@
+# The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/.
+add_library(snookie_core STATIC
+  control/allocation.cc
+  control/open_loop.cc
+  hydro/added_mass.cc
+  hydro/capsule.cc
+  hydro/drag.cc
+  hydro/kirchhoff.cc
+  hydro/restoring.cc
+  io/output_dir.cc
+  io/run_files.cc
+  model/model.cc
+  model/vehicle.cc
+  physics/bullet_world.cc
+  sim/controller.cc
+  sim/data.cc
+  sim/divergence.cc
+  sim/dynamics.cc
+  sim/integrate.cc
+  sim/record.cc
+  sim/step.cc
+  world/input_error.cc
+  world/obstacles.cc
+  world/vehicle_file.cc
+  world/world_file.cc
+  world/world_writer.cc
+  world/yaml_reader.cc
+)
+target_include_directories(snookie_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(snookie_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt snookie_flags
+  PRIVATE PkgConfig::BULLET yaml-cpp)

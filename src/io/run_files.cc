@@ -1,0 +1,66 @@
+#include "io/run_files.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace snookie::io {
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+}
+
+void write_trajectory_csv(const std::filesystem::path& file, const model::Model& m,
+                          const sim::Data& d) {
+  std::string s =
+      "t_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_rad,pitch_rad,yaw_rad,"
+      "u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s";
+  for (const model::Thruster& t : m.vehicle.params.thrusters) s += ",thrust_" + t.name + "_N";
+  s += '\n';
+  auto out = std::back_inserter(s);
+  for (const sim::Sample& r : d.trajectory) {
+    fmt::format_to(out, "{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", r.t, r.p_WB.x(),
+                   r.p_WB.y(), r.p_WB.z(), r.q_WB.w(), r.q_WB.x(), r.q_WB.y(), r.q_WB.z());
+    fmt::format_to(out, ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
+                   r.rpy.x(), r.rpy.y(), r.rpy.z(), r.v_B.x(), r.v_B.y(), r.v_B.z(), r.w_B.x(),
+                   r.w_B.y(), r.w_B.z());
+    for (Eigen::Index i = 0; i < r.thrust.size(); ++i) fmt::format_to(out, ",{:.6g}", r.thrust[i]);
+    s += '\n';
+  }
+  write_text(file, s);
+}
+
+nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wall_seconds) {
+  using nlohmann::json;
+  auto vec = [](const math::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
+  json j;
+  j["outcome"] = sim::outcome_name(d.outcome);
+  if (d.first_contact) {
+    const sim::Contact& c = *d.first_contact;
+    j["first_contact"] = {{"time_s", c.time},
+                          {"obstacle", m.obstacles.at(static_cast<size_t>(c.obstacle)).name},
+                          {"point_m", vec(c.point_W)},
+                          {"depth_m", c.depth}};
+  } else {
+    j["first_contact"] = nullptr;
+  }
+  j["contact_steps"] = d.contact_steps;
+  if (d.outcome == sim::Outcome::kDiverged) j["diverged"] = d.diverged_reason;
+  j["simulated_s"] = d.t;
+  j["steps"] = d.step_count;
+  j["dt_s"] = m.sim.dt;
+  j["distance_travelled_m"] = d.distance_travelled;
+  j["max_speed_m_s"] = d.max_speed;
+  j["final"] = {{"position_m", vec(d.p_WB)},
+                {"rpy_rad", vec(math::rpy_from_quat(d.q_WB))},
+                {"velocity_body_m_s", vec(d.v_B)}};
+  j["wall_clock_s"] = wall_seconds;
+  j["real_time_factor"] = wall_seconds > 0 ? d.t / wall_seconds : 0.0;
+  return j;
+}
+
+}  // namespace snookie::io

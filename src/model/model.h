@@ -1,0 +1,61 @@
+// The immutable Model: everything fixed once a world file is loaded.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "control/open_loop.h"
+#include "math/rotation.h"
+#include "model/vehicle.h"
+#include "world/obstacles.h"
+
+namespace snookie::model {
+
+struct Water {
+  double density = 1000;                // ρ [kg/m³]
+  double kinematic_viscosity = 1.0e-6;  // ν [m²/s]
+  double temperature = 293.15;          // T∞ [K] (world files give °C)
+  double gravity = 9.81;                // g [m/s²]
+};
+
+// Initial state of the body frame B (at the centre of gravity).
+struct StartState {
+  math::Vec3 p_WB = math::Vec3::Zero();          // position [m]
+  math::Quat q_WB = math::Quat::Identity();      // orientation
+  math::Vec3 v_B = math::Vec3::Zero();           // body-frame velocity [m/s]
+  math::Vec3 w_B = math::Vec3::Zero();           // body-frame angular velocity [rad/s]
+};
+
+// Bounds beyond which a run is stopped as diverged.
+struct DivergenceLimits {
+  double max_speed = 50;        // [m/s]
+  double max_rate = 200;        // [rad/s]
+  double max_distance = 1.0e5;  // from the world origin [m]
+};
+
+struct SimParams {
+  double dt = 1.0e-3;             // physics step [s]
+  double duration = 10;           // [s]
+  double record_interval = 0.01;  // trajectory sampling [s]; 0 records every step
+  bool stop_on_contact = false;   // end the run at the first hull-obstacle contact
+  DivergenceLimits limits;
+};
+
+struct Model {
+  std::filesystem::path world_file;   // where it was loaded from (empty when built in code)
+  std::filesystem::path vehicle_file;
+  Water water;
+  Vehicle vehicle;
+  Eigen::MatrixXd allocation;         // pseudo-inverse of vehicle.thruster_matrix
+  Eigen::VectorXd thrust_limits;      // per thruster [N]
+  StartState start;
+  std::vector<world::Obstacle> obstacles;
+  control::Schedule schedule;
+  SimParams sim;
+};
+
+// Fills the derived members (vehicle, allocation, limits) from vehicle params and water.
+void finalize(Model& model, const VehicleParams& params);
+
+}  // namespace snookie::model

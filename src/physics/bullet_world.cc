@@ -1,0 +1,176 @@
+#include "physics/bullet_world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <variant>
+
+namespace snookie::physics {
+namespace {
+
+btVector3 to_bt(const math::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+math::Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion to_bt(const math::Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+math::Quat from_bt(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+
+// Margins round edges and bias distances; obstacles keep a small one for robust contacts.
+constexpr double kObstacleMargin = 1e-3;  // [m]
+
+}  // namespace
+
+struct BulletWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacles;
+  std::unique_ptr<btDefaultMotionState> motion_state;
+  std::unique_ptr<btRigidBody> hull;
+  math::Mat3 inertia_B = math::Mat3::Zero();  // the diagonal inertia Bullet holds [kg m²]
+  double mass = 0;
+  math::Vec3 force_W = math::Vec3::Zero();
+  math::Vec3 torque_W = math::Vec3::Zero();
+  std::vector<ContactPoint> contacts;
+
+  static void pre_tick(btDynamicsWorld* w, btScalar /*dt*/) {
+    auto* self = static_cast<Impl*>(w->getWorldUserInfo());
+    // Bullet clears forces once per stepSimulation, not per internal tick.
+    w->clearForces();
+    self->hull->applyCentralForce(to_bt(self->force_W));
+    self->hull->applyTorque(to_bt(self->torque_W));
+  }
+
+  btCollisionShape* add_shape(std::unique_ptr<btCollisionShape> s) {
+    shapes.push_back(std::move(s));
+    return shapes.back().get();
+  }
+
+  void add_obstacle(int index, const world::Shape& shape) {
+    btTransform pose = btTransform::getIdentity();
+    btCollisionShape* s = nullptr;
+    if (const auto* w = std::get_if<world::Wall>(&shape)) {
+      s = add_shape(std::make_unique<btStaticPlaneShape>(to_bt(w->normal), w->normal.dot(w->point)));
+    } else if (const auto* b = std::get_if<world::Box>(&shape)) {
+      s = add_shape(std::make_unique<btBoxShape>(to_bt(b->half_extents)));
+      pose.setOrigin(to_bt(b->center));
+      pose.setRotation(to_bt(b->rotation));
+    } else if (const auto* c = std::get_if<world::Cylinder>(&shape)) {
+      s = add_shape(std::make_unique<btCylinderShapeZ>(btVector3{c->radius, c->radius, c->length / 2}));
+      pose.setOrigin(to_bt(c->center));
+      pose.setRotation(to_bt(math::Quat::FromTwoVectors(math::Vec3::UnitZ(), c->axis)));
+    } else if (const auto* sp = std::get_if<world::Sphere>(&shape)) {
+      s = add_shape(std::make_unique<btSphereShape>(sp->radius));
+      pose.setOrigin(to_bt(sp->center));
+    }
+    if (!std::holds_alternative<world::Wall>(shape)) s->setMargin(kObstacleMargin);
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(s);
+    object->setWorldTransform(pose);
+    object->setUserIndex(index);
+    world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
+                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    obstacles.push_back(std::move(object));
+  }
+
+  void collect_contacts() {
+    contacts.clear();
+    const int n = dispatcher.getNumManifolds();
+    for (int i = 0; i < n; ++i) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const bool hull_is_0 = m->getBody0() == hull.get();
+      if (!hull_is_0 && m->getBody1() != hull.get()) continue;
+      const btCollisionObject* other = hull_is_0 ? m->getBody1() : m->getBody0();
+      for (int j = 0; j < m->getNumContacts(); ++j) {
+        const btManifoldPoint& p = m->getContactPoint(j);
+        if (p.getDistance() > 0) continue;  // Bullet reports points ~8 mm before touching
+        ContactPoint c;
+        c.obstacle = other->getUserIndex();
+        c.point_W = from_bt(hull_is_0 ? p.getPositionWorldOnB() : p.getPositionWorldOnA());
+        // m_normalWorldOnB points from B towards A.
+        c.normal_W = hull_is_0 ? from_bt(p.m_normalWorldOnB) : -from_bt(p.m_normalWorldOnB);
+        c.distance = p.getDistance();
+        contacts.push_back(c);
+      }
+    }
+  }
+};
+
+BulletWorld::BulletWorld(const model::Model& model) : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.world.setGravity(btVector3(0, 0, 0));  // weight and buoyancy are part of the wrench
+  // Resolve penetration by position correction only: the default Baumgarte velocity push
+  // throws the hull back from mesh contacts.
+  s.world.getSolverInfo().m_splitImpulse = true;
+  s.world.getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
+  s.world.setInternalTickCallback(&Impl::pre_tick, &s, /*isPreTick=*/true);
+
+  const model::Vehicle& v = model.vehicle;
+  const double a = v.params.radius;
+  btCollisionShape* capsule = s.add_shape(std::make_unique<btCapsuleShapeX>(a, v.params.length - 2 * a));
+  btCollisionShape* hull_shape = capsule;
+  if (v.r_GB.norm() > 0) {  // the rigid body's origin is G; the capsule is centred on B
+    auto compound = std::make_unique<btCompoundShape>();
+    btTransform child = btTransform::getIdentity();
+    child.setOrigin(to_bt(v.r_GB));
+    compound->addChildShape(child, capsule);
+    hull_shape = s.add_shape(std::move(compound));
+  }
+  // Bullet needs a diagonal inertia. It only enters contact resolution: free motion follows
+  // the virtual mass through the applied force and torque.
+  s.mass = v.mass;
+  s.inertia_B = v.inertia.diagonal().asDiagonal();
+  s.motion_state = std::make_unique<btDefaultMotionState>();
+  btRigidBody::btRigidBodyConstructionInfo info(v.mass, s.motion_state.get(), hull_shape,
+                                                to_bt(v.inertia.diagonal()));
+  info.m_friction = 0.5;
+  info.m_restitution = 0;
+  s.hull = std::make_unique<btRigidBody>(info);
+  s.hull->setActivationState(DISABLE_DEACTIVATION);
+  s.hull->setFlags(s.hull->getFlags() & ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT |
+                                          BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                                          BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
+  s.hull->setSleepingThresholds(0, 0);
+  s.hull->setDamping(0, 0);
+  s.world.addRigidBody(s.hull.get());
+
+  for (size_t i = 0; i < model.obstacles.size(); ++i) {
+    s.add_obstacle(static_cast<int>(i), model.obstacles[i].shape);
+  }
+}
+
+BulletWorld::~BulletWorld() {
+  Impl& s = *impl_;
+  s.world.removeRigidBody(s.hull.get());
+  for (auto& o : s.obstacles) s.world.removeCollisionObject(o.get());
+}
+
+void BulletWorld::set_state(const BodyState& state) {
+  btTransform t(to_bt(state.q_WB.normalized()), to_bt(state.p_WB));
+  impl_->hull->setCenterOfMassTransform(t);
+  impl_->hull->setLinearVelocity(to_bt(state.v_W));
+  impl_->hull->setAngularVelocity(to_bt(state.w_W));
+}
+
+BodyState BulletWorld::state() const {
+  const btTransform& t = impl_->hull->getCenterOfMassTransform();
+  BodyState s;
+  s.p_WB = from_bt(t.getOrigin());
+  s.q_WB = from_bt(t.getRotation());
+  s.v_W = from_bt(impl_->hull->getLinearVelocity());
+  s.w_W = from_bt(impl_->hull->getAngularVelocity());
+  return s;
+}
+
+void BulletWorld::step(double dt, const math::Vec3& a_W, const math::Vec3& alpha_W) {
+  Impl& s = *impl_;
+  const math::Mat3 r = from_bt(s.hull->getCenterOfMassTransform().getRotation()).toRotationMatrix();
+  s.force_W = s.mass * a_W;
+  s.torque_W = r * s.inertia_B * r.transpose() * alpha_W;
+  s.world.stepSimulation(dt, /*maxSubSteps=*/0);  // exactly one internal tick of dt
+  s.collect_contacts();
+}
+
+const std::vector<ContactPoint>& BulletWorld::contacts() const { return impl_->contacts; }
+
+}  // namespace snookie::physics

@@ -1,0 +1,38 @@
+#include "sim/data.h"
+
+#include "physics/bullet_world.h"
+
+namespace snookie::sim {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::kOk: return "ok";
+    case Outcome::kCollision: return "collision";
+    case Outcome::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
+Data::Data() = default;
+Data::~Data() = default;
+Data::Data(Data&&) noexcept = default;
+Data& Data::operator=(Data&&) noexcept = default;
+
+Data make_data(const model::Model& model) {
+  Data d;
+  d.p_WB = model.start.p_WB;
+  d.q_WB = model.start.q_WB.normalized();
+  d.v_B = model.start.v_B;
+  d.w_B = model.start.w_B;
+  d.thrust = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
+  d.world = std::make_unique<physics::BulletWorld>(model);
+  physics::BodyState s;
+  s.p_WB = d.p_WB;
+  s.q_WB = d.q_WB;
+  s.v_W = d.q_WB * d.v_B;
+  s.w_W = d.q_WB * d.w_B;
+  d.world->set_state(s);
+  return d;
+}
+
+}  // namespace snookie::sim

@@ -1,0 +1,80 @@
+// The mutable Data of one run: state, and what each stage of the step computed from it.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/rotation.h"
+#include "model/model.h"
+
+namespace snookie::physics {
+class BulletWorld;
+}
+
+namespace snookie::sim {
+
+enum class Outcome { kOk, kCollision, kDiverged };
+const char* outcome_name(Outcome o);
+
+struct Contact {
+  double time = 0;                          // [s]
+  int obstacle = -1;                        // index into Model::obstacles
+  math::Vec3 point_W = math::Vec3::Zero();  // on the obstacle [m]
+  double depth = 0;                         // penetration [m], >= 0
+};
+
+// One recorded row of the trajectory.
+struct Sample {
+  double t = 0;
+  math::Vec3 p_WB, rpy, v_B, w_B;
+  math::Quat q_WB;
+  Eigen::VectorXd thrust;
+};
+
+struct Data {
+  Data();
+  ~Data();
+  Data(Data&&) noexcept;
+  Data& operator=(Data&&) noexcept;
+
+  // State of the body frame B (centre of gravity).
+  double t = 0;                                // [s]
+  long step_count = 0;
+  math::Vec3 p_WB = math::Vec3::Zero();        // [m]
+  math::Quat q_WB = math::Quat::Identity();
+  math::Vec3 v_B = math::Vec3::Zero();         // body-frame velocity V [m/s]
+  math::Vec3 w_B = math::Vec3::Zero();         // body-frame angular velocity Ω [rad/s]
+
+  // Stage 4: controller output.
+  Eigen::VectorXd thrust;                      // per-thruster force [N]
+  // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
+  math::Vec6 tau_thrust = math::Vec6::Zero();
+  math::Vec6 tau_drag = math::Vec6::Zero();
+  math::Vec6 tau_restoring = math::Vec6::Zero();
+  math::Vec6 nu_dot = math::Vec6::Zero();      // (V̇, Ω̇) in the body frame
+
+  // Stage 6: contacts of this step, and the collision outcome of the run.
+  std::vector<Contact> contacts;
+  std::optional<Contact> first_contact;
+  long contact_steps = 0;                      // steps with at least one contact
+
+  // Run status and metrics.
+  Outcome outcome = Outcome::kOk;
+  bool done = false;
+  std::string diverged_reason;                 // set with Outcome::kDiverged
+  double distance_travelled = 0;               // path length of G [m]
+  double max_speed = 0;                        // [m/s]
+
+  // Stage 7: recorded samples.
+  std::vector<Sample> trajectory;
+  double next_record_time = 0;
+
+  std::unique_ptr<physics::BulletWorld> world;  // collision and rigid-body integration
+};
+
+// Data at the model's start state, with its own Bullet world.
+Data make_data(const model::Model& model);
+
+}  // namespace snookie::sim

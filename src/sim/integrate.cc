@@ -1,0 +1,40 @@
+#include "physics/bullet_world.h"
+#include "sim/stages.h"
+
+namespace snookie::sim {
+
+void integrate(const model::Model& m, Data& d) {
+  // Body-frame derivatives to world-frame accelerations: v_W = R v_B gives
+  // a_W = R (V̇ + Ω × V); ω_W = R Ω gives α_W = R Ω̇.
+  const math::Vec3 a_W = d.q_WB * (d.nu_dot.head<3>() + d.w_B.cross(d.v_B));
+  const math::Vec3 alpha_W = d.q_WB * d.nu_dot.tail<3>();
+  const math::Vec3 p_before = d.p_WB;
+  const double t_before = d.t;
+  d.world->step(m.sim.dt, a_W, alpha_W);
+
+  // Contacts were found at the positions this step started from.
+  d.contacts.clear();
+  for (const physics::ContactPoint& c : d.world->contacts()) {
+    d.contacts.push_back({t_before, c.obstacle, c.point_W, -c.distance});
+  }
+  if (!d.contacts.empty()) {
+    ++d.contact_steps;
+    if (!d.first_contact) {
+      d.first_contact = d.contacts.front();
+      d.outcome = Outcome::kCollision;
+      if (m.sim.stop_on_contact) d.done = true;
+    }
+  }
+
+  const physics::BodyState s = d.world->state();
+  d.p_WB = s.p_WB;
+  d.q_WB = s.q_WB;
+  d.v_B = s.q_WB.conjugate() * s.v_W;
+  d.w_B = s.q_WB.conjugate() * s.w_W;
+  ++d.step_count;
+  d.t = static_cast<double>(d.step_count) * m.sim.dt;  // no drift from summing dt
+  d.distance_travelled += (d.p_WB - p_before).norm();
+  d.max_speed = std::max(d.max_speed, d.v_B.norm());
+}
+
+}  // namespace snookie::sim

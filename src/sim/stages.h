@@ -1,0 +1,20 @@
+// The stages of sim::step, each a free function of (const Model&, Data&).
+#pragma once
+
+#include "model/model.h"
+#include "sim/data.h"
+
+namespace snookie::sim {
+
+// 4: thruster forces for this step (open-loop schedule).
+void control(const model::Model& m, Data& d);
+// 5: thrust + drag (eqs 15-16) + restoring wrench, then ν̇ from Kirchhoff's equations (12-14).
+void compute_wrench(const model::Model& m, Data& d);
+// 6: Bullet advances the hull by one step with ν̇; contacts give the collision outcome.
+void integrate(const model::Model& m, Data& d);
+// Ends the run as diverged when the state is non-finite or beyond the model's limits.
+void check_divergence(const model::Model& m, Data& d);
+// 7: appends a trajectory sample when the record interval has elapsed.
+void record(const model::Model& m, Data& d);
+
+}  // namespace snookie::sim

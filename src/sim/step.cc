@@ -1,0 +1,30 @@
+#include "sim/step.h"
+
+#include <cmath>
+
+#include "sim/stages.h"
+
+namespace snookie::sim {
+
+void step(const model::Model& m, Data& d) {
+  // 1-3. Obstacles near the nose, flow at the sensors and the sensors themselves join here
+  //      with the lateral line; nothing below reads them yet.
+  control(m, d);           // 4. thruster forces (open-loop schedule)
+  compute_wrench(m, d);    // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
+  integrate(m, d);         // 6. Bullet advances the hull; contacts give the outcome
+  check_divergence(m, d);  //    a non-finite or absurd state ends the run
+  record(m, d);            // 7. trajectory sample
+}
+
+void run(const model::Model& m, Data& d, const std::function<void(const Data&)>& progress) {
+  const long steps = std::lround(m.sim.duration / m.sim.dt);
+  const long steps_per_second = std::max(1L, std::lround(1.0 / m.sim.dt));
+  if (d.step_count == 0) record(m, d);
+  while (!d.done && d.step_count < steps) {
+    step(m, d);
+    if (progress && d.step_count % steps_per_second == 0) progress(d);
+  }
+  d.done = true;
+}
+
+}  // namespace snookie::sim

@@ -1,0 +1,27 @@
+#include "world/input_error.h"
+
+namespace snookie::world {
+namespace {
+
+std::string format(const std::string& file, int line, int column, const std::string& key,
+                   const std::string& message) {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line);
+  if (line > 0 && column > 0) s += ":" + std::to_string(column);
+  s += ": ";
+  if (!key.empty()) s += "key '" + key + "': ";
+  return s + message;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, int column, std::string key,
+                       std::string message)
+    : std::runtime_error(format(file, line, column, key, message)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      message_(std::move(message)),
+      line_(line),
+      column_(column) {}
+
+}  // namespace snookie::world

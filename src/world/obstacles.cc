@@ -1,0 +1,15 @@
+#include "world/obstacles.h"
+
+namespace snookie::world {
+
+const char* shape_type_name(const Shape& shape) {
+  struct Name {
+    const char* operator()(const Wall&) const { return "wall"; }
+    const char* operator()(const Box&) const { return "box"; }
+    const char* operator()(const Cylinder&) const { return "cylinder"; }
+    const char* operator()(const Sphere&) const { return "sphere"; }
+  };
+  return std::visit(Name{}, shape);
+}
+
+}  // namespace snookie::world

@@ -1,0 +1,221 @@
+#include "world/world_file.h"
+
+#include <cmath>
+#include <set>
+
+#include "world/vehicle_file.h"
+#include "world/yaml_reader.h"
+
+namespace snookie::world {
+namespace {
+
+namespace fs = std::filesystem;
+using math::Vec3;
+
+math::Quat rotation_from_deg(const Vec3& rpy_deg) {
+  return math::quat_from_rpy(math::deg_to_rad(rpy_deg.x()), math::deg_to_rad(rpy_deg.y()),
+                             math::deg_to_rad(rpy_deg.z()));
+}
+
+void read_water(MapReader m, model::Water& w) {
+  m.read("density", w.density, Range::kPositive, false);
+  m.read("kinematic_viscosity", w.kinematic_viscosity, Range::kPositive, false);
+  double celsius = w.temperature - 273.15;
+  m.read("temperature_c", celsius, Range::kAny, false);
+  if (celsius <= -273.15) m.fail("temperature_c", "expected a temperature above absolute zero");
+  w.temperature = celsius + 273.15;
+  m.read("gravity", w.gravity, Range::kNonNegative, false);
+  m.finish();
+}
+
+void read_start(MapReader m, model::StartState& s) {
+  m.read("position", s.p_WB);
+  double roll = 0, pitch = 0, heading = 0;
+  m.read("heading_deg", heading, Range::kAny, false);
+  m.read("pitch_deg", pitch, Range::kAny, false);
+  m.read("roll_deg", roll, Range::kAny, false);
+  s.q_WB = rotation_from_deg({roll, pitch, heading});
+  m.read("velocity", s.v_B, false);
+  Vec3 rates_deg = math::rad_to_deg(1.0) * s.w_B;
+  m.read("angular_velocity_deg_s", rates_deg, false);
+  s.w_B = math::deg_to_rad(1.0) * rates_deg;
+  m.finish();
+}
+
+Obstacle read_obstacle(MapReader m) {
+  Obstacle o;
+  m.read("name", o.name);
+  std::string type;
+  m.read("type", type);
+  if (type == "wall") {
+    Wall w;
+    m.read("point", w.point);
+    m.read("normal", w.normal, true, /*nonzero=*/true);
+    w.normal.normalize();
+    o.shape = w;
+  } else if (type == "box") {
+    Box b;
+    m.read("center", b.center);
+    Vec3 size;
+    m.read("size", size);
+    if (!(size.minCoeff() > 0)) m.fail("size", "expected three positive edge lengths [m]");
+    b.half_extents = 0.5 * size;
+    Vec3 rpy = Vec3::Zero();
+    m.read("rotation_deg", rpy, false);
+    b.rotation = rotation_from_deg(rpy);
+    o.shape = b;
+  } else if (type == "cylinder") {
+    Cylinder c;
+    m.read("center", c.center);
+    m.read("axis", c.axis, false, /*nonzero=*/true);
+    c.axis.normalize();
+    m.read("radius", c.radius, Range::kPositive);
+    m.read("length", c.length, Range::kPositive);
+    o.shape = c;
+  } else if (type == "sphere") {
+    Sphere s;
+    m.read("center", s.center);
+    m.read("radius", s.radius, Range::kPositive);
+    o.shape = s;
+  } else {
+    m.fail("type", "expected one of wall, box, cylinder, sphere; got '" + type + "'");
+  }
+  m.finish();
+  return o;
+}
+
+void read_simulation(MapReader m, model::SimParams& s) {
+  m.read("duration", s.duration, Range::kPositive, false);
+  m.read("dt", s.dt, Range::kPositive, false);
+  if (s.dt > 0.1) m.fail("dt", "expected a physics step of at most 0.1 s");
+  if (s.duration / s.dt > 1e9) m.fail("duration", "expected at most 1e9 steps of dt");
+  m.read("stop_on_contact", s.stop_on_contact, false);
+  if (m.has("limits")) {
+    MapReader l = m.map("limits");
+    l.read("max_speed", s.limits.max_speed, Range::kPositive, false);
+    l.read("max_rate", s.limits.max_rate, Range::kPositive, false);
+    l.read("max_distance", s.limits.max_distance, Range::kPositive, false);
+    l.finish();
+  }
+  m.finish();
+}
+
+control::Schedule read_schedule(MapReader& parent, const std::vector<YAML::Node>& items,
+                                size_t n_thrusters) {
+  control::Schedule s;
+  for (size_t i = 0; i < items.size(); ++i) {
+    MapReader m(items[i], parent.file(), parent.child_path("schedule") + "[" + std::to_string(i) + "]");
+    control::SchedulePiece p;
+    m.read("t", p.start, Range::kNonNegative);
+    if (!s.pieces.empty() && !(p.start > s.pieces.back().start)) {
+      m.fail("t", "expected start times in increasing order");
+    }
+    if (m.has("thrusters")) {
+      p.kind = control::SchedulePiece::Kind::kThrusters;
+      const std::vector<double> f = m.numbers("thrusters");
+      if (f.size() != n_thrusters) {
+        m.fail("thrusters", "expected " + std::to_string(n_thrusters) +
+                                " forces [N], one per thruster, got " + std::to_string(f.size()));
+      }
+      p.forces = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+    } else {
+      p.kind = control::SchedulePiece::Kind::kWrench;
+      const char* keys[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+      bool any = false;
+      for (int k = 0; k < 6; ++k) {
+        any = any || m.has(keys[k]);
+        m.read(keys[k], p.wrench[k], Range::kAny, false);
+      }
+      if (!any) m.fail("thrusters", "missing; expected `thrusters` or surge/heave/roll/pitch/yaw");
+    }
+    m.finish();
+    s.pieces.push_back(p);
+  }
+  return s;
+}
+
+model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir, model::Model& model) {
+  model::VehicleParams p;
+  if (m.has("definition")) {
+    if (m.has("file")) m.fail("file", "give either `file` or `definition`, not both");
+    MapReader def = m.map("definition");
+    read_vehicle(def, p, /*require_all=*/true);
+    model.vehicle_file.clear();
+  } else {
+    std::string file;
+    m.read("file", file);
+    fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
+    if (!fs::is_regular_file(path)) {
+      m.fail("file", "cannot open vehicle file '" + path.string() + "'");
+    }
+    model.vehicle_file = path;
+    p = load_vehicle(path);
+  }
+  if (m.has("overrides")) {
+    MapReader o = m.map("overrides");
+    read_vehicle(o, p, /*require_all=*/false);
+  }
+  m.finish();
+  return p;
+}
+
+model::Model read_world(const YAML::Node& root, const std::string& name, const fs::path& base_dir) {
+  model::Model model;
+  MapReader top(root, name, "");
+  std::string ignored;
+  top.read("name", ignored, false);
+  top.read("description", ignored, false);
+  if (top.has("water")) read_water(top.map("water"), model.water);
+  const model::VehicleParams params = read_vehicle_entry(top.map("vehicle"), base_dir, model);
+  if (top.has("start")) read_start(top.map("start"), model.start);
+  if (top.has("obstacles")) {
+    std::set<std::string> names;
+    const std::vector<YAML::Node> items = top.sequence("obstacles");
+    for (size_t i = 0; i < items.size(); ++i) {
+      MapReader m(items[i], name, "obstacles[" + std::to_string(i) + "]");
+      Obstacle o = read_obstacle(m);
+      if (!names.insert(o.name).second) m.fail("name", "duplicate obstacle name '" + o.name + "'");
+      model.obstacles.push_back(std::move(o));
+    }
+  }
+  if (top.has("simulation")) read_simulation(top.map("simulation"), model.sim);
+  if (top.has("output")) {
+    MapReader o = top.map("output");
+    o.read("record_interval", model.sim.record_interval, Range::kNonNegative, false);
+    o.finish();
+  }
+  if (top.has("schedule")) {
+    model.schedule = read_schedule(top, top.sequence("schedule"), params.thrusters.size());
+  }
+  top.finish();
+  try {
+    model::finalize(model, params);
+  } catch (const std::invalid_argument& e) {
+    top.fail("vehicle", e.what());
+  }
+  return model;
+}
+
+}  // namespace
+
+model::VehicleParams load_vehicle(const fs::path& vehicle_file) {
+  const YAML::Node root = load_yaml_file(vehicle_file.string());
+  MapReader m(root, vehicle_file.string(), "");
+  model::VehicleParams p;
+  read_vehicle(m, p, /*require_all=*/true);
+  return p;
+}
+
+model::Model load_world(const fs::path& world_file) {
+  const YAML::Node root = load_yaml_file(world_file.string());
+  model::Model m = read_world(root, world_file.string(), world_file.parent_path());
+  m.world_file = world_file;
+  return m;
+}
+
+model::Model load_world_string(const std::string& yaml, const std::string& name,
+                               const fs::path& base_dir) {
+  return read_world(load_yaml_string(yaml, name), name, base_dir);
+}
+
+}  // namespace snookie::world

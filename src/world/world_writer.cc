@@ -1,0 +1,127 @@
+// The resolved world: every value the run used, the vehicle inline, loadable again.
+#include <yaml-cpp/yaml.h>
+
+#include <variant>
+
+#include "world/world_file.h"
+
+namespace snookie::world {
+namespace {
+
+using math::Vec3;
+
+YAML::Emitter& vec(YAML::Emitter& e, const Vec3& v) {
+  return e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+void key_vec(YAML::Emitter& e, const char* key, const Vec3& v) {
+  e << YAML::Key << key << YAML::Value;
+  vec(e, v);
+}
+
+void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << p.name;
+  e << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap << YAML::Key << "radius"
+    << YAML::Value << p.radius << YAML::Key << "length" << YAML::Value << p.length << YAML::EndMap;
+  if (p.mass) e << YAML::Key << "mass_kg" << YAML::Value << *p.mass;
+  key_vec(e, "cg_offset", p.cg_offset);
+  e << YAML::Key << "drag" << YAML::Value << YAML::BeginMap << YAML::Key << "c_forward"
+    << YAML::Value << p.c_forward << YAML::Key << "c_side" << YAML::Value << p.c_side
+    << YAML::EndMap;
+  e << YAML::Key << "thrusters" << YAML::Value << YAML::BeginSeq;
+  for (const model::Thruster& t : p.thrusters) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t.name;
+    key_vec(e, "position", t.position);
+    key_vec(e, "direction", t.direction);
+    e << YAML::Key << "max_force" << YAML::Value << t.max_force << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+}
+
+void obstacle(YAML::Emitter& e, const Obstacle& o) {
+  e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
+  e << YAML::Key << "type" << YAML::Value << shape_type_name(o.shape);
+  if (const auto* w = std::get_if<Wall>(&o.shape)) {
+    key_vec(e, "point", w->point);
+    key_vec(e, "normal", w->normal);
+  } else if (const auto* b = std::get_if<Box>(&o.shape)) {
+    key_vec(e, "center", b->center);
+    key_vec(e, "size", 2 * b->half_extents);
+    key_vec(e, "rotation_deg", math::rad_to_deg(1.0) * math::rpy_from_quat(b->rotation));
+  } else if (const auto* c = std::get_if<Cylinder>(&o.shape)) {
+    key_vec(e, "center", c->center);
+    key_vec(e, "axis", c->axis);
+    e << YAML::Key << "radius" << YAML::Value << c->radius;
+    e << YAML::Key << "length" << YAML::Value << c->length;
+  } else if (const auto* s = std::get_if<Sphere>(&o.shape)) {
+    key_vec(e, "center", s->center);
+    e << YAML::Key << "radius" << YAML::Value << s->radius;
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string resolved_world_yaml(const model::Model& m) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "water" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "density" << YAML::Value << m.water.density;
+  e << YAML::Key << "kinematic_viscosity" << YAML::Value << m.water.kinematic_viscosity;
+  e << YAML::Key << "temperature_c" << YAML::Value << m.water.temperature - 273.15;
+  e << YAML::Key << "gravity" << YAML::Value << m.water.gravity << YAML::EndMap;
+
+  e << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap << YAML::Key << "definition"
+    << YAML::Value;
+  vehicle(e, m.vehicle.params);
+  e << YAML::EndMap;
+
+  const Vec3 rpy = math::rad_to_deg(1.0) * math::rpy_from_quat(m.start.q_WB);
+  e << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
+  key_vec(e, "position", m.start.p_WB);
+  e << YAML::Key << "heading_deg" << YAML::Value << rpy.z();
+  e << YAML::Key << "pitch_deg" << YAML::Value << rpy.y();
+  e << YAML::Key << "roll_deg" << YAML::Value << rpy.x();
+  key_vec(e, "velocity", m.start.v_B);
+  key_vec(e, "angular_velocity_deg_s", math::rad_to_deg(1.0) * m.start.w_B);
+  e << YAML::EndMap;
+
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const Obstacle& o : m.obstacles) obstacle(e, o);
+  e << YAML::EndSeq;
+
+  e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "duration" << YAML::Value << m.sim.duration;
+  e << YAML::Key << "dt" << YAML::Value << m.sim.dt;
+  e << YAML::Key << "stop_on_contact" << YAML::Value << m.sim.stop_on_contact;
+  e << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "max_speed" << YAML::Value << m.sim.limits.max_speed;
+  e << YAML::Key << "max_rate" << YAML::Value << m.sim.limits.max_rate;
+  e << YAML::Key << "max_distance" << YAML::Value << m.sim.limits.max_distance;
+  e << YAML::EndMap << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "record_interval"
+    << YAML::Value << m.sim.record_interval << YAML::EndMap;
+
+  if (!m.schedule.pieces.empty()) {
+    e << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
+    const char* keys[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    for (const control::SchedulePiece& p : m.schedule.pieces) {
+      e << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.start;
+      if (p.kind == control::SchedulePiece::Kind::kThrusters) {
+        e << YAML::Key << "thrusters" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (Eigen::Index i = 0; i < p.forces.size(); ++i) e << p.forces[i];
+        e << YAML::EndSeq;
+      } else {
+        for (int k = 0; k < 6; ++k) e << YAML::Key << keys[k] << YAML::Value << p.wrench[k];
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace snookie::world

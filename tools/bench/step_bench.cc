@@ -1,0 +1,71 @@
+// Cost of one physics step and the real-time factor of whole runs (Google Benchmark).
+#include <benchmark/benchmark.h>
+
+#include "sim/step.h"
+#include "world/world_file.h"
+
+namespace {
+
+using snookie::model::Model;
+
+// Snookie cruising among ten primitive obstacles (walls, boxes, cylinders, spheres), none
+// touching, under an open-loop thrust schedule.
+Model ten_obstacle_model() {
+  const std::string yaml = R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], heading_deg: 10, velocity: [0.3, 0, 0]}
+obstacles:
+  - {name: w1, type: wall, point: [0, 0, -10], normal: [0, 0, 1]}
+  - {name: w2, type: wall, point: [0, 20, 0], normal: [0, -1, 0]}
+  - {name: w3, type: wall, point: [40, 0, 0], normal: [-1, 0, 0]}
+  - {name: b1, type: box, center: [3, -2, -2], size: [1, 1, 1], rotation_deg: [0, 0, 30]}
+  - {name: b2, type: box, center: [6, 3, -3], size: [0.5, 2, 1]}
+  - {name: c1, type: cylinder, center: [2, 2, -2], axis: [0, 0, 1], radius: 0.045, length: 4}
+  - {name: c2, type: cylinder, center: [5, -3, -2], axis: [1, 0, 0], radius: 0.3, length: 2}
+  - {name: c3, type: cylinder, center: [8, 1, -2], axis: [0, 1, 1], radius: 0.2, length: 1}
+  - {name: s1, type: sphere, center: [4, 1.5, -1], radius: 0.4}
+  - {name: s2, type: sphere, center: [7, -1.5, -4], radius: 0.6}
+simulation: {duration: 60, dt: 0.001}
+output: {record_interval: 0}
+schedule:
+  - {t: 0, surge: 3.0, yaw: 0.05}
+  - {t: 30, surge: 3.0, yaw: -0.05, heave: 0.3}
+)";
+  return snookie::world::load_world_string(yaml, "<bench>", SNOOKIE_WORLDS_DIR);
+}
+
+// One 1 ms physics step (hull + 10 obstacles), recording off.
+void BM_Step(benchmark::State& state) {
+  const Model m = ten_obstacle_model();
+  snookie::sim::Data d = snookie::sim::make_data(m);
+  for (auto _ : state) {
+    snookie::sim::step(m, d);
+    if (d.step_count >= 50000) {  // keep the hull inside the field
+      state.PauseTiming();
+      d = snookie::sim::make_data(m);
+      state.ResumeTiming();
+    }
+  }
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Step);
+
+// A 60 s open-loop run among the 10 obstacles; real_time_factor = simulated / wall seconds.
+void BM_Run60s(benchmark::State& state) {
+  Model m = ten_obstacle_model();
+  m.sim.record_interval = 0.01;
+  for (auto _ : state) {
+    snookie::sim::Data d = snookie::sim::make_data(m);
+    snookie::sim::run(m, d);
+    benchmark::DoNotOptimize(d.p_WB);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Run60s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

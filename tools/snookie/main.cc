@@ -1,0 +1,39 @@
+// `snookie`: the command-line tool. Subcommands live in their own files.
+#include <malloc.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_st("snookie"));
+  spdlog::set_pattern("[%l] %v");
+
+  CLI::App app{"snookie: a simulator of the lateral-line underwater vehicle Snookie"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "Log warnings and errors only");
+
+  snookie::cli::RunOptions run_opts;
+  CLI::App* run = app.add_subcommand("run", "Simulate a world file and write a run folder");
+  snookie::cli::add_run_options(*run, run_opts);
+
+  snookie::cli::InfoOptions info_opts;
+  CLI::App* info = app.add_subcommand("info", "Validate a world file and print the resolved model");
+  snookie::cli::add_info_options(*info, info_opts);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : snookie::cli::kUsageError;
+  }
+  if (quiet) spdlog::set_level(spdlog::level::warn);
+  if (*run) return snookie::cli::run_command(run_opts);
+  if (*info) return snookie::cli::info_command(info_opts);
+  return snookie::cli::kUsageError;
+}
