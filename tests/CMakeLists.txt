@@ -2,7 +2,25 @@
 # src/hydro/drag.cc). CTest discovers every TEST.
 include(GoogleTest)
 add_executable(snookie_tests
+  control/allocation_test.cc
+  control/open_loop_test.cc
   hydro/added_mass_test.cc
+  hydro/capsule_test.cc
+  hydro/drag_test.cc
+  hydro/kirchhoff_test.cc
+  hydro/restoring_test.cc
+  io/output_dir_test.cc
+  io/run_files_test.cc
+  model/vehicle_test.cc
+  physics/bullet_world_test.cc
+  sim/collision_test.cc
+  sim/divergence_test.cc
+  sim/free_motion_test.cc
+  sim/step_test.cc
+  tools/cli_test.cc
+  world/malformed_test.cc
+  world/world_file_test.cc
+  world/world_writer_test.cc
 )
 target_link_libraries(snookie_tests PRIVATE snookie_core GTest::gtest_main)
 target_compile_definitions(snookie_tests PRIVATE
