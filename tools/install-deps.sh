@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages snookie needs, only those that are missing. Idempotent; run as
+# root (or with sudo). Nothing is downloaded from anywhere but the Debian archive.
+set -euo pipefail
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libbullet-dev          # collision geometry and rigid-body integration (bullet-float64.pc)
+  libeigen3-dev          # linear algebra
+  libyaml-cpp-dev        # world and vehicle files
+  nlohmann-json3-dev     # summary.json
+  libcli11-dev           # command line
+  libspdlog-dev libfmt-dev  # logging and formatting
+  libgtest-dev libgmock-dev # tests
+  libbenchmark-dev       # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
