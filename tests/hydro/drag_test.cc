@@ -1,1 +1,111 @@
-// (tests to come)
+#include "hydro/drag.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace snookie::hydro {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Snookie's cross-sections (§V-C): A_f = πa², A_s = πa² + 2a(L - 2a), a = 0.125 m, L = 0.74 m;
+// c_fd = c_sd = 0.3. The side coefficient is set apart from the forward one so that a mix-up
+// of the two would show.
+DragParams snookie_drag() {
+  const double a = 0.125, length = 0.74;
+  DragParams p;
+  p.c_forward = 0.3;
+  p.c_side = 0.45;
+  p.area_forward = kPi * a * a;
+  p.area_side = kPi * a * a + 2 * a * (length - 2 * a);
+  return p;
+}
+
+constexpr double kRho = 1000;
+// Tolerances: each expected value is a handful of products of the same inputs, so they agree
+// to a few ulps; 1e-12 relative is ample.
+constexpr double kRel = 1e-12;
+
+TEST(Drag, ZeroAtRest) {
+  const math::Vec3 f = drag_force(math::Vec3::Zero(), kRho, snookie_drag());
+  EXPECT_EQ(f, math::Vec3::Zero());
+}
+
+TEST(Drag, PureSurgeGivesOnlyForwardDragOfEq15) {
+  const DragParams p = snookie_drag();
+  for (double u : {0.1, -0.1, 1.0, -2.5}) {
+    const math::Vec3 f = drag_force(math::Vec3(u, 0, 0), kRho, p);
+    const double expected = -0.5 * kRho * p.c_forward * p.area_forward * std::abs(u) * u;
+    EXPECT_NEAR(f.x(), expected, kRel * std::abs(expected)) << "u = " << u;
+    EXPECT_EQ(f.y(), 0);
+    EXPECT_EQ(f.z(), 0);
+    EXPECT_LT(f.x() * u, 0) << "drag opposes surge";
+  }
+  // Snookie at 0.1 m/s (the paper's avoidance speed): ½·1000·0.3·π·0.125²·0.01 = 0.0736 N.
+  EXPECT_NEAR(drag_force(math::Vec3(0.1, 0, 0), kRho, p).x(), -0.0736311, 1e-7);
+}
+
+TEST(Drag, PureSwayOrHeaveGivesOnlySideDragOfEq16) {
+  const DragParams p = snookie_drag();
+  const double q_side = 0.5 * kRho * p.c_side * p.area_side;
+  for (double angle : {0.0, 0.5 * kPi, 0.3, 2.0, -1.0, kPi}) {
+    for (double speed : {0.05, 0.7}) {
+      const math::Vec3 v(0, speed * std::cos(angle), speed * std::sin(angle));
+      const math::Vec3 f = drag_force(v, kRho, p);
+      EXPECT_EQ(f.x(), 0);
+      // Magnitude ½ρ c_sd A_s |v|², direction exactly against the sideward velocity.
+      EXPECT_NEAR(f.norm(), q_side * speed * speed, kRel * q_side * speed * speed);
+      EXPECT_NEAR((f.normalized() + v.normalized()).norm(), 0, 1e-14);
+    }
+  }
+}
+
+TEST(Drag, ForwardAndSidewardPartsDecompose) {
+  // Eq (15) depends on V1 alone and eq (16) on (V2, V3) alone: the drag of (u, v, w) is the
+  // drag of (u, 0, 0) plus the drag of (0, v, w).
+  const DragParams p = snookie_drag();
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> uni(-2, 2);
+  for (int trial = 0; trial < 50; ++trial) {
+    const math::Vec3 v(uni(rng), uni(rng), uni(rng));
+    const math::Vec3 f = drag_force(v, kRho, p);
+    const math::Vec3 f_fwd = drag_force(math::Vec3(v.x(), 0, 0), kRho, p);
+    const math::Vec3 f_side = drag_force(math::Vec3(0, v.y(), v.z()), kRho, p);
+    EXPECT_NEAR((f - f_fwd - f_side).norm(), 0, kRel * f.norm());
+    // Each part opposes its own velocity component: the drag does negative work.
+    EXPECT_LE(f.x() * v.x(), 0);
+    EXPECT_LE(f.y() * v.y() + f.z() * v.z(), 0);
+    EXPECT_LT(f.dot(v), 0);
+  }
+}
+
+TEST(Drag, ScalesQuadraticallyWithSpeedAndLinearlyWithDensity) {
+  const DragParams p = snookie_drag();
+  const math::Vec3 v(0.3, -0.2, 0.1);
+  const math::Vec3 f = drag_force(v, kRho, p);
+  for (double k : {2.0, 0.5, 10.0}) {
+    EXPECT_NEAR((drag_force(k * v, kRho, p) - k * k * f).norm(), 0, kRel * k * k * f.norm());
+  }
+  // Reversing the velocity reverses the force (|V|V is odd).
+  EXPECT_NEAR((drag_force(-v, kRho, p) + f).norm(), 0, kRel * f.norm());
+  // Sea water, ρ = 1025 kg/m³.
+  EXPECT_NEAR((drag_force(v, 1025, p) - 1.025 * f).norm(), 0, kRel * f.norm());
+}
+
+TEST(Drag, SideDragMagnitudeIsIsotropicAroundTheAxis) {
+  // Eq (16) uses sqrt(V2² + V3²): the hull is axisymmetric, so a sideward velocity rotated
+  // about the x axis gives the same force rotated the same way.
+  const DragParams p = snookie_drag();
+  const math::Vec3 v(0.4, 0.3, 0.0);
+  const math::Vec3 f = drag_force(v, kRho, p);
+  for (double angle : {0.4, 1.3, 3.0}) {
+    const math::Mat3 rx = Eigen::AngleAxisd(angle, math::Vec3::UnitX()).toRotationMatrix();
+    EXPECT_NEAR((drag_force(rx * v, kRho, p) - rx * f).norm(), 0, 1e-12 * f.norm());
+  }
+}
+
+}  // namespace
+}  // namespace snookie::hydro

@@ -1,1 +1,165 @@
-// (tests to come)
+// Collision outcome of a run: the hull coasting at constant speed meets an obstacle at the time
+// its nose tip covers the gap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "sim/step.h"
+#include "world/world_file.h"
+
+namespace snookie::sim {
+namespace {
+
+using math::Vec3;
+
+model::Model load(const std::string& yaml) {
+  return world::load_world_string(yaml, "<test>", SNOOKIE_WORLDS_DIR);
+}
+
+// Snookie's half length L/2 (§II: L = 74 cm): the nose tip is at x = +L/2 from the centre.
+constexpr double kHalfLength = 0.37;  // [m]
+constexpr double kRadius = 0.125;     // a [m]
+constexpr double kSpeed = 0.5;        // coasting speed [m/s]
+constexpr double kDt = 0.001;         // [s]
+
+// Drag off and no thrust: a pure surge in an ideal fluid has no Kirchhoff force (Ω = 0 and
+// V × μV = 0 for V along the axis), so the hull coasts at exactly kSpeed along world +x from the
+// origin. `obstacles` is the YAML list; `extra` goes into the simulation map.
+model::Model coasting(const std::string& obstacles, const std::string& extra = "",
+                      double duration = 1.5) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {c_forward: 0, c_side: 0}}}\n"
+    << "start: {position: [0, 0, 0], velocity: [" << kSpeed << ", 0, 0]}\n"
+    << "obstacles:\n"
+    << obstacles << "\n"
+    << "simulation: {dt: " << kDt << ", duration: " << duration << extra << "}\n";
+  return load(y.str());
+}
+
+// A number as YAML text, to full precision.
+std::string num(double x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+// The contact time is that of the first step that starts with the hull touching: the first
+// multiple of dt at or after gap/speed (Bullet's distance is exact to far better than the
+// 0.5 mm of one step; 1e-9 s absorbs rounding when gap/speed falls on the grid).
+// `slack` [m] allows for surfaces Bullet places differently from the analytic shape.
+void expect_contact_time(const Data& d, double gap, double slack = 0) {
+  ASSERT_TRUE(d.first_contact.has_value());
+  EXPECT_EQ(d.outcome, Outcome::kCollision);
+  const double t_expected = gap / kSpeed;
+  EXPECT_GE(d.first_contact->time, t_expected - 1e-9) << "expected " << t_expected;
+  EXPECT_LE(d.first_contact->time, t_expected + kDt + slack / kSpeed + 1e-9)
+      << "expected " << t_expected;
+  // Penetration at the first contact is less than one step's travel.
+  EXPECT_GE(d.first_contact->depth, 0);
+  EXPECT_LE(d.first_contact->depth, kSpeed * kDt + 1e-9);
+}
+
+TEST(Collision, WallAheadIsHitAtGapOverSpeed) {
+  // A decoy far away comes first in the list, so the index and name must be the wall's.
+  const double gap = 0.3, x_wall = kHalfLength + gap;
+  const model::Model m = coasting(
+      "  - {name: far_ball, type: sphere, center: [0, 20, 0], radius: 1}\n"
+      "  - {name: front_wall, type: wall, point: [" +
+      num(x_wall) + ", 3, -1], normal: [-1, 0, 0]}");
+  Data d = make_data(m);
+  run(m, d);
+  expect_contact_time(d, gap);
+  ASSERT_TRUE(d.first_contact);
+  ASSERT_EQ(d.first_contact->obstacle, 1);
+  EXPECT_EQ(m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name, "front_wall");
+  // The point is on the wall plane, in front of the nose tip on the hull axis (y = z = 0).
+  const Vec3 p = d.first_contact->point_W;
+  EXPECT_NEAR(p.x(), x_wall, 1e-9);
+  EXPECT_NEAR(p.y(), 0, 1e-6);
+  EXPECT_NEAR(p.z(), 0, 1e-6);
+  // Without stop_on_contact the run goes on to its duration; the wall holds the hull.
+  EXPECT_NEAR(d.t, m.sim.duration, 1e-9);
+  EXPECT_GT(d.contact_steps, 1);
+  EXPECT_LT(d.p_WB.x() + kHalfLength, x_wall + kSpeed * kDt + 1e-6);
+}
+
+TEST(Collision, WallAlongsideAtAClearanceIsNoContact) {
+  // The hull's side is at y = -a; the wall 5 mm beyond it. Bullet keeps manifold points ~8 mm
+  // before touching; those must not count.
+  const model::Model m = coasting("  - {name: side_wall, type: wall, point: [0, " +
+                                  num(-(kRadius + 0.005)) + ", 0], normal: [0, 1, 0]}");
+  Data d = make_data(m);
+  run(m, d);
+  EXPECT_EQ(d.outcome, Outcome::kOk);
+  EXPECT_FALSE(d.first_contact.has_value());
+  EXPECT_EQ(d.contact_steps, 0);
+  EXPECT_NEAR(d.t, m.sim.duration, 1e-9);
+  EXPECT_NEAR(d.p_WB.x(), kSpeed * m.sim.duration, 1e-9);  // nothing slowed the hull
+}
+
+TEST(Collision, StopOnContactEndsTheRun) {
+  const double gap = 0.2;
+  const model::Model m = coasting("  - {name: wall, type: wall, point: [" + num(kHalfLength + gap) +
+                                      ", 0, 0], normal: [-1, 0, 0]}",
+                                  ", stop_on_contact: true", 10);
+  Data d = make_data(m);
+  run(m, d);
+  expect_contact_time(d, gap);
+  ASSERT_TRUE(d.first_contact);
+  EXPECT_TRUE(d.done);
+  // The run ends with the step in which the contact was found (it started at the contact time).
+  EXPECT_NEAR(d.t, d.first_contact->time + kDt, 1e-9);
+  EXPECT_LT(d.t, 1.0);
+  EXPECT_EQ(d.contact_steps, 1);
+}
+
+struct Ahead {
+  const char* what;
+  std::string yaml;  // one obstacle entry
+  double gap;        // nose tip to the obstacle's surface along the hull axis [m]
+  double slack = 0;  // [m], see expect_contact_time
+};
+
+TEST(Collision, ObstaclesDeadAheadAreHitAtTheAnalyticTime) {
+  // Each centre sits on the hull axis at x_c; the nose tip starts at x = L/2.
+  const Ahead cases[] = {
+      // A vertical post of radius 0.1: its surface at x_c - 0.1.
+      {"cylinder",
+       "  - {name: post, type: cylinder, center: [0.9, 0, 0], axis: [0, 0, 1], "
+       "radius: 0.1, length: 2}",
+       0.9 - 0.1 - kHalfLength},
+      // A box 0.2 m thick: its face at x_c - 0.1.
+      {"box", "  - {name: block, type: box, center: [0.8, 0, 0], size: [0.2, 1, 1]}",
+       0.8 - 0.1 - kHalfLength},
+      // A rotated box: 45° about z turns a corner edge towards the nose at x_c - 0.1·√2.
+      // Bullet rounds box edges with the 1 mm obstacle margin, which moves that edge back by
+      // 1 mm·(√2 - 1).
+      {"rotated box",
+       "  - {name: diamond, type: box, center: [1.0, 0, 0], size: [0.2, 0.2, 1], "
+       "rotation_deg: [0, 0, 45]}",
+       1.0 - 0.1 * std::sqrt(2.0) - kHalfLength, 1e-3 * (std::sqrt(2.0) - 1)},
+      // A sphere of radius 0.3: its surface at x_c - 0.3.
+      {"sphere", "  - {name: ball, type: sphere, center: [1.2, 0, 0], radius: 0.3}",
+       1.2 - 0.3 - kHalfLength},
+  };
+  for (const Ahead& c : cases) {
+    SCOPED_TRACE(c.what);
+    const model::Model m = coasting(c.yaml, ", stop_on_contact: true");
+    Data d = make_data(m);
+    run(m, d);
+    expect_contact_time(d, c.gap, c.slack);
+    if (!d.first_contact) continue;
+    EXPECT_EQ(d.first_contact->obstacle, 0);
+    // The point is on the obstacle, on the hull axis, at the surface the nose reached.
+    EXPECT_NEAR(d.first_contact->point_W.x(), kHalfLength + c.gap, kSpeed * kDt + c.slack + 1e-6);
+    EXPECT_NEAR(d.first_contact->point_W.y(), 0, 1e-3);
+    EXPECT_NEAR(d.first_contact->point_W.z(), 0, 1e-3);
+  }
+}
+
+}  // namespace
+}  // namespace snookie::sim

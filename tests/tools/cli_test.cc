@@ -1,1 +1,296 @@
-// (tests to come)
+// The `snookie` command-line program, run as a separate process: exit statuses, messages on
+// stderr, and what it leaves on disk.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "world/world_file.h"
+
+namespace snookie::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kWorlds = SNOOKIE_WORLDS_DIR;
+const fs::path kCorpus = fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed";
+
+struct Result {
+  int status = -1;  // exit status; -1 when killed by a signal
+  std::string out, err;
+};
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// 1-based line and column of the first occurrence of `token` in `text`.
+std::pair<int, int> position_of(const std::string& text, const std::string& token) {
+  const size_t at = text.find(token);
+  EXPECT_NE(at, std::string::npos) << token;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const size_t line_start = text.rfind('\n', at);
+  const int column = static_cast<int>(line_start == std::string::npos ? at + 1 : at - line_start);
+  return {line, column};
+}
+
+class CliTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
+    dir_ = fs::temp_directory_path() /
+           ("snookie-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(ticks));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // Runs `snookie <args>` (args already quoted) with stdout and stderr captured in files.
+  Result snookie(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = quote(SNOOKIE_CLI) + " " + args + " >" + quote(out.string()) + " 2>" +
+                            quote(err.string()) + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.out = read(out);
+    r.err = read(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  fs::path write_world(const std::string& name, const std::string& text) const {
+    const fs::path file = dir_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  // Whether dir_ holds a staging folder (".<name>.staging-<pid>") of any target.
+  bool has_staging_folder() const {
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      if (e.path().filename().string().find(".staging-") != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  std::string vehicle_line() const {
+    return "vehicle: {file: " + (kWorlds / "vehicles" / "snookie.yaml").string() + "}\n";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, MalformedWorldExitsTwoNamesFileLineAndKeyAndWritesNothing) {
+  const std::string text = vehicle_line() +
+                           "obstacles:\n"
+                           "  - {name: wall, type: wall, point: [2, 0, 0], normal: [-1, 0, 0]}\n"
+                           "  - name: ball\n"
+                           "    type: sphere\n"
+                           "    center: [3, 0, -2]\n"
+                           "    radius: -0.5\n";
+  const fs::path world = write_world("bad.yaml", text);
+  const fs::path out = dir_ / "run";
+  const Result r = snookie("run " + quote(world.string()) + " -o " + quote(out.string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  const auto [line, column] = position_of(text, "-0.5");
+  EXPECT_NE(r.err.find(world.string() + ":" + std::to_string(line) + ":" + std::to_string(column)),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("obstacles[1].radius"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("positive"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(has_staging_folder());
+}
+
+TEST_F(CliTest, MalformedWorldLeavesAPreviousRunUntouched) {
+  const fs::path out = dir_ / "run";
+  fs::create_directory(out);
+  std::ofstream(out / "summary.json") << "{\"outcome\": \"ok\"}\n";
+  const fs::path world = write_world("bad.yaml", vehicle_line() + "simulation: {dt: 0.5}\n");
+  const Result r = snookie("run " + quote(world.string()) + " -o " + quote(out.string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("simulation.dt"), std::string::npos) << r.err;
+  EXPECT_EQ(read(out / "summary.json"), "{\"outcome\": \"ok\"}\n");
+  EXPECT_FALSE(has_staging_folder());
+}
+
+// tests/world/malformed_test.cc checks every message of the corpus; here every fourth file (a
+// process each) goes through the program, and every one that names a vehicle file.
+TEST_F(CliTest, CorpusFilesExitTwoAndWriteNothing) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(kCorpus)) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 20U);
+  const fs::path out = dir_ / "out";
+  for (size_t i = 0; i < files.size(); ++i) {
+    const fs::path& f = files[i];
+    if (i % 4 != 0 && read(f).find("# file:") == std::string::npos) continue;
+    const Result r = snookie("-q run " + quote(f.string()) + " -o " + quote(out.string()));
+    EXPECT_EQ(r.status, 2) << f << "\n" << r.err;
+    // The message names the world file or, for an error inside it, the vehicle file.
+    EXPECT_TRUE(r.err.find(f.string()) != std::string::npos ||
+                r.err.find("vehicles/") != std::string::npos)
+        << f << "\n"
+        << r.err;
+    EXPECT_FALSE(fs::exists(out)) << f;
+  }
+  EXPECT_FALSE(has_staging_folder());
+}
+
+TEST_F(CliTest, MissingWorldFileExitsTwo) {
+  const fs::path world = dir_ / "no_such_world.yaml";
+  const Result r = snookie("run " + quote(world.string()) + " -o " + quote((dir_ / "o").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(world.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  EXPECT_EQ(snookie("info " + quote(world.string())).status, 2);
+}
+
+TEST_F(CliTest, InfoPrintsTheModelAsJson) {
+  const Result r = snookie("info " + quote((kWorlds / "open_water.yaml").string()) + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // §V-A, neutral buoyancy: m = ρπ[4a³/3 + a²(L - 2a)], ρ = 1000 kg/m³, a = 0.125 m, L = 0.74 m.
+  const double a = 0.125, length = 0.74, rho = 1000;
+  const double mass = rho * std::numbers::pi * (4 * a * a * a / 3 + a * a * (length - 2 * a));
+  EXPECT_NEAR(mass, 32.23, 0.005);
+  EXPECT_NEAR(j.at("mass_kg").get<double>(), mass, 1e-9);
+  EXPECT_NEAR(j.at("volume_m3").get<double>(), mass / rho, 1e-12);
+  EXPECT_EQ(j.at("thrusters").size(), 6U);
+  EXPECT_EQ(j.at("duration_s"), 60);
+  EXPECT_EQ(j.at("obstacles"), 0);
+  // Text output too.
+  const Result t = snookie("info " + quote((kWorlds / "wall_ahead.yaml").string()));
+  EXPECT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("mass"), std::string::npos);
+}
+
+TEST_F(CliTest, InfoOnAMalformedWorldExitsTwo) {
+  const fs::path world = kCorpus / "unknown_top_level_key.yaml";
+  const Result r = snookie("info " + quote(world.string()) + " --json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(world.string() + ":6:1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("colour"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");  // no half-printed model
+}
+
+TEST_F(CliTest, RunWallAheadWritesTheRunFolder) {
+  const fs::path out = dir_ / "wall_ahead";
+  const fs::path world = kWorlds / "wall_ahead.yaml";
+  const Result r = snookie("-q run " + quote(world.string()) + " -o " + quote(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(has_staging_folder());
+  ASSERT_TRUE(fs::is_regular_file(out / "trajectory.csv"));
+  ASSERT_TRUE(fs::is_regular_file(out / "summary.json"));
+  ASSERT_TRUE(fs::is_regular_file(out / "world.resolved.yaml"));
+
+  const nlohmann::json s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(s.at("outcome"), "collision");
+  EXPECT_EQ(s.at("first_contact").at("obstacle"), "wall");
+  // The wall is 1 m ahead of the nose; at well under 1 m/s that takes more than a second.
+  EXPECT_GT(s.at("first_contact").at("time_s").get<double>(), 1.0);
+
+  // 30 s recorded every 0.01 s (the default): 3001 rows below the header, all equally wide.
+  std::istringstream csv(read(out / "trajectory.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  long rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows;
+  }
+  EXPECT_EQ(rows, 3001);
+
+  // The resolved world loads and describes the same world.
+  const model::Model m =
+      world::load_world_string(read(out / "world.resolved.yaml"), "resolved", dir_);
+  ASSERT_EQ(m.obstacles.size(), 2U);
+  EXPECT_EQ(m.obstacles[0].name, "wall");
+  EXPECT_EQ(m.obstacles[1].name, "pillar");
+  EXPECT_EQ(m.sim.duration, 30);
+}
+
+TEST_F(CliTest, RefusesAnOutputFolderThatIsNotARun) {
+  const fs::path out = dir_ / "thesis";
+  fs::create_directory(out);
+  std::ofstream(out / "chapter1.tex") << "precious";
+  const Result r = snookie("-q run " + quote((kWorlds / "wall_ahead.yaml").string()) + " -o " +
+                           quote(out.string()));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_EQ(read(out / "chapter1.tex"), "precious");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(has_staging_folder());
+}
+
+TEST_F(CliTest, BadCommandLinesExitTwo) {
+  const std::string world = quote((kWorlds / "wall_ahead.yaml").string());
+  const std::string out = quote((dir_ / "o").string());
+  EXPECT_EQ(snookie("").status, 2);            // no subcommand
+  EXPECT_EQ(snookie("frobnicate").status, 2);  // unknown subcommand
+  EXPECT_EQ(snookie("--frobnicate run " + world).status, 2);
+  EXPECT_EQ(snookie("run " + world + " --frobnicate -o " + out).status, 2);  // unknown option
+  EXPECT_EQ(snookie("run").status, 2);                                       // missing world file
+  EXPECT_EQ(snookie("info").status, 2);
+  EXPECT_EQ(snookie("run " + world + " -o").status, 2);  // option without its value
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+TEST_F(CliTest, HelpExitsZeroForEverySubcommand) {
+  const Result top = snookie("--help");
+  ASSERT_EQ(top.status, 0) << top.err;
+  // The subcommands as the top-level help lists them (at least run and info).
+  std::vector<std::string> subcommands;
+  std::istringstream help(top.out);
+  bool in_list = false;
+  for (std::string line; std::getline(help, line);) {
+    std::string lower = line;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower.rfind("subcommands", 0) == 0) {
+      in_list = true;
+    } else if (in_list && line.size() > 2 && line[0] == ' ' && line[2] != ' ') {
+      subcommands.push_back(line.substr(2, line.find(' ', 2) - 2));
+    } else if (in_list && !line.empty() && line[0] != ' ') {
+      in_list = false;
+    }
+  }
+  for (const char* required : {"run", "info"}) {
+    EXPECT_NE(std::find(subcommands.begin(), subcommands.end(), required), subcommands.end())
+        << required << " missing from:\n"
+        << top.out;
+  }
+  for (const std::string& sub : subcommands) {
+    const Result r = snookie(quote(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub << "\n" << r.err;
+    EXPECT_FALSE(r.out.empty()) << sub;
+  }
+}
+
+}  // namespace
+}  // namespace snookie::cli

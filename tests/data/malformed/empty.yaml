@@ -1,0 +1,3 @@
+# expect: the file is empty
+# line: 0
+# A world file with nothing but comments in it.

@@ -1,0 +1,3 @@
+# expect: expected a map of keys, got 'open water please'
+# line: 3
+open water please

@@ -1,0 +1,8 @@
+# expect: expected one of wall, box, cylinder, sphere; got 'cone'
+# key: obstacles[0].type
+# line: 7
+vehicle: {file: ../../../worlds/vehicles/snookie.yaml}
+obstacles:
+  - name: buoy
+    type: cone
+    center: [2, 0, -2]
