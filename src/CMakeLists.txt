@@ -9,17 +9,23 @@ add_library(snookie_core STATIC
   hydro/restoring.cc
   io/output_dir.cc
   io/run_files.cc
+  flow/dipole.cc
+  flow/mirror_images.cc
   model/model.cc
   model/vehicle.cc
   physics/bullet_world.cc
+  sensors/thermistor.cc
   sim/controller.cc
   sim/data.cc
   sim/divergence.cc
+  sim/drag_rig.cc
   sim/dynamics.cc
   sim/integrate.cc
   sim/record.cc
+  sim/lateral_line.cc
   sim/step.cc
   world/input_error.cc
+  world/nearest_surface.cc
   world/obstacles.cc
   world/vehicle_file.cc
   world/world_file.cc

@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(snookie_tests
   control/allocation_test.cc
   control/open_loop_test.cc
+  flow/dipole_test.cc
+  flow/mirror_images_test.cc
   hydro/added_mass_test.cc
   hydro/capsule_test.cc
   hydro/drag_test.cc
@@ -13,12 +15,16 @@ add_executable(snookie_tests
   io/run_files_test.cc
   model/vehicle_test.cc
   physics/bullet_world_test.cc
+  sensors/thermistor_test.cc
   sim/collision_test.cc
   sim/divergence_test.cc
+  sim/drag_rig_test.cc
   sim/free_motion_test.cc
+  sim/lateral_line_test.cc
   sim/step_test.cc
   tools/cli_test.cc
   world/malformed_test.cc
+  world/nearest_surface_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc
 )

@@ -2,6 +2,8 @@ add_executable(snookie
   snookie/main.cc
   snookie/info_command.cc
   snookie/run_command.cc
+  snookie/sensor_command.cc
+  snookie/figure_command.cc
 )
 target_link_libraries(snookie PRIVATE snookie_core CLI11::CLI11 spdlog::spdlog)
 

@@ -20,6 +20,9 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
       "t_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_rad,pitch_rad,yaw_rad,"
       "u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s";
   for (const model::Thruster& t : m.vehicle.params.thrusters) s += ",thrust_" + t.name + "_N";
+  for (const model::Sensor& x : m.vehicle.sensors) {
+    s += ",vs_" + x.name + "_m_s,T_" + x.name + "_K,U_" + x.name + "_V,dplane_" + x.name + "_m";
+  }
   s += '\n';
   auto out = std::back_inserter(s);
   for (const sim::Sample& r : d.trajectory) {
@@ -29,6 +32,11 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
                    r.rpy.x(), r.rpy.y(), r.rpy.z(), r.v_B.x(), r.v_B.y(), r.v_B.z(), r.w_B.x(),
                    r.w_B.y(), r.w_B.z());
     for (Eigen::Index i = 0; i < r.thrust.size(); ++i) fmt::format_to(out, ",{:.6g}", r.thrust[i]);
+    for (Eigen::Index i = 0; i < r.sensor_voltage.size(); ++i) {
+      // Voltages to 0.1 µV: wall signals are millivolts on a ~5 V baseline.
+      fmt::format_to(out, ",{:.9g},{:.9g},{:.10g},{:.9g}", r.sensor_speed[i],
+                     r.sensor_temperature[i], r.sensor_voltage[i], r.sensor_plane_distance[i]);
+    }
     s += '\n';
   }
   write_text(file, s);

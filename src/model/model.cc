@@ -4,6 +4,10 @@
 
 namespace snookie::model {
 
+const char* integrator_name(SensorSettings::Integrator i) {
+  return i == SensorSettings::Integrator::kPaper ? "paper" : "fast";
+}
+
 void finalize(Model& model, const VehicleParams& params) {
   model.vehicle = build_vehicle(params, model.water.density);
   model.allocation = control::allocation_matrix(model.vehicle.thruster_matrix);

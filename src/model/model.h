@@ -2,10 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "control/open_loop.h"
+#include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
 #include "world/obstacles.h"
@@ -42,6 +44,14 @@ struct SimParams {
   DivergenceLimits limits;
 };
 
+// How the lateral line is simulated.
+struct SensorSettings {
+  enum class Integrator { kFast, kPaper } integrator = Integrator::kFast;
+  double obstacle_range = 1.0;  // obstacles within this distance of the nose surface count [m]
+  std::shared_ptr<const flow::FlowModel> flow = std::make_shared<flow::MirrorSphereFlow>();
+};
+const char* integrator_name(SensorSettings::Integrator i);
+
 struct Model {
   std::filesystem::path world_file;   // where it was loaded from (empty when built in code)
   std::filesystem::path vehicle_file;
@@ -52,6 +62,7 @@ struct Model {
   StartState start;
   std::vector<world::Obstacle> obstacles;
   control::Schedule schedule;
+  SensorSettings sensors;
   SimParams sim;
 };
 

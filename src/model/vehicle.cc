@@ -14,6 +14,21 @@ math::Mat6 shift_mass_matrix(const math::Mat6& m_C, const math::Vec3& r_GC) {
   return h.transpose() * m_C * h;
 }
 
+Sensor place_sensor(const SensorSpec& spec, double nose_radius) {
+  const double ct = std::cos(spec.polar), st = std::sin(spec.polar);
+  const double cp = std::cos(spec.azimuth), sp = std::sin(spec.azimuth);
+  const math::Vec3 n(ct, st * cp, st * sp);  // outward normal of the nose sphere
+  math::Vec3 s = spec.direction.value_or(math::Vec3(-st, ct * cp, ct * sp));  // d n / dθ
+  s -= s.dot(n) * n;  // the bow holds the sensor tangent to the surface
+  if (!(s.norm() > 1e-9)) throw std::invalid_argument("sensor '" + spec.name + "': direction is normal to the nose");
+  Sensor out;
+  out.name = spec.name;
+  out.position_N = nose_radius * n;
+  out.direction = s.normalized();
+  out.thermistor = spec.thermistor;
+  return out;
+}
+
 Vehicle build_vehicle(const VehicleParams& p, double water_density) {
   if (!(p.radius > 0)) throw std::invalid_argument("radius must be positive");
   if (!(p.length >= 2 * p.radius)) throw std::invalid_argument("length must be at least 2·radius");
@@ -27,11 +42,11 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
   v.r_GB = -p.cg_offset;
   v.r_GN = v.r_GB + math::Vec3(length / 2 - a, 0, 0);
 
-  // Rigid body about G: the capsule's inertia about its centre, moved to G.
-  math::Mat6 rigid_C = math::Mat6::Zero();
-  rigid_C.block<3, 3>(0, 0) = v.mass * math::Mat3::Identity();
-  rigid_C.block<3, 3>(3, 3) = hydro::capsule_inertia(a, length, v.mass);
-  v.rigid_mass = shift_mass_matrix(rigid_C, v.r_GB);
+  // Rigid body about G, the centre of gravity: the paper's M (§V-B) with c = 0, no
+  // linear-angular coupling. The inertia is the uniform capsule's about its centre: a ballast
+  // that moves G by cg_offset is taken to leave the inertia unchanged.
+  v.rigid_mass.block<3, 3>(0, 0) = v.mass * math::Mat3::Identity();
+  v.rigid_mass.block<3, 3>(3, 3) = hydro::capsule_inertia(a, length, v.mass);
   v.inertia = v.rigid_mass.block<3, 3>(3, 3);
 
   // §V-D: added mass of the spheroid with the hull's length and diameter, about its centre.
@@ -59,6 +74,7 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
     v.thruster_matrix.block<3, 1>(3, col) = r_G.cross(d);
     v.params.thrusters[i].direction = d;
   }
+  for (const SensorSpec& spec : p.sensors) v.sensors.push_back(place_sensor(spec, a));
   return v;
 }
 

@@ -8,6 +8,7 @@
 #include "hydro/added_mass.h"
 #include "hydro/drag.h"
 #include "math/rotation.h"
+#include "sensors/thermistor.h"
 
 namespace snookie::model {
 
@@ -16,6 +17,18 @@ struct Thruster {
   math::Vec3 position;   // thrust point relative to the hull centre, body axes [m]
   math::Vec3 direction;  // unit thrust direction for a positive command, body axes [-]
   double max_force = 7;  // |force| limit [N]
+};
+
+// A flow sensor on the nose sphere, at spherical angles about the body x axis: polar angle θ
+// from the nose tip, azimuth φ from body +y (left) towards +z (up).
+struct SensorSpec {
+  std::string name;
+  double polar = 0;    // θ [rad]
+  double azimuth = 0;  // φ [rad]
+  // Preferred direction s (the protective bow), body axes; default: along the meridian,
+  // pointing backwards (the direction of the free-stream slip). Projected onto the tangent plane.
+  std::optional<math::Vec3> direction;
+  sensors::ThermistorParams thermistor;
 };
 
 // What a vehicle file holds. Positions are relative to the hull's geometric centre (which is
@@ -29,6 +42,15 @@ struct VehicleParams {
   double c_forward = 0.3;                      // c_fd [-]
   double c_side = 0.3;                         // c_sd [-]
   std::vector<Thruster> thrusters;
+  std::vector<SensorSpec> sensors;
+};
+
+// A sensor as the flow and sensor stages use it.
+struct Sensor {
+  std::string name;
+  math::Vec3 position_N = math::Vec3::Zero();  // on the nose sphere, relative to N, body axes [m]
+  math::Vec3 direction = math::Vec3::UnitX();  // unit preferred direction s, body axes [-]
+  sensors::ThermistorParams thermistor;
 };
 
 // Everything the dynamics needs, expressed in the body frame at the centre of gravity.
@@ -47,7 +69,11 @@ struct Vehicle {
   math::Vec3 r_GN = math::Vec3::Zero();  // nose sphere centre relative to G [m]
   // Column i: the wrench (force; moment about G) of thruster i at a force of 1 N.
   Eigen::Matrix<double, 6, Eigen::Dynamic> thruster_matrix;
+  std::vector<Sensor> sensors;
 };
+
+// A sensor's position and preferred direction from its spherical angles on a nose of radius a.
+Sensor place_sensor(const SensorSpec& spec, double nose_radius);
 
 // Derives mass, inertia, added mass and thruster matrix; throws std::invalid_argument when the
 // parameters make no physical sense (caught and located by the vehicle-file loader).

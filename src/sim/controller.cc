@@ -11,7 +11,7 @@ void control(const model::Model& m, Data& d) {
   } else if (piece->kind == control::SchedulePiece::Kind::kThrusters) {
     d.thrust = piece->forces.cwiseMax(-m.thrust_limits).cwiseMin(m.thrust_limits);
   } else {
-    d.thrust = control::allocate(m.allocation, piece->wrench, m.thrust_limits);
+    control::allocate(m.allocation, piece->wrench, m.thrust_limits, d.thrust);
   }
 }
 

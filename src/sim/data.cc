@@ -1,6 +1,7 @@
 #include "sim/data.h"
 
 #include "physics/bullet_world.h"
+#include "sim/stages.h"
 
 namespace snookie::sim {
 
@@ -32,6 +33,7 @@ Data make_data(const model::Model& model) {
   s.v_W = d.q_WB * d.v_B;
   s.w_W = d.q_WB * d.w_B;
   d.world->set_state(s);
+  settle_sensors(model, d);
   return d;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/model.h"
 
@@ -31,6 +32,7 @@ struct Sample {
   math::Vec3 p_WB, rpy, v_B, w_B;
   math::Quat q_WB;
   Eigen::VectorXd thrust;
+  Eigen::VectorXd sensor_speed, sensor_temperature, sensor_voltage, sensor_plane_distance;
 };
 
 struct Data {
@@ -46,6 +48,17 @@ struct Data {
   math::Quat q_WB = math::Quat::Identity();
   math::Vec3 v_B = math::Vec3::Zero();         // body-frame velocity V [m/s]
   math::Vec3 w_B = math::Vec3::Zero();         // body-frame angular velocity Ω [rad/s]
+
+  // Stage 1: the nose and the obstacles near it.
+  math::Vec3 p_WN = math::Vec3::Zero();        // nose centre N [m]
+  math::Vec3 v_WN = math::Vec3::Zero();        // velocity of N, world axes [m/s]
+  std::vector<flow::TangentPlane> nearby;      // tangent planes of obstacles within range
+  // Stage 2: flow at the sensors.
+  Eigen::VectorXd sensor_speed;                // v_s = (v - V)·s, eq (7) [m/s]
+  Eigen::VectorXd sensor_plane_distance;       // to the nearest tangent plane [m]; inf if none
+  // Stage 3: thermistors.
+  Eigen::VectorXd sensor_temperature;          // [K]
+  Eigen::VectorXd sensor_voltage;              // U = R·I [V]
 
   // Stage 4: controller output.
   Eigen::VectorXd thrust;                      // per-thruster force [N]

@@ -6,7 +6,10 @@
 namespace snookie::sim {
 namespace {
 
-bool finite(const Eigen::MatrixXd& x) { return x.allFinite(); }
+template <typename Derived>
+bool finite(const Eigen::DenseBase<Derived>& x) {  // no copy: this runs every step
+  return x.allFinite();
+}
 
 }  // namespace
 

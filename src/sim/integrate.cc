@@ -10,12 +10,19 @@ void integrate(const model::Model& m, Data& d) {
   const math::Vec3 alpha_W = d.q_WB * d.nu_dot.tail<3>();
   const math::Vec3 p_before = d.p_WB;
   const double t_before = d.t;
+  // Data holds the state: hand it to Bullet, so that a pose or velocity set between steps counts.
+  physics::BodyState start;
+  start.p_WB = d.p_WB;
+  start.q_WB = d.q_WB;
+  start.v_W = d.q_WB * d.v_B;
+  start.w_W = d.q_WB * d.w_B;
+  d.world->set_state(start);
   d.world->step(m.sim.dt, a_W, alpha_W);
 
   // Contacts were found at the positions this step started from.
   d.contacts.clear();
   for (const physics::ContactPoint& c : d.world->contacts()) {
-    d.contacts.push_back({t_before, c.obstacle, c.point_W, -c.distance});
+    d.contacts.push_back({t_before, c.obstacle, c.point_W, std::max(0.0, -c.distance)});
   }
   if (!d.contacts.empty()) {
     ++d.contact_steps;

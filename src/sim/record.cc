@@ -14,6 +14,10 @@ void record(const model::Model& m, Data& d) {
   s.v_B = d.v_B;
   s.w_B = d.w_B;
   s.thrust = d.thrust;
+  s.sensor_speed = d.sensor_speed;
+  s.sensor_temperature = d.sensor_temperature;
+  s.sensor_voltage = d.sensor_voltage;
+  s.sensor_plane_distance = d.sensor_plane_distance;
   d.trajectory.push_back(std::move(s));
   d.next_record_time += m.sim.record_interval;
 }

@@ -6,6 +6,15 @@
 
 namespace snookie::sim {
 
+// 1: nose centre and velocity; tangent planes of the obstacles within range of the nose.
+void find_nearby_obstacles(const model::Model& m, Data& d);
+// 2: flow velocity v_s along each sensor's preferred direction (eqs 6-7).
+void compute_sensor_flow(const model::Model& m, Data& d);
+// 3: thermistor temperatures and voltages over the step (eqs 1-5).
+void update_sensors(const model::Model& m, Data& d);
+// Thermistors at their steady state for the current flow (start of a run).
+void settle_sensors(const model::Model& m, Data& d);
+
 // 4: thruster forces for this step (open-loop schedule).
 void control(const model::Model& m, Data& d);
 // 5: thrust + drag (eqs 15-16) + restoring wrench, then ν̇ from Kirchhoff's equations (12-14).

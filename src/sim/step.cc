@@ -7,8 +7,9 @@
 namespace snookie::sim {
 
 void step(const model::Model& m, Data& d) {
-  // 1-3. Obstacles near the nose, flow at the sensors and the sensors themselves join here
-  //      with the lateral line; nothing below reads them yet.
+  find_nearby_obstacles(m, d);  // 1. tangent planes of the obstacles near the nose
+  compute_sensor_flow(m, d);    // 2. dipole + mirror images (6); v_s along each sensor (7)
+  update_sensors(m, d);         // 3. thermistors (1)-(4) over the step; U = R·I (5)
   control(m, d);           // 4. thruster forces (open-loop schedule)
   compute_wrench(m, d);    // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
   integrate(m, d);         // 6. Bullet advances the hull; contacts give the outcome

@@ -1,6 +1,58 @@
 #include "world/vehicle_file.h"
 
 namespace snookie::world {
+namespace {
+
+// Thermistor constants (§III); every key optional over `p`.
+void read_thermistor(MapReader m, sensors::ThermistorParams& p) {
+  m.read("A", p.A, Range::kPositive, false);
+  m.read("B", p.B, Range::kNonNegative, false);
+  m.read("n", p.n, Range::kPositive, false);
+  m.read("C", p.C, Range::kPositive, false);
+  m.read("beta", p.beta, Range::kAny, false);
+  m.read("R0", p.R0, Range::kPositive, false);
+  double t0_c = p.T0 - 273.15;
+  m.read("T0_c", t0_c, Range::kAny, false);
+  if (t0_c <= -273.15) m.fail("T0_c", "expected a temperature above absolute zero");
+  p.T0 = t0_c + 273.15;
+  m.read("current", p.current, Range::kPositive, false);
+  m.finish();
+}
+
+void read_sensors(MapReader m, model::VehicleParams& p) {
+  sensors::ThermistorParams common;
+  if (!p.sensors.empty()) common = p.sensors.front().thermistor;
+  if (m.has("thermistor")) read_thermistor(m.map("thermistor"), common);
+  if (m.has("array")) {
+    const std::vector<YAML::Node> items = m.sequence("array");
+    p.sensors.clear();
+    for (size_t i = 0; i < items.size(); ++i) {
+      MapReader s(items[i], m.file(), m.child_path("array") + "[" + std::to_string(i) + "]");
+      model::SensorSpec spec;
+      spec.thermistor = common;
+      s.read("name", spec.name);
+      double polar_deg = 0, azimuth_deg = 0;
+      s.read("polar_deg", polar_deg, Range::kNonNegative);
+      if (polar_deg > 180) s.fail("polar_deg", "expected a polar angle from 0 to 180 degrees");
+      s.read("azimuth_deg", azimuth_deg);
+      spec.polar = math::deg_to_rad(polar_deg);
+      spec.azimuth = math::deg_to_rad(azimuth_deg);
+      if (s.has("direction")) {
+        math::Vec3 dir;
+        s.read("direction", dir, true, /*nonzero=*/true);
+        spec.direction = dir;
+      }
+      if (s.has("thermistor")) read_thermistor(s.map("thermistor"), spec.thermistor);
+      s.finish();
+      p.sensors.push_back(spec);
+    }
+  } else {
+    for (model::SensorSpec& spec : p.sensors) spec.thermistor = common;
+  }
+  m.finish();
+}
+
+}  // namespace
 
 void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
   map.read("name", p.name, require_all);
@@ -35,6 +87,7 @@ void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
       p.thrusters.push_back(th);
     }
   }
+  if (map.has("sensors")) read_sensors(map.map("sensors"), p);
   map.finish();
 }
 

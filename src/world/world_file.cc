@@ -29,7 +29,7 @@ void read_water(MapReader m, model::Water& w) {
 }
 
 void read_start(MapReader m, model::StartState& s) {
-  m.read("position", s.p_WB);
+  m.read("position", s.p_WB, false);
   double roll = 0, pitch = 0, heading = 0;
   m.read("heading_deg", heading, Range::kAny, false);
   m.read("pitch_deg", pitch, Range::kAny, false);
@@ -46,6 +46,7 @@ Obstacle read_obstacle(MapReader m) {
   Obstacle o;
   m.read("name", o.name);
   std::string type;
+  if (!m.has("type")) m.fail("type", "missing; expected one of wall, box, cylinder, sphere");
   m.read("type", type);
   if (type == "wall") {
     Wall w;
@@ -82,6 +83,24 @@ Obstacle read_obstacle(MapReader m) {
   }
   m.finish();
   return o;
+}
+
+void read_sensor_settings(MapReader m, model::SensorSettings& s) {
+  std::string integrator = model::integrator_name(s.integrator);
+  m.read("integrator", integrator, false);
+  if (integrator == "fast") {
+    s.integrator = model::SensorSettings::Integrator::kFast;
+  } else if (integrator == "paper") {
+    s.integrator = model::SensorSettings::Integrator::kPaper;
+  } else {
+    m.fail("integrator", "expected fast or paper; got '" + integrator + "'");
+  }
+  m.read("obstacle_range", s.obstacle_range, Range::kNonNegative, false);
+  std::string flow = s.flow->name();
+  m.read("flow_model", flow, false);
+  s.flow = flow::make_flow_model(flow);
+  if (!s.flow) m.fail("flow_model", "expected mirror; got '" + flow + "'");
+  m.finish();
 }
 
 void read_simulation(MapReader m, model::SimParams& s) {
@@ -126,7 +145,9 @@ control::Schedule read_schedule(MapReader& parent, const std::vector<YAML::Node>
         any = any || m.has(keys[k]);
         m.read(keys[k], p.wrench[k], Range::kAny, false);
       }
-      if (!any) m.fail("thrusters", "missing; expected `thrusters` or surge/heave/roll/pitch/yaw");
+      if (!any) {
+        m.fail("thrusters", "missing; expected `thrusters` or surge/sway/heave/roll/pitch/yaw");
+      }
     }
     m.finish();
     s.pieces.push_back(p);
@@ -143,6 +164,7 @@ model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir, m
     model.vehicle_file.clear();
   } else {
     std::string file;
+    if (!m.has("file")) m.fail("file", "missing; expected `file` (a vehicle file) or `definition`");
     m.read("file", file);
     fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
     if (!fs::is_regular_file(path)) {
@@ -166,6 +188,9 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
   top.read("name", ignored, false);
   top.read("description", ignored, false);
   if (top.has("water")) read_water(top.map("water"), model.water);
+  if (!top.has("vehicle")) {
+    top.fail("vehicle", "missing; expected a map with `file` (a vehicle file) or `definition`");
+  }
   const model::VehicleParams params = read_vehicle_entry(top.map("vehicle"), base_dir, model);
   if (top.has("start")) read_start(top.map("start"), model.start);
   if (top.has("obstacles")) {
@@ -178,6 +203,7 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
       model.obstacles.push_back(std::move(o));
     }
   }
+  if (top.has("sensors")) read_sensor_settings(top.map("sensors"), model.sensors);
   if (top.has("simulation")) read_simulation(top.map("simulation"), model.sim);
   if (top.has("output")) {
     MapReader o = top.map("output");

@@ -36,7 +36,26 @@ void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
     key_vec(e, "direction", t.direction);
     e << YAML::Key << "max_force" << YAML::Value << t.max_force << YAML::EndMap;
   }
-  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::EndSeq;
+  if (!p.sensors.empty()) {
+    e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap << YAML::Key << "array"
+      << YAML::Value << YAML::BeginSeq;
+    for (const model::SensorSpec& s : p.sensors) {
+      const sensors::ThermistorParams& t = s.thermistor;
+      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name;
+      e << YAML::Key << "polar_deg" << YAML::Value << math::rad_to_deg(s.polar);
+      e << YAML::Key << "azimuth_deg" << YAML::Value << math::rad_to_deg(s.azimuth);
+      if (s.direction) key_vec(e, "direction", *s.direction);
+      e << YAML::Key << "thermistor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      e << YAML::Key << "A" << YAML::Value << t.A << YAML::Key << "B" << YAML::Value << t.B;
+      e << YAML::Key << "n" << YAML::Value << t.n << YAML::Key << "C" << YAML::Value << t.C;
+      e << YAML::Key << "beta" << YAML::Value << t.beta << YAML::Key << "R0" << YAML::Value << t.R0;
+      e << YAML::Key << "T0_c" << YAML::Value << t.T0 - 273.15;
+      e << YAML::Key << "current" << YAML::Value << t.current << YAML::EndMap << YAML::EndMap;
+    }
+    e << YAML::EndSeq << YAML::EndMap;
+  }
+  e << YAML::EndMap;
 }
 
 void obstacle(YAML::Emitter& e, const Obstacle& o) {
@@ -91,6 +110,11 @@ std::string resolved_world_yaml(const model::Model& m) {
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const Obstacle& o : m.obstacles) obstacle(e, o);
   e << YAML::EndSeq;
+
+  e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "integrator" << YAML::Value << model::integrator_name(m.sensors.integrator);
+  e << YAML::Key << "obstacle_range" << YAML::Value << m.sensors.obstacle_range;
+  e << YAML::Key << "flow_model" << YAML::Value << m.sensors.flow->name() << YAML::EndMap;
 
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "duration" << YAML::Value << m.sim.duration;

@@ -13,7 +13,8 @@ int column_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().colu
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " item" : " items");
     case YAML::NodeType::Null: return "nothing";
     case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
     default: return "an undefined value";
@@ -51,6 +52,14 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     throw InputError(file_, line_of(node_), column_of(node_), path_,
                      "expected a map of keys, got " + describe(node_));
   }
+  // yaml-cpp keeps both entries of a repeated key and lookups see only the first.
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    if (!seen.insert(kv.first.Scalar()).second) {
+      throw InputError(file_, line_of(kv.first), column_of(kv.first), child_path(kv.first.Scalar()),
+                       "duplicate key (given more than once in this map)");
+    }
+  }
 }
 
 std::string MapReader::child_path(const std::string& key) const {
@@ -65,10 +74,24 @@ void MapReader::fail(const std::string& key, const std::string& message) const {
 
 void MapReader::fail_at(const YAML::Node& where, const std::string& key,
                         const std::string& message) const {
-  throw InputError(file_, line_of(where), column_of(where), child_path(key), message);
+  YAML::Mark mark = where.Mark();
+  // An empty value (`key:` and nothing after it) is marked where the next token starts, often
+  // on a later line; point at its key instead.
+  if (where.IsNull()) {
+    for (const auto& kv : node_) {
+      if (kv.first.Scalar() == key) {
+        mark = kv.first.Mark();
+        break;
+      }
+    }
+  }
+  throw InputError(file_, mark.line >= 0 ? mark.line + 1 : 0,
+                   mark.line >= 0 && mark.column >= 0 ? mark.column + 1 : 0, child_path(key),
+                   message);
 }
 
-bool MapReader::has(const std::string& key) const {
+bool MapReader::has(const std::string& key) {
+  asked_.insert(key);
   const YAML::Node& n = node_;
   return n[key].IsDefined();
 }
@@ -158,6 +181,7 @@ void MapReader::read(const std::string& key, bool& out, bool required) {
 
 std::vector<double> MapReader::numbers(const std::string& key, Range range) {
   const YAML::Node n = get(key);
+  if (!n.IsDefined()) fail(key, "missing; expected a list of numbers");
   if (!n.IsSequence()) fail(key, "expected a list of numbers, got " + describe(n));
   std::vector<double> out;
   for (const YAML::Node& x : n) out.push_back(number(x, key, range));
@@ -167,11 +191,14 @@ std::vector<double> MapReader::numbers(const std::string& key, Range range) {
 MapReader MapReader::map(const std::string& key) {
   const YAML::Node n = get(key);
   if (!n.IsDefined()) fail(key, "missing; expected a map of keys");
+  if (n.IsNull()) fail(key, "expected a map of keys, got nothing");
   return MapReader(n, file_, child_path(key));
 }
 
 std::vector<YAML::Node> MapReader::sequence(const std::string& key) {
   const YAML::Node n = get(key);
+  // (Type queries on an absent key throw YAML::InvalidNode, so test IsDefined() first.)
+  if (!n.IsDefined()) fail(key, "missing; expected a list");
   if (!n.IsSequence()) fail(key, "expected a list, got " + describe(n));
   return {n.begin(), n.end()};
 }

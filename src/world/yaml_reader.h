@@ -23,10 +23,12 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& name);
 
 class MapReader {
  public:
-  // Throws unless node is a map. path is this map's key path ("" at the top).
+  // Throws unless node is a map without repeated keys. path is this map's key path ("" at the
+  // top).
   MapReader(const YAML::Node& node, std::string file, std::string path);
 
-  bool has(const std::string& key) const;
+  // Whether the key is present; a key asked about counts as known to finish().
+  bool has(const std::string& key);
   // Reads into out when the key is present; throws when it is absent and required.
   void read(const std::string& key, double& out, Range range = Range::kAny, bool required = true);
   void read(const std::string& key, std::optional<double>& out, Range range = Range::kAny);
@@ -35,7 +37,7 @@ class MapReader {
   void read(const std::string& key, bool& out, bool required = true);
   std::vector<double> numbers(const std::string& key, Range range = Range::kAny);
   MapReader map(const std::string& key);
-  // Elements of a sequence; path_of(i) names element i.
+  // Elements of a required sequence.
   std::vector<YAML::Node> sequence(const std::string& key);
   std::string child_path(const std::string& key) const;
 

@@ -1,6 +1,7 @@
 // Cost of one physics step and the real-time factor of whole runs (Google Benchmark).
 #include <benchmark/benchmark.h>
 
+#include "sim/stages.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -26,7 +27,7 @@ obstacles:
   - {name: s1, type: sphere, center: [4, 1.5, -1], radius: 0.4}
   - {name: s2, type: sphere, center: [7, -1.5, -4], radius: 0.6}
 simulation: {duration: 60, dt: 0.001}
-output: {record_interval: 0}
+output: {record_interval: 1.0e9}   # records only the start
 schedule:
   - {t: 0, surge: 3.0, yaw: 0.05}
   - {t: 30, surge: 3.0, yaw: -0.05, heave: 0.3}
@@ -52,9 +53,32 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step);
 
+// Stages 1-3 alone (obstacles near the nose, flow at 8 sensors, thermistors), 10 obstacles
+// of which several are within range; argument 0 = fast, 1 = paper integrator.
+void BM_SensorStage(benchmark::State& state) {
+  Model m = ten_obstacle_model();
+  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
+                                        : snookie::model::SensorSettings::Integrator::kFast;
+  m.sensors.obstacle_range = 5.0;  // make the mirror images count
+  snookie::sim::Data d = snookie::sim::make_data(m);
+  for (auto _ : state) {
+    snookie::sim::find_nearby_obstacles(m, d);
+    snookie::sim::compute_sensor_flow(m, d);
+    snookie::sim::update_sensors(m, d);
+    benchmark::DoNotOptimize(d.sensor_voltage.data());
+  }
+  state.counters["nearby"] = static_cast<double>(d.nearby.size());
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SensorStage)->Arg(0)->Arg(1)->ArgName("paper");
+
 // A 60 s open-loop run among the 10 obstacles; real_time_factor = simulated / wall seconds.
 void BM_Run60s(benchmark::State& state) {
   Model m = ten_obstacle_model();
+  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
+                                        : snookie::model::SensorSettings::Integrator::kFast;
   m.sim.record_interval = 0.01;
   for (auto _ : state) {
     snookie::sim::Data d = snookie::sim::make_data(m);
@@ -64,7 +88,7 @@ void BM_Run60s(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(
       60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Run60s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run60s)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

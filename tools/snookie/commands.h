@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace snookie::cli {
 
@@ -14,6 +15,7 @@ inline constexpr int kDiverged = 3;
 struct RunOptions {
   std::string world;
   std::string out_dir;  // default: out/<world stem>
+  std::string sensor_integrator;  // "", fast or paper: overrides the world's sensors.integrator
 };
 void add_run_options(CLI::App& app, RunOptions& o);
 int run_command(const RunOptions& o);
@@ -24,5 +26,20 @@ struct InfoOptions {
 };
 void add_info_options(CLI::App& app, InfoOptions& o);
 int info_command(const InfoOptions& o);
+
+struct SensorOptions {
+  bool json = false;
+  std::vector<std::string> params;  // KEY=VALUE
+};
+void add_sensor_options(CLI::App& app, SensorOptions& o);
+int sensor_command(const SensorOptions& o);
+
+struct FigureOptions {
+  std::string figure;  // fig7, fig8
+  std::string out_dir;
+  bool paper_integrator = false;
+};
+void add_figure_options(CLI::App& app, FigureOptions& o);
+int figure_command(const FigureOptions& o);
 
 }  // namespace snookie::cli

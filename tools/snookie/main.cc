@@ -26,6 +26,14 @@ int main(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("info", "Validate a world file and print the resolved model");
   snookie::cli::add_info_options(*info, info_opts);
 
+  snookie::cli::SensorOptions sensor_opts;
+  CLI::App* sensor = app.add_subcommand("sensor", "Thermistor static characteristic against speed");
+  snookie::cli::add_sensor_options(*sensor, sensor_opts);
+
+  snookie::cli::FigureOptions figure_opts;
+  CLI::App* figure = app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8)");
+  snookie::cli::add_figure_options(*figure, figure_opts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -35,5 +43,7 @@ int main(int argc, char** argv) {
   if (quiet) spdlog::set_level(spdlog::level::warn);
   if (*run) return snookie::cli::run_command(run_opts);
   if (*info) return snookie::cli::info_command(info_opts);
+  if (*sensor) return snookie::cli::sensor_command(sensor_opts);
+  if (*figure) return snookie::cli::figure_command(figure_opts);
   return snookie::cli::kUsageError;
 }

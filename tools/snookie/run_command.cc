@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "commands.h"
 #include "io/output_dir.h"
@@ -14,6 +15,9 @@ namespace snookie::cli {
 void add_run_options(CLI::App& app, RunOptions& o) {
   app.add_option("world", o.world, "World file (YAML)")->required();
   app.add_option("-o,--out", o.out_dir, "Run folder to write (default: out/<world name>)");
+  app.add_option("--sensor-integrator", o.sensor_integrator,
+                 "Thermistor integrator: fast, or paper (0.01 ms Euler steps); overrides the world")
+      ->check(CLI::IsMember({"fast", "paper"}));
 }
 
 int run_command(const RunOptions& o) {
@@ -25,9 +29,20 @@ int run_command(const RunOptions& o) {
     spdlog::error("{}", e.what());
     return kUsageError;
   }
+  if (!o.sensor_integrator.empty()) {
+    m.sensors.integrator = o.sensor_integrator == "paper" ? model::SensorSettings::Integrator::kPaper
+                                                          : model::SensorSettings::Integrator::kFast;
+  }
   const fs::path out = o.out_dir.empty() ? fs::path("out") / fs::path(o.world).stem() : fs::path(o.out_dir);
+  std::unique_ptr<io::OutputDir> staged;
   try {
-    io::OutputDir dir(out);
+    staged = std::make_unique<io::OutputDir>(out);
+  } catch (const std::exception& e) {  // an -o that would replace a folder that is no run
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+  try {
+    io::OutputDir& dir = *staged;
     spdlog::info("running {} for {} s at dt = {} s", o.world, m.sim.duration, m.sim.dt);
     sim::Data d = sim::make_data(m);
     const auto t0 = std::chrono::steady_clock::now();

@@ -20,3 +20,26 @@ thrusters:
   - {name: lower_right,    position: [-0.25, -0.13, -0.13], direction: [1, 0, 0], max_force: 7}
   - {name: vertical_left,  position: [ 0.00,  0.20,  0.00], direction: [0, 0, 1], max_force: 7}
   - {name: vertical_right, position: [ 0.00, -0.20,  0.00], direction: [0, 0, 1], max_force: 7}
+# Hot-thermistor flow sensors (§III). Eight sensors equidistant on a ring around the nose axis
+# (Fig. 5 shows them on the left and right of the nose): polar angle 45° from the tip, azimuths
+# 22.5° + k·45° from body +y (left) towards +z (up), so that four sit on the left half and four
+# on the right. Each preferred direction runs along the meridian, backwards (the default).
+sensors:
+  thermistor:
+    A: 1.03e-3      # [W/K]
+    B: 0.74e-3      # [W/(K (m/s)^n)]
+    n: 0.34
+    C: 9.0e-5       # [J/K]
+    beta: -3090     # [K]
+    R0: 2000        # [Ω] at T0
+    T0_c: 20        # [°C]
+    current: 0.019  # [A]
+  array:
+    - {name: left_up,      polar_deg: 45, azimuth_deg: 22.5}
+    - {name: up_left,      polar_deg: 45, azimuth_deg: 67.5}
+    - {name: up_right,     polar_deg: 45, azimuth_deg: 112.5}
+    - {name: right_up,     polar_deg: 45, azimuth_deg: 157.5}
+    - {name: right_down,   polar_deg: 45, azimuth_deg: 202.5}
+    - {name: down_right,   polar_deg: 45, azimuth_deg: 247.5}
+    - {name: down_left,    polar_deg: 45, azimuth_deg: 292.5}
+    - {name: left_down,    polar_deg: 45, azimuth_deg: 337.5}

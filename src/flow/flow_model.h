@@ -1,0 +1,48 @@
+// Flow at the nose: an interface, so that models other than the paper's mirror spheres (an exact
+// sphere-wall series, say) plug in behind it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "math/rotation.h"
+
+namespace snookie::flow {
+
+// The nose sphere, world frame.
+struct Nose {
+  math::Vec3 center = math::Vec3::Zero();    // N [m]
+  math::Vec3 velocity = math::Vec3::Zero();  // velocity of N [m/s]
+  double radius = 0.125;                     // a [m]
+};
+
+// An obstacle near the nose, replaced by its tangent plane at the surface point nearest N.
+struct TangentPlane {
+  int obstacle = -1;                         // index into Model::obstacles
+  math::Vec3 point = math::Vec3::Zero();     // nearest surface point [m]
+  math::Vec3 normal = math::Vec3::UnitX();   // outward unit normal, towards N [-]
+};
+
+class FlowModel {
+ public:
+  virtual ~FlowModel() = default;
+  virtual std::string name() const = 0;
+  // Fluid velocity [m/s] in the world frame at r [m] (on or outside the nose sphere).
+  virtual math::Vec3 velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
+                              const math::Vec3& r) const = 0;
+};
+
+// The paper's model (eqs 6-7): the nose's dipole plus, per plane, the dipole of a mirror sphere
+// at N - 2D moving with V' = V - 2n(n·V), D = ((N - q)·n) n the wall-to-centre vector.
+class MirrorSphereFlow final : public FlowModel {
+ public:
+  std::string name() const override { return "mirror"; }
+  math::Vec3 velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
+                      const math::Vec3& r) const override;
+};
+
+// A flow model by world-file name ("mirror"); nullptr for an unknown name.
+std::shared_ptr<const FlowModel> make_flow_model(const std::string& name);
+
+}  // namespace snookie::flow

@@ -1,0 +1,98 @@
+#include "sensors/thermistor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace snookie::sensors {
+
+double resistance(const ThermistorParams& p, double T) {
+  return p.R0 * std::exp(p.beta * (1.0 / p.T0 - 1.0 / T));
+}
+
+double voltage(const ThermistorParams& p, double T) { return resistance(p, T) * p.current; }
+
+namespace {
+double conductance(const ThermistorParams& p, double speed) {
+  return p.A + p.B * std::pow(std::abs(speed), p.n);  // eq (1), v = |v_s|
+}
+}  // namespace
+
+double thermistor_derivative(const ThermistorParams& p, double T, double speed, double T_inf) {
+  const double p_el = p.current * p.current * resistance(p, T);  // eq (3)
+  const double p_loss = conductance(p, speed) * (T - T_inf);      // eq (1)
+  return (p_el - p_loss) / p.C;                                   // eq (2)
+}
+
+double thermistor_jacobian(const ThermistorParams& p, double T, double speed, double T_inf) {
+  (void)T_inf;
+  const double dR_dT = resistance(p, T) * p.beta / (T * T);
+  return (p.current * p.current * dR_dT - conductance(p, speed)) / p.C;
+}
+
+double steady_temperature(const ThermistorParams& p, double speed, double T_inf) {
+  // f(T_inf) = I²R/C > 0; double the bracket until f < 0.
+  double lo = T_inf, hi = T_inf + 1;
+  while (thermistor_derivative(p, hi, speed, T_inf) > 0 && hi < T_inf + 1e6) hi = T_inf + 2 * (hi - T_inf);
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (thermistor_derivative(p, mid, speed, T_inf) > 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double time_constant(const ThermistorParams& p, double T, double speed, double T_inf) {
+  return -1.0 / thermistor_jacobian(p, T, speed, T_inf);
+}
+
+double steady_sensitivity(const ThermistorParams& p, double speed, double T_inf) {
+  const double T = steady_temperature(p, speed, T_inf);
+  const double v = std::abs(speed);
+  const double df_dv = -p.B * p.n * std::pow(v, p.n - 1) * (T - T_inf) / p.C;
+  const double dT_dv = -df_dv / thermistor_jacobian(p, T, speed, T_inf);
+  const double dR_dT = resistance(p, T) * p.beta / (T * T);
+  return p.current * dR_dT * dT_dv;
+}
+
+namespace {
+int substeps(double dt) { return std::max(1, static_cast<int>(std::lround(dt / kPaperSubstep))); }
+}  // namespace
+
+double step_paper(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
+  const int n = substeps(dt);
+  const double h = dt / n;
+  // The loop is eq (2) with eq (1)'s conductance hoisted out: the speed is constant over dt.
+  const double g = conductance(p, speed), i2 = p.current * p.current, h_c = h / p.C;
+  const double r_ref = p.R0 * std::exp(p.beta / p.T0);  // R = r_ref · exp(-β/T)
+  for (int i = 0; i < n; ++i) T += h_c * (i2 * r_ref * std::exp(-p.beta / T) - g * (T - T_inf));
+  return T;
+}
+
+namespace {
+// ln(1 + x) for the tiny x = J·h of a stable Euler step: the series is exact to rounding for
+// |x| < 1e-2 and avoids a library call in the hot loop.
+double log1p_small(double x) {
+  if (std::abs(x) >= 1e-2) return std::log1p(x);
+  return x * (1 - x * (0.5 - x * (1.0 / 3 - x * (0.25 - x * (0.2 - x / 6)))));
+}
+}  // namespace
+
+double step_fast(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
+  const int n = substeps(dt);
+  const int pieces = (n % 2 == 0) ? 2 : 1;
+  const int per_piece = n / pieces;
+  const double h = dt / n;
+  const double g = conductance(p, speed), i2 = p.current * p.current;
+  for (int k = 0; k < pieces; ++k) {
+    const double r = resistance(p, T);
+    const double f0 = (i2 * r - g * (T - T_inf)) / p.C;            // eq (2)
+    const double jh = (i2 * r * p.beta / (T * T) - g) / p.C * h;    // ∂f/∂T · h
+    if (jh <= -1) return step_paper(p, T, speed, T_inf, (pieces - k) * per_piece * h);  // unstable Euler
+    // Σ_{j<N} (1 + Jh)^j · h = ((1 + Jh)^N - 1) / J; its limit N·h as J -> 0.
+    const double gain = std::abs(jh) > 1e-15 ? std::expm1(per_piece * log1p_small(jh)) / jh * h
+                                             : per_piece * h;
+    T += f0 * gain;
+  }
+  return T;
+}
+
+}  // namespace snookie::sensors

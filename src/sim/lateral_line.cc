@@ -1,0 +1,66 @@
+// Stages 1-3: obstacles near the nose, the flow at the sensors, the thermistors.
+#include <limits>
+
+#include "sensors/thermistor.h"
+#include "sim/stages.h"
+#include "world/nearest_surface.h"
+
+namespace snookie::sim {
+
+void find_nearby_obstacles(const model::Model& m, Data& d) {
+  const model::Vehicle& v = m.vehicle;
+  d.p_WN = d.p_WB + d.q_WB * v.r_GN;
+  d.v_WN = d.q_WB * (d.v_B + d.w_B.cross(v.r_GN));  // N moves with G plus Ω × r_GN
+  d.nearby.clear();
+  const double reach = v.params.radius + m.sensors.obstacle_range;
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    const world::SurfacePoint s = world::nearest_surface(m.obstacles[i].shape, d.p_WN);
+    if (s.distance > reach) continue;
+    // The obstacle becomes its tangent plane at the point nearest N (§IV, generalised).
+    d.nearby.push_back({static_cast<int>(i), s.point, s.normal});
+  }
+}
+
+void compute_sensor_flow(const model::Model& m, Data& d) {
+  const model::Vehicle& v = m.vehicle;
+  const flow::Nose nose{d.p_WN, d.v_WN, v.params.radius};
+  const auto n = static_cast<Eigen::Index>(v.sensors.size());
+  d.sensor_speed.resize(n);
+  d.sensor_plane_distance.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const model::Sensor& s = v.sensors[static_cast<size_t>(i)];
+    const math::Vec3 r_W = d.p_WN + d.q_WB * s.position_N;
+    const math::Vec3 flow = m.sensors.flow->velocity(nose, d.nearby, r_W);
+    d.sensor_speed[i] = (flow - d.v_WN).dot(d.q_WB * s.direction);  // eq (7)
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const flow::TangentPlane& p : d.nearby) nearest = std::min(nearest, p.normal.dot(r_W - p.point));
+    d.sensor_plane_distance[i] = nearest;
+  }
+}
+
+void update_sensors(const model::Model& m, Data& d) {
+  const double T_inf = m.water.temperature, dt = m.sim.dt;
+  const bool paper = m.sensors.integrator == model::SensorSettings::Integrator::kPaper;
+  for (Eigen::Index i = 0; i < d.sensor_speed.size(); ++i) {
+    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
+    const double speed = std::abs(d.sensor_speed[i]);  // eq (1) takes |v_s|
+    double& T = d.sensor_temperature[i];
+    T = paper ? sensors::step_paper(p, T, speed, T_inf, dt) : sensors::step_fast(p, T, speed, T_inf, dt);
+    d.sensor_voltage[i] = sensors::voltage(p, T);
+  }
+}
+
+void settle_sensors(const model::Model& m, Data& d) {
+  find_nearby_obstacles(m, d);
+  compute_sensor_flow(m, d);
+  const auto n = d.sensor_speed.size();
+  d.sensor_temperature.resize(n);
+  d.sensor_voltage.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
+    d.sensor_temperature[i] = sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
+    d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
+  }
+}
+
+}  // namespace snookie::sim

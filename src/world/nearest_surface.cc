@@ -1,0 +1,88 @@
+#include "world/nearest_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace snookie::world {
+namespace {
+
+using math::Vec3;
+
+// A unit vector perpendicular to a (unit), for the degenerate point on a cylinder's axis.
+Vec3 any_perpendicular(const Vec3& a) {
+  const Vec3 t = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  return (t - a.dot(t) * a).normalized();
+}
+
+SurfacePoint query(const Wall& w, const Vec3& p) {
+  const double d = w.normal.dot(p - w.point);
+  return {p - d * w.normal, w.normal, d};
+}
+
+SurfacePoint query(const Sphere& s, const Vec3& p) {
+  const Vec3 r = p - s.center;
+  const double n = r.norm();
+  const Vec3 dir = n > 0 ? Vec3(r / n) : Vec3::UnitZ();
+  return {s.center + s.radius * dir, dir, n - s.radius};
+}
+
+SurfacePoint query(const Box& b, const Vec3& p) {
+  const math::Mat3 R = b.rotation.toRotationMatrix();
+  const Vec3 q = R.transpose() * (p - b.center);  // box frame
+  const Vec3& h = b.half_extents;
+  const Vec3 clamped = q.cwiseMax(-h).cwiseMin(h);
+  const Vec3 diff = q - clamped;
+  const double outside = diff.norm();
+  if (outside > 0) {
+    return {b.center + R * clamped, R * (diff / outside), outside};
+  }
+  // Inside: the nearest face.
+  int axis = 0;
+  double depth = h[0] - std::abs(q[0]);
+  for (int i = 1; i < 3; ++i) {
+    const double di = h[i] - std::abs(q[i]);
+    if (di < depth) {
+      depth = di;
+      axis = i;
+    }
+  }
+  Vec3 on_face = q;
+  const double side = q[axis] >= 0 ? 1.0 : -1.0;
+  on_face[axis] = side * h[axis];
+  Vec3 n = Vec3::Zero();
+  n[axis] = side;
+  return {b.center + R * on_face, R * n, -depth};
+}
+
+SurfacePoint query(const Cylinder& c, const Vec3& p) {
+  // The cylinder is a rectangle [0, r] x [-l/2, l/2] in (radial, axial) coordinates.
+  const Vec3 rel = p - c.center;
+  const double z = rel.dot(c.axis);
+  const Vec3 radial_vec = rel - z * c.axis;
+  const double rho = radial_vec.norm();
+  const Vec3 u = rho > 0 ? Vec3(radial_vec / rho) : any_perpendicular(c.axis);
+  const double hl = 0.5 * c.length;
+  const double rho_c = std::min(rho, c.radius);
+  const double z_c = std::clamp(z, -hl, hl);
+  const double d_rho = rho - rho_c, d_z = z - z_c;
+  const double outside = std::sqrt(d_rho * d_rho + d_z * d_z);  // (std::hypot is slow)
+  if (outside > 0) {
+    return {c.center + rho_c * u + z_c * c.axis, (d_rho * u + d_z * c.axis) / outside, outside};
+  }
+  // Inside: the side wall or the nearer cap.
+  const double to_side = c.radius - rho;
+  const double to_cap = hl - std::abs(z);
+  if (to_side <= to_cap) {
+    return {c.center + c.radius * u + z * c.axis, u, -to_side};
+  }
+  const double s = z >= 0 ? 1.0 : -1.0;
+  return {c.center + rho * u + s * hl * c.axis, s * c.axis, -to_cap};
+}
+
+}  // namespace
+
+SurfacePoint nearest_surface(const Shape& shape, const Vec3& p) {
+  return std::visit([&](const auto& s) { return query(s, p); }, shape);
+}
+
+}  // namespace snookie::world

@@ -1,0 +1,19 @@
+// Nearest surface point, outward normal and signed distance of an obstacle from a query point:
+// what the flow model needs to replace an obstacle by its tangent plane. Analytic for the
+// primitives; triangle meshes join this interface with their own query.
+#pragma once
+
+#include "math/rotation.h"
+#include "world/obstacles.h"
+
+namespace snookie::world {
+
+struct SurfacePoint {
+  math::Vec3 point = math::Vec3::Zero();    // nearest point on the surface [m]
+  math::Vec3 normal = math::Vec3::UnitX();  // outward unit normal there [-]
+  double distance = 0;                      // signed: negative inside the obstacle [m]
+};
+
+SurfacePoint nearest_surface(const Shape& shape, const math::Vec3& p);
+
+}  // namespace snookie::world

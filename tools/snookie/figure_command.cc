@@ -1,0 +1,151 @@
+// `snookie figure fig7|fig8`: the paper's drag-rig figures (Figs. 6-8).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "flow/flow_model.h"
+#include "io/output_dir.h"
+#include "io/run_files.h"
+#include "math/rotation.h"
+#include "sim/drag_rig.h"
+
+namespace snookie::cli {
+namespace {
+
+// A sensor on the sphere's equator (polar 90° from the direction of motion), its preferred
+// direction along the meridian, backwards. Azimuth 0 faces the cylinder (+y).
+model::SensorSpec equator_sensor(const std::string& name, double azimuth_deg,
+                                 const sensors::ThermistorParams& p) {
+  model::SensorSpec s;
+  s.name = name;
+  s.polar = math::deg_to_rad(90);
+  s.azimuth = math::deg_to_rad(azimuth_deg);
+  s.thermistor = p;
+  return s;
+}
+
+nlohmann::json summary_json(const sim::TraceSummary& s) {
+  return {{"baseline_v", s.baseline}, {"peak_change_v", s.peak_change}, {"peak_time_s", s.peak_time}};
+}
+
+// CSV of columns that share the time axis.
+std::string csv(const std::vector<double>& t, const std::vector<std::string>& names,
+                const std::vector<const std::vector<double>*>& columns) {
+  std::string s = "t_s";
+  for (const std::string& n : names) s += "," + n;
+  s += "\n";
+  auto out = std::back_inserter(s);
+  for (size_t k = 0; k < t.size(); ++k) {
+    fmt::format_to(out, "{:.4f}", t[k]);
+    for (const auto* c : columns) fmt::format_to(out, ",{:.10g}", (*c)[k]);
+    s += "\n";
+  }
+  return s;
+}
+
+int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
+  // Fig. 6/7: sphere 15 cm, 10 cm/s, cylinder 9 cm, sensor-cylinder gap 1.5 cm,
+  // R0 = 1790 Ω, I = 18 mA.
+  sim::DragRig rig;
+  rig.sphere_radius = 0.075;
+  rig.cylinder_radius = 0.045;
+  rig.speed = 0.1;
+  rig.cylinder_offset = sim::offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
+  rig.paper_integrator = o.paper_integrator;
+  sensors::ThermistorParams p;
+  p.R0 = 1790;
+  p.current = 0.018;
+  rig.sensors = {equator_sensor("sensor", 0, p)};
+  const sim::DragRigTrace tr = sim::run_drag_rig(rig, flow::MirrorSphereFlow());
+  io::write_text(dir / "fig7.csv", csv(tr.t, {"U_V", "vs_m_s"}, {&tr.voltage[0], &tr.speed[0]}));
+  const sim::TraceSummary s = sim::summarize(tr.t, tr.voltage[0]);
+  nlohmann::json j = {{"figure", "fig7"},
+                      {"setup", {{"sphere_diameter_m", 0.15}, {"speed_m_s", 0.1},
+                                 {"cylinder_diameter_m", 0.09}, {"sensor_gap_m", 0.015},
+                                 {"R0_ohm", 1790}, {"current_a", 0.018},
+                                 {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                      {"sensor", summary_json(s)}};
+  io::write_text(dir / "fig7.json", j.dump(2) + "\n");
+  spdlog::info("fig7: baseline {:.4f} V, peak change {:+.3f} mV at t = {:+.3f} s", s.baseline,
+               1e3 * s.peak_change, s.peak_time);
+  return 0;
+}
+
+int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
+  // Fig. 8: Snookie's nose (a sphere of 12.5 cm radius) passing the same cylinder; left and
+  // right sensors; minimal sensor-surface gaps 1, 2, 4, 8 cm; Snookie's thermistors.
+  const sensors::ThermistorParams p;
+  std::vector<std::string> names;
+  std::vector<sim::DragRigTrace> traces;
+  nlohmann::json per_gap = nlohmann::json::object();
+  for (int cm : {1, 2, 4, 8}) {
+    sim::DragRig rig;
+    rig.sphere_radius = 0.125;
+    rig.cylinder_radius = 0.045;
+    rig.cylinder_offset = sim::offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
+    rig.paper_integrator = o.paper_integrator;
+    rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
+    traces.push_back(sim::run_drag_rig(rig, flow::MirrorSphereFlow()));
+    const sim::TraceSummary l = sim::summarize(traces.back().t, traces.back().voltage[0]);
+    const sim::TraceSummary r = sim::summarize(traces.back().t, traces.back().voltage[1]);
+    per_gap[fmt::format("{}cm", cm)] = {{"left", summary_json(l)}, {"right", summary_json(r)}};
+    names.push_back(fmt::format("U_left_{}cm_V", cm));
+    names.push_back(fmt::format("U_right_{}cm_V", cm));
+    spdlog::info("fig8 {} cm: left {:+.3f} mV, right {:+.3f} mV (peak change)", cm,
+                 1e3 * l.peak_change, 1e3 * r.peak_change);
+  }
+  std::vector<const std::vector<double>*> cols;
+  for (const auto& t : traces) {
+    cols.push_back(&t.voltage[0]);
+    cols.push_back(&t.voltage[1]);
+  }
+  io::write_text(dir / "fig8.csv", csv(traces[0].t, names, cols));
+  nlohmann::json j = {{"figure", "fig8"},
+                      {"setup", {{"sphere_radius_m", 0.125}, {"speed_m_s", 0.1},
+                                 {"cylinder_diameter_m", 0.09},
+                                 {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                      {"gaps", per_gap}};
+  io::write_text(dir / "fig8.json", j.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace
+
+void add_figure_options(CLI::App& app, FigureOptions& o) {
+  app.add_option("figure", o.figure, "Which figure: fig7 or fig8")
+      ->required()
+      ->check(CLI::IsMember({"fig7", "fig8"}));
+  app.add_option("-o,--out", o.out_dir, "Folder to write (default: out/<figure>)");
+  app.add_flag("--paper-integrator", o.paper_integrator,
+               "Integrate the thermistors with the paper's 0.01 ms Euler steps");
+}
+
+int figure_command(const FigureOptions& o) {
+  const std::filesystem::path out = o.out_dir.empty() ? std::filesystem::path("out") / o.figure
+                                                      : std::filesystem::path(o.out_dir);
+  std::unique_ptr<io::OutputDir> staged;
+  try {
+    staged = std::make_unique<io::OutputDir>(out);
+  } catch (const std::exception& e) {  // an -o that would replace a folder that is no run
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+  try {
+    io::OutputDir& dir = *staged;
+    // OutputDir replaces only folders holding a summary.json; figures write one too.
+    const int rc = o.figure == "fig7" ? fig7(o, dir.staging()) : fig8(o, dir.staging());
+    io::write_text(dir.staging() / "summary.json",
+                   nlohmann::json{{"figure", o.figure}, {"outcome", "ok"}}.dump(2) + "\n");
+    dir.commit();
+    spdlog::info("wrote {}", out.string());
+    return rc;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace snookie::cli
