@@ -1,5 +1,6 @@
 add_executable(snookie
   snookie/main.cc
+  snookie/command_support.cc
   snookie/info_command.cc
   snookie/run_command.cc
   snookie/sensor_command.cc

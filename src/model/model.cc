@@ -15,6 +15,10 @@ void finalize(Model& model, const VehicleParams& params) {
   for (size_t i = 0; i < params.thrusters.size(); ++i) {
     model.thrust_limits[static_cast<Eigen::Index>(i)] = params.thrusters[i].max_force;
   }
+  model.obstacle_bounds.clear();
+  for (const world::Obstacle& o : model.obstacles) {
+    model.obstacle_bounds.push_back(world::bounding_sphere(o.shape));
+  }
 }
 
 }  // namespace snookie::model

@@ -10,6 +10,7 @@
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
+#include "world/nearest_surface.h"
 #include "world/obstacles.h"
 
 namespace snookie::model {
@@ -61,12 +62,14 @@ struct Model {
   Eigen::VectorXd thrust_limits;      // per thruster [N]
   StartState start;
   std::vector<world::Obstacle> obstacles;
+  std::vector<world::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
   control::Schedule schedule;
   SensorSettings sensors;
   SimParams sim;
 };
 
-// Fills the derived members (vehicle, allocation, limits) from vehicle params and water.
+// Fills the derived members (vehicle, allocation, limits, obstacle bounds) from the vehicle
+// params, the water and the obstacles.
 void finalize(Model& model, const VehicleParams& params);
 
 }  // namespace snookie::model

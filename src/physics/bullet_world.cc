@@ -15,6 +15,22 @@ math::Quat from_bt(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()};
 // Margins round edges and bias distances; obstacles keep a small one for robust contacts.
 constexpr double kObstacleMargin = 1e-3;  // [m]
 
+// A wall farther than this from the hull is not handed to Bullet's narrow phase: an infinite
+// plane overlaps every bounding box, so the broad phase cannot cull it. Far above Bullet's
+// contact-breaking threshold (0.02 m), so no stale contact point survives the skip.
+constexpr double kWallSkipDistance = 0.25;  // [m]
+
+// userIndex2 of a wall's collision object: 1 while it is far from the hull.
+constexpr int kFarWall = 1;
+
+void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                   const btDispatcherInfo& info) {
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  if (a->getUserIndex2() == kFarWall || b->getUserIndex2() == kFarWall) return;
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
 }  // namespace
 
 struct BulletWorld::Impl {
@@ -32,6 +48,25 @@ struct BulletWorld::Impl {
   math::Vec3 force_W = math::Vec3::Zero();
   math::Vec3 torque_W = math::Vec3::Zero();
   std::vector<ContactPoint> contacts;
+  struct WallRef {
+    btCollisionObject* object;
+    math::Vec3 point, normal;
+  };
+  std::vector<WallRef> walls;
+  double hull_half_segment = 0, hull_radius = 0;  // capsule: half cylinder length, radius [m]
+  math::Vec3 r_GB = math::Vec3::Zero();           // capsule centre relative to G, body axes [m]
+
+  // Marks the walls that are far from the capsule (the segment swept by a sphere of radius a).
+  void mark_far_walls() {
+    const btTransform& t = hull->getCenterOfMassTransform();
+    const math::Mat3 r = from_bt(t.getRotation()).toRotationMatrix();
+    const math::Vec3 centre = from_bt(t.getOrigin()) + r * r_GB;
+    const math::Vec3 axis = r.col(0);
+    for (WallRef& w : walls) {
+      const double d = w.normal.dot(centre - w.point) - hull_half_segment * std::abs(w.normal.dot(axis)) - hull_radius;
+      w.object->setUserIndex2(d > kWallSkipDistance ? kFarWall : 0);
+    }
+  }
 
   static void pre_tick(btDynamicsWorld* w, btScalar /*dt*/) {
     auto* self = static_cast<Impl*>(w->getWorldUserInfo());
@@ -68,6 +103,8 @@ struct BulletWorld::Impl {
     object->setCollisionShape(s);
     object->setWorldTransform(pose);
     object->setUserIndex(index);
+    object->setActivationState(ISLAND_SLEEPING);  // static: no per-step bounding-box update
+    if (const auto* w = std::get_if<world::Wall>(&shape)) walls.push_back({object.get(), w->point, w->normal});
     world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     obstacles.push_back(std::move(object));
@@ -104,9 +141,14 @@ BulletWorld::BulletWorld(const model::Model& model) : impl_(std::make_unique<Imp
   s.world.getSolverInfo().m_splitImpulse = true;
   s.world.getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
   s.world.setInternalTickCallback(&Impl::pre_tick, &s, /*isPreTick=*/true);
+  s.world.setForceUpdateAllAabbs(false);  // only the hull moves
+  s.dispatcher.setNearCallback(&near_callback);
 
   const model::Vehicle& v = model.vehicle;
   const double a = v.params.radius;
+  s.hull_radius = a;
+  s.hull_half_segment = 0.5 * (v.params.length - 2 * a);
+  s.r_GB = v.r_GB;
   btCollisionShape* capsule = s.add_shape(std::make_unique<btCapsuleShapeX>(a, v.params.length - 2 * a));
   btCollisionShape* hull_shape = capsule;
   if (v.r_GB.norm() > 0) {  // the rigid body's origin is G; the capsule is centred on B
@@ -167,6 +209,7 @@ void BulletWorld::step(double dt, const math::Vec3& a_W, const math::Vec3& alpha
   const math::Mat3 r = from_bt(s.hull->getCenterOfMassTransform().getRotation()).toRotationMatrix();
   s.force_W = s.mass * a_W;
   s.torque_W = r * s.inertia_B * r.transpose() * alpha_W;
+  s.mark_far_walls();
   s.world.stepSimulation(dt, /*maxSubSteps=*/0);  // exactly one internal tick of dt
   s.collect_contacts();
 }

@@ -1,6 +1,7 @@
 #include "sensors/thermistor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace snookie::sensors {
@@ -54,7 +55,7 @@ double steady_sensitivity(const ThermistorParams& p, double speed, double T_inf)
 }
 
 namespace {
-int substeps(double dt) { return std::max(1, static_cast<int>(std::lround(dt / kPaperSubstep))); }
+int substeps(double dt) { return std::max(1, static_cast<int>(dt / kPaperSubstep + 0.5)); }
 }  // namespace
 
 double step_paper(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
@@ -68,12 +69,28 @@ double step_paper(const ThermistorParams& p, double T, double speed, double T_in
 }
 
 namespace {
-// ln(1 + x) for the tiny x = J·h of a stable Euler step: the series is exact to rounding for
-// |x| < 1e-2 and avoids a library call in the hot loop.
+
+// ln(1 + x) and e^y - 1 for the small arguments of a stable Euler step, as polynomials: exact
+// to rounding in the ranges used and cheaper than the library calls in the per-step hot path.
 double log1p_small(double x) {
-  if (std::abs(x) >= 1e-2) return std::log1p(x);
-  return x * (1 - x * (0.5 - x * (1.0 / 3 - x * (0.25 - x * (0.2 - x / 6)))));
+  if (std::abs(x) >= 1e-2) return std::log1p(x);  // |x|^7/7 < 2e-15 below
+  return x * (1 - x * (0.5 - x * (1.0 / 3 - x * (0.25 - x * (0.2 - x * (1.0 / 6))))));
 }
+
+constexpr auto kInverseFactorials = [] {
+  std::array<double, 16> c{};  // c[k] = 1/k!
+  c[0] = 1;
+  for (int k = 1; k < 16; ++k) c[k] = c[k - 1] / k;
+  return c;
+}();
+
+double expm1_small(double y) {
+  if (std::abs(y) >= 0.1) return std::expm1(y);  // |y|^16/16! < 1e-29 below
+  double sum = kInverseFactorials[15];
+  for (int k = 14; k >= 1; --k) sum = sum * y + kInverseFactorials[k];  // Horner
+  return sum * y;
+}
+
 }  // namespace
 
 double step_fast(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
@@ -81,16 +98,22 @@ double step_fast(const ThermistorParams& p, double T, double speed, double T_inf
   const int pieces = (n % 2 == 0) ? 2 : 1;
   const int per_piece = n / pieces;
   const double h = dt / n;
+  const double inv_c = 1.0 / p.C;
   const double g = conductance(p, speed), i2 = p.current * p.current;
+  double r = resistance(p, T);
   for (int k = 0; k < pieces; ++k) {
-    const double r = resistance(p, T);
-    const double f0 = (i2 * r - g * (T - T_inf)) / p.C;            // eq (2)
-    const double jh = (i2 * r * p.beta / (T * T) - g) / p.C * h;    // ∂f/∂T · h
+    const double inv_t = 1.0 / T;
+    const double p_el = i2 * r;                                     // eq (3)
+    const double f0 = (p_el - g * (T - T_inf)) * inv_c;            // eq (2)
+    const double jh = (p_el * p.beta * inv_t * inv_t - g) * inv_c * h;  // ∂f/∂T · h
     if (jh <= -1) return step_paper(p, T, speed, T_inf, (pieces - k) * per_piece * h);  // unstable Euler
     // Σ_{j<N} (1 + Jh)^j · h = ((1 + Jh)^N - 1) / J; its limit N·h as J -> 0.
-    const double gain = std::abs(jh) > 1e-15 ? std::expm1(per_piece * log1p_small(jh)) / jh * h
+    const double gain = std::abs(jh) > 1e-15 ? expm1_small(per_piece * log1p_small(jh)) / jh * h
                                              : per_piece * h;
-    T += f0 * gain;
+    const double t_next = T + f0 * gain;
+    // eq (4) at the new temperature from the old one: R' = R exp(β (T' - T) / (T T')).
+    if (k + 1 < pieces) r *= 1 + expm1_small(p.beta * (t_next - T) * inv_t / t_next);
+    T = t_next;
   }
   return T;
 }

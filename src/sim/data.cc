@@ -26,13 +26,7 @@ Data make_data(const model::Model& model) {
   d.v_B = model.start.v_B;
   d.w_B = model.start.w_B;
   d.thrust = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
-  d.world = std::make_unique<physics::BulletWorld>(model);
-  physics::BodyState s;
-  s.p_WB = d.p_WB;
-  s.q_WB = d.q_WB;
-  s.v_W = d.q_WB * d.v_B;
-  s.w_W = d.q_WB * d.w_B;
-  d.world->set_state(s);
+  d.world = std::make_unique<physics::BulletWorld>(model);  // takes d's state in each step
   settle_sensors(model, d);
   return d;
 }

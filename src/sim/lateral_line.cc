@@ -13,7 +13,12 @@ void find_nearby_obstacles(const model::Model& m, Data& d) {
   d.v_WN = d.q_WB * (d.v_B + d.w_B.cross(v.r_GN));  // N moves with G plus Ω × r_GN
   d.nearby.clear();
   const double reach = v.params.radius + m.sensors.obstacle_range;
+  const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
   for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (cull) {  // skip what its bounding sphere puts out of reach
+      const world::BoundingSphere& b = m.obstacle_bounds[i];
+      if ((d.p_WN - b.center).squaredNorm() > (reach + b.radius) * (reach + b.radius)) continue;
+    }
     const world::SurfacePoint s = world::nearest_surface(m.obstacles[i].shape, d.p_WN);
     if (s.distance > reach) continue;
     // The obstacle becomes its tangent plane at the point nearest N (§IV, generalised).
@@ -27,11 +32,12 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
   const auto n = static_cast<Eigen::Index>(v.sensors.size());
   d.sensor_speed.resize(n);
   d.sensor_plane_distance.resize(n);
+  const math::Mat3 R = d.q_WB.toRotationMatrix();
   for (Eigen::Index i = 0; i < n; ++i) {
     const model::Sensor& s = v.sensors[static_cast<size_t>(i)];
-    const math::Vec3 r_W = d.p_WN + d.q_WB * s.position_N;
+    const math::Vec3 r_W = d.p_WN + R * s.position_N;
     const math::Vec3 flow = m.sensors.flow->velocity(nose, d.nearby, r_W);
-    d.sensor_speed[i] = (flow - d.v_WN).dot(d.q_WB * s.direction);  // eq (7)
+    d.sensor_speed[i] = (flow - d.v_WN).dot(R * s.direction);  // eq (7)
     double nearest = std::numeric_limits<double>::infinity();
     for (const flow::TangentPlane& p : d.nearby) nearest = std::min(nearest, p.normal.dot(r_W - p.point));
     d.sensor_plane_distance[i] = nearest;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace snookie::world {
 namespace {
@@ -80,6 +81,15 @@ SurfacePoint query(const Cylinder& c, const Vec3& p) {
 }
 
 }  // namespace
+
+BoundingSphere bounding_sphere(const Shape& shape) {
+  if (const auto* b = std::get_if<Box>(&shape)) return {b->center, b->half_extents.norm()};
+  if (const auto* c = std::get_if<Cylinder>(&shape)) {
+    return {c->center, std::sqrt(c->radius * c->radius + 0.25 * c->length * c->length)};
+  }
+  if (const auto* s = std::get_if<Sphere>(&shape)) return {s->center, s->radius};
+  return {Vec3::Zero(), std::numeric_limits<double>::infinity()};
+}
 
 SurfacePoint nearest_surface(const Shape& shape, const Vec3& p) {
   return std::visit([&](const auto& s) { return query(s, p); }, shape);

@@ -16,4 +16,11 @@ struct SurfacePoint {
 
 SurfacePoint nearest_surface(const Shape& shape, const math::Vec3& p);
 
+// A sphere that holds the obstacle, for cheap culling; radius is infinite for a wall.
+struct BoundingSphere {
+  math::Vec3 center = math::Vec3::Zero();  // [m]
+  double radius = 0;                       // [m]
+};
+BoundingSphere bounding_sphere(const Shape& shape);
+
 }  // namespace snookie::world

@@ -11,10 +11,7 @@ void read_thermistor(MapReader m, sensors::ThermistorParams& p) {
   m.read("C", p.C, Range::kPositive, false);
   m.read("beta", p.beta, Range::kAny, false);
   m.read("R0", p.R0, Range::kPositive, false);
-  double t0_c = p.T0 - 273.15;
-  m.read("T0_c", t0_c, Range::kAny, false);
-  if (t0_c <= -273.15) m.fail("T0_c", "expected a temperature above absolute zero");
-  p.T0 = t0_c + 273.15;
+  m.read_celsius("T0_c", p.T0);
   m.read("current", p.current, Range::kPositive, false);
   m.finish();
 }

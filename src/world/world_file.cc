@@ -20,10 +20,7 @@ math::Quat rotation_from_deg(const Vec3& rpy_deg) {
 void read_water(MapReader m, model::Water& w) {
   m.read("density", w.density, Range::kPositive, false);
   m.read("kinematic_viscosity", w.kinematic_viscosity, Range::kPositive, false);
-  double celsius = w.temperature - 273.15;
-  m.read("temperature_c", celsius, Range::kAny, false);
-  if (celsius <= -273.15) m.fail("temperature_c", "expected a temperature above absolute zero");
-  w.temperature = celsius + 273.15;
+  m.read_celsius("temperature_c", w.temperature);
   m.read("gravity", w.gravity, Range::kNonNegative, false);
   m.finish();
 }

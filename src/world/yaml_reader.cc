@@ -179,6 +179,14 @@ void MapReader::read(const std::string& key, bool& out, bool required) {
   if (!ok) fail_at(n, key, "expected true or false, got " + describe(n));
 }
 
+void MapReader::read_celsius(const std::string& key, double& kelvin, bool required) {
+  constexpr double kZeroCelsius = 273.15;  // [K]
+  double celsius = kelvin - kZeroCelsius;
+  read(key, celsius, Range::kAny, required);
+  if (celsius <= -kZeroCelsius) fail(key, "expected a temperature above absolute zero (-273.15 °C)");
+  kelvin = celsius + kZeroCelsius;
+}
+
 std::vector<double> MapReader::numbers(const std::string& key, Range range) {
   const YAML::Node n = get(key);
   if (!n.IsDefined()) fail(key, "missing; expected a list of numbers");

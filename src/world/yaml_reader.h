@@ -35,6 +35,8 @@ class MapReader {
   void read(const std::string& key, math::Vec3& out, bool required = true, bool nonzero = false);
   void read(const std::string& key, std::string& out, bool required = true);
   void read(const std::string& key, bool& out, bool required = true);
+  // A temperature given in °C under `key`, stored in kelvin; must be above absolute zero.
+  void read_celsius(const std::string& key, double& kelvin, bool required = false);
   std::vector<double> numbers(const std::string& key, Range range = Range::kAny);
   MapReader map(const std::string& key);
   // Elements of a required sequence.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "command_support.h"
 #include "commands.h"
 #include "flow/flow_model.h"
 #include "io/output_dir.h"
@@ -126,13 +127,8 @@ void add_figure_options(CLI::App& app, FigureOptions& o) {
 int figure_command(const FigureOptions& o) {
   const std::filesystem::path out = o.out_dir.empty() ? std::filesystem::path("out") / o.figure
                                                       : std::filesystem::path(o.out_dir);
-  std::unique_ptr<io::OutputDir> staged;
-  try {
-    staged = std::make_unique<io::OutputDir>(out);
-  } catch (const std::exception& e) {  // an -o that would replace a folder that is no run
-    spdlog::error("{}", e.what());
-    return kUsageError;
-  }
+  const std::unique_ptr<io::OutputDir> staged = stage_output_or_report(out);
+  if (!staged) return kUsageError;
   try {
     io::OutputDir& dir = *staged;
     // OutputDir replaces only folders holding a summary.json; figures write one too.

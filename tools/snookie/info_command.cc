@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "command_support.h"
 #include "commands.h"
 #include "world/world_file.h"
 
@@ -62,13 +63,9 @@ void add_info_options(CLI::App& app, InfoOptions& o) {
 }
 
 int info_command(const InfoOptions& o) {
-  model::Model m;
-  try {
-    m = world::load_world(o.world);
-  } catch (const world::InputError& e) {
-    spdlog::error("{}", e.what());
-    return kUsageError;
-  }
+  const std::optional<model::Model> loaded = load_world_or_report(o.world);
+  if (!loaded) return kUsageError;
+  const model::Model& m = *loaded;
   if (o.json) {
     std::cout << describe(m).dump(2) << "\n";
     return 0;

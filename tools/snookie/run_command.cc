@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "command_support.h"
 #include "commands.h"
 #include "io/output_dir.h"
 #include "io/run_files.h"
@@ -22,25 +23,16 @@ void add_run_options(CLI::App& app, RunOptions& o) {
 
 int run_command(const RunOptions& o) {
   namespace fs = std::filesystem;
-  model::Model m;
-  try {
-    m = world::load_world(o.world);
-  } catch (const world::InputError& e) {
-    spdlog::error("{}", e.what());
-    return kUsageError;
-  }
+  std::optional<model::Model> loaded = load_world_or_report(o.world);
+  if (!loaded) return kUsageError;
+  model::Model& m = *loaded;
   if (!o.sensor_integrator.empty()) {
     m.sensors.integrator = o.sensor_integrator == "paper" ? model::SensorSettings::Integrator::kPaper
                                                           : model::SensorSettings::Integrator::kFast;
   }
   const fs::path out = o.out_dir.empty() ? fs::path("out") / fs::path(o.world).stem() : fs::path(o.out_dir);
-  std::unique_ptr<io::OutputDir> staged;
-  try {
-    staged = std::make_unique<io::OutputDir>(out);
-  } catch (const std::exception& e) {  // an -o that would replace a folder that is no run
-    spdlog::error("{}", e.what());
-    return kUsageError;
-  }
+  const std::unique_ptr<io::OutputDir> staged = stage_output_or_report(out);
+  if (!staged) return kUsageError;
   try {
     io::OutputDir& dir = *staged;
     spdlog::info("running {} for {} s at dt = {} s", o.world, m.sim.duration, m.sim.dt);
