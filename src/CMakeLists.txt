@@ -1,7 +1,10 @@
 # The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/.
 add_library(snookie_core STATIC
   control/allocation.cc
+  control/imu.cc
+  control/mixer.cc
   control/open_loop.cc
+  control/pd.cc
   hydro/added_mass.cc
   hydro/capsule.cc
   hydro/drag.cc
@@ -15,6 +18,7 @@ add_library(snookie_core STATIC
   model/vehicle.cc
   physics/bullet_world.cc
   sensors/thermistor.cc
+  sensors/thermistor_bank.cc
   sim/controller.cc
   sim/data.cc
   sim/divergence.cc

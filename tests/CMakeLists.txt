@@ -3,7 +3,10 @@
 include(GoogleTest)
 add_executable(snookie_tests
   control/allocation_test.cc
+  control/imu_test.cc
+  control/mixer_test.cc
   control/open_loop_test.cc
+  control/pd_test.cc
   flow/dipole_test.cc
   flow/mirror_images_test.cc
   hydro/added_mass_test.cc
@@ -15,6 +18,7 @@ add_executable(snookie_tests
   io/run_files_test.cc
   model/vehicle_test.cc
   physics/bullet_world_test.cc
+  sensors/thermistor_bank_test.cc
   sensors/thermistor_test.cc
   sim/collision_test.cc
   sim/divergence_test.cc

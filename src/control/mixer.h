@@ -39,7 +39,7 @@ inline Eigen::VectorXd mix(const Mixer& mixer, const math::Vec6& wrench) {
 // Motor command format of the hardware: a signed command in [-1, 1] per motor, the fraction of
 // full thrust (+1 full forward, -1 full reverse), linear in force until a motor model exists
 // (§V-D). Commands outside [-1, 1] are clipped.
-double force_to_command(double force, double max_force);  // [N], [N] -> [-1, 1]
+double force_to_command(double force, double max_force);    // [N], [N] -> [-1, 1]
 double command_to_force(double command, double max_force);  // [-1, 1], [N] -> [N]
 
 // The same for all thrusters, with the mixer's limits; outputs resized to N when needed.

@@ -11,14 +11,16 @@ namespace snookie::control {
 struct PdGains {
   double kp = 0;  // proportional gain [output / error]
   double kd = 0;  // derivative gain [output / (error/s)]
-  double limit = std::numeric_limits<double>::infinity();  // |output| saturation, >= 0
+  // |output| saturation, symmetric, >= 0 [output]; default: none.
+  double limit = std::numeric_limits<double>::infinity();
 };
 
 // u = kp·error + kd·error_rate, saturated symmetrically to [-limit, limit].
 // Prefer the derivative on the measurement: with a set point that jumps, pass
 // error_rate = -(rate of the measured value) instead of the rate of the error, so that a step
 // in the set point gives no derivative kick; with a constant set point the two are the same.
-// Example (depth, z up): pd(depth_desired - depth, -depth_rate, g).
+// The output pushes the measured value up: for depth, u = pd(depth_desired - depth,
+// -depth_rate, g) is a downward force, so the body heave force (z up) is Z = -u.
 double pd(double error, double error_rate, const PdGains& g);
 
 // The angle a [rad] wrapped to (-π, π]; -π maps to +π.

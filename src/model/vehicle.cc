@@ -74,7 +74,12 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
     v.thruster_matrix.block<3, 1>(3, col) = r_G.cross(d);
     v.params.thrusters[i].direction = d;
   }
-  for (const SensorSpec& spec : p.sensors) v.sensors.push_back(place_sensor(spec, a));
+  std::vector<sensors::ThermistorParams> thermistors;
+  for (const SensorSpec& spec : p.sensors) {
+    v.sensors.push_back(place_sensor(spec, a));
+    thermistors.push_back(spec.thermistor);
+  }
+  v.thermistors = sensors::ThermistorBank::from(thermistors);
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include "hydro/drag.h"
 #include "math/rotation.h"
 #include "sensors/thermistor.h"
+#include "sensors/thermistor_bank.h"
 
 namespace snookie::model {
 
@@ -70,6 +71,7 @@ struct Vehicle {
   // Column i: the wrench (force; moment about G) of thruster i at a force of 1 N.
   Eigen::Matrix<double, 6, Eigen::Dynamic> thruster_matrix;
   std::vector<Sensor> sensors;
+  sensors::ThermistorBank thermistors;  // the sensors' thermistors, vectorised
 };
 
 // A sensor's position and preferred direction from its spherical angles on a nose of radius a.

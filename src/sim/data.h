@@ -58,6 +58,7 @@ struct Data {
   Eigen::VectorXd sensor_plane_distance;       // to the nearest tangent plane [m]; inf if none
   // Stage 3: thermistors.
   Eigen::VectorXd sensor_temperature;          // [K]
+  Eigen::VectorXd sensor_resistance;           // [Ω]
   Eigen::VectorXd sensor_voltage;              // U = R·I [V]
 
   // Stage 4: controller output.

@@ -45,15 +45,12 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
 }
 
 void update_sensors(const model::Model& m, Data& d) {
-  const double T_inf = m.water.temperature, dt = m.sim.dt;
+  const sensors::ThermistorBank& bank = m.vehicle.thermistors;
   const bool paper = m.sensors.integrator == model::SensorSettings::Integrator::kPaper;
-  for (Eigen::Index i = 0; i < d.sensor_speed.size(); ++i) {
-    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
-    const double speed = std::abs(d.sensor_speed[i]);  // eq (1) takes |v_s|
-    double& T = d.sensor_temperature[i];
-    T = paper ? sensors::step_paper(p, T, speed, T_inf, dt) : sensors::step_fast(p, T, speed, T_inf, dt);
-    d.sensor_voltage[i] = sensors::voltage(p, T);
-  }
+  // eqs (1)-(4) for all sensors at once; eq (1) takes |v_s|, which the bank applies.
+  sensors::step_bank(bank, paper, d.sensor_speed, m.water.temperature, m.sim.dt,
+                     d.sensor_temperature, d.sensor_resistance);
+  d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5): U = R·I
 }
 
 void settle_sensors(const model::Model& m, Data& d) {
@@ -61,10 +58,12 @@ void settle_sensors(const model::Model& m, Data& d) {
   compute_sensor_flow(m, d);
   const auto n = d.sensor_speed.size();
   d.sensor_temperature.resize(n);
+  d.sensor_resistance.resize(n);
   d.sensor_voltage.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
     d.sensor_temperature[i] = sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
+    d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);
     d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
   }
 }

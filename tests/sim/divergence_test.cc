@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <regex>
+#include <cstdio>
 #include <string>
 
 #include "sim/step.h"
@@ -19,9 +19,13 @@ model::Model load(const std::string& yaml) {
 
 // The time the message names ("diverged at t = 0.123000 s: ..."), or NaN when it names none.
 double time_in(const std::string& message) {
-  std::smatch match;
-  if (!std::regex_search(message, match, std::regex(R"(t = ([-+0-9.eE]+) s)"))) return NAN;
-  return std::stod(match[1].str());
+  const size_t at = message.find("t = ");
+  if (at == std::string::npos) return NAN;
+  double t = NAN;
+  char unit = 0;
+  // std::regex is avoided: gcc 12 warns falsely inside it under the sanitizer build.
+  if (std::sscanf(message.c_str() + at, "t = %lf %c", &t, &unit) != 2 || unit != 's') return NAN;
+  return t;
 }
 
 void expect_diverged(const Data& d, const std::string& quantity) {

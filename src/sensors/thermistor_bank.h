@@ -1,0 +1,35 @@
+// The thermistors of a vehicle stepped together: the sensor stage's hot path, vectorised across
+// sensors (structure of arrays). Same equations and schemes as thermistor.h, which stays the
+// readable reference that the tests hold this against.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "sensors/thermistor.h"
+
+namespace snookie::sensors {
+
+struct ThermistorBank {
+  // Per sensor, from ThermistorParams.
+  Eigen::ArrayXd A, B, n;   // eq (1) [W/K], [W/(K (m/s)^n)], [-]
+  Eigen::ArrayXd inv_C;     // 1/C [K/J]
+  Eigen::ArrayXd beta;      // [K]
+  Eigen::ArrayXd r_ref;     // R0 exp(β/T0), so that R(T) = r_ref exp(-β/T) [Ω]
+  Eigen::ArrayXd i2;        // I² [A²]
+  Eigen::ArrayXd current;   // I [A]
+  std::vector<ThermistorParams> params;  // for the rare fallback to the scalar code
+
+  static ThermistorBank from(const std::vector<ThermistorParams>& params);
+  Eigen::Index size() const { return A.size(); }
+};
+
+// eq (4) for every sensor [Ω].
+void resistances(const ThermistorBank& bank, const Eigen::VectorXd& T, Eigen::VectorXd& R);
+
+// One physics step of dt for every sensor, speeds held constant: T [K] is updated in place and
+// R [Ω] set to R(T). `paper` selects step_paper's scheme, else step_fast's.
+void step_bank(const ThermistorBank& bank, bool paper, const Eigen::VectorXd& speed, double T_inf,
+               double dt, Eigen::VectorXd& T, Eigen::VectorXd& R);
+
+}  // namespace snookie::sensors
