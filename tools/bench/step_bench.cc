@@ -53,13 +53,14 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step);
 
-// Stages 1-3 alone (obstacles near the nose, flow at 8 sensors, thermistors), 10 obstacles
-// of which several are within range; argument 0 = fast, 1 = paper integrator.
+// Stages 1-3 alone (obstacles near the nose, flow at 8 sensors, thermistors) among the 10
+// obstacles; arguments: integrator (0 fast, 1 paper) and obstacle range [m] (1 is the default;
+// 5 puts 4 obstacles in range, each adding a mirror image per sensor).
 void BM_SensorStage(benchmark::State& state) {
   Model m = ten_obstacle_model();
   m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
                                         : snookie::model::SensorSettings::Integrator::kFast;
-  m.sensors.obstacle_range = 5.0;  // make the mirror images count
+  m.sensors.obstacle_range = static_cast<double>(state.range(1));
   snookie::sim::Data d = snookie::sim::make_data(m);
   for (auto _ : state) {
     snookie::sim::find_nearby_obstacles(m, d);
@@ -72,7 +73,21 @@ void BM_SensorStage(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SensorStage)->Arg(0)->Arg(1)->ArgName("paper");
+BENCHMARK(BM_SensorStage)->ArgsProduct({{0, 1}, {1, 5}})->ArgNames({"paper", "range_m"});
+
+// One step without the lateral line (the vehicle's sensors removed): hull, 10 obstacles, Bullet.
+void BM_StepWithoutSensors(benchmark::State& state) {
+  Model m = ten_obstacle_model();
+  snookie::model::VehicleParams p = m.vehicle.params;
+  p.sensors.clear();
+  snookie::model::finalize(m, p);
+  snookie::sim::Data d = snookie::sim::make_data(m);
+  for (auto _ : state) snookie::sim::step(m, d);
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StepWithoutSensors);
 
 // A 60 s open-loop run among the 10 obstacles; real_time_factor = simulated / wall seconds.
 void BM_Run60s(benchmark::State& state) {
