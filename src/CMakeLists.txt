@@ -1,6 +1,7 @@
 # The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/.
 add_library(snookie_core STATIC
   control/allocation.cc
+  control/autopilot.cc
   control/imu.cc
   control/mixer.cc
   control/open_loop.cc

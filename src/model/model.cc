@@ -15,6 +15,7 @@ void finalize(Model& model, const VehicleParams& params) {
   for (size_t i = 0; i < params.thrusters.size(); ++i) {
     model.thrust_limits[static_cast<Eigen::Index>(i)] = params.thrusters[i].max_force;
   }
+  model.mixer = control::make_mixer(model.vehicle.thruster_matrix, model.thrust_limits);
   model.obstacle_bounds.clear();
   for (const world::Obstacle& o : model.obstacles) {
     model.obstacle_bounds.push_back(world::bounding_sphere(o.shape));

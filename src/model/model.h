@@ -3,9 +3,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "control/autopilot.h"
+#include "control/mixer.h"
 #include "control/open_loop.h"
 #include "flow/flow_model.h"
 #include "math/rotation.h"
@@ -53,6 +56,21 @@ struct SensorSettings {
 };
 const char* integrator_name(SensorSettings::Integrator i);
 
+// A set-point change of the mission at time `t`; unset members keep their value.
+struct SetPointChange {
+  double t = 0;  // [s]
+  std::optional<double> speed, depth, bearing, pitch;  // [m/s], [m], [rad], [rad]
+};
+
+// The closed-loop mission: the autopilot flies these set points (instead of an open-loop
+// schedule) at its own rate.
+struct Mission {
+  bool enabled = false;
+  control::SetPoints initial;
+  std::vector<SetPointChange> changes;  // sorted by t
+  double control_rate = 100;            // [Hz]; the physics step stays m.sim.dt
+};
+
 struct Model {
   std::filesystem::path world_file;   // where it was loaded from (empty when built in code)
   std::filesystem::path vehicle_file;
@@ -64,6 +82,8 @@ struct Model {
   std::vector<world::Obstacle> obstacles;
   std::vector<world::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
   control::Schedule schedule;
+  Mission mission;
+  control::Mixer mixer;               // the autopilot's priority mixer
   SensorSettings sensors;
   SimParams sim;
 };

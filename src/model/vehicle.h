@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "control/autopilot.h"
 #include "hydro/added_mass.h"
 #include "hydro/drag.h"
 #include "math/rotation.h"
@@ -44,6 +45,7 @@ struct VehicleParams {
   double c_side = 0.3;                         // c_sd [-]
   std::vector<Thruster> thrusters;
   std::vector<SensorSpec> sensors;
+  control::AutopilotGains autopilot;  // §V-D PD gains
 };
 
 // A sensor as the flow and sensor stages use it.

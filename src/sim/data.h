@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "control/autopilot.h"
+#include "control/imu.h"
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/model.h"
@@ -61,8 +63,15 @@ struct Data {
   Eigen::VectorXd sensor_resistance;           // [Ω]
   Eigen::VectorXd sensor_voltage;              // U = R·I [V]
 
-  // Stage 4: controller output.
-  Eigen::VectorXd thrust;                      // per-thruster force [N]
+  // Stage 4: controller.
+  control::SetPoints set_points;               // in force now
+  size_t next_change = 0;                      // first Mission::changes entry not yet applied
+  long next_control_step = 0;                  // step at which the controller runs next
+  control::ImuReading imu;                     // the last reading the controller saw
+  control::AutopilotState autopilot;
+  math::Vec6 desired_wrench = math::Vec6::Zero();  // autopilot output, body axes [N, N m]
+  control::Rng rng{0};                         // sensor noise
+  Eigen::VectorXd thrust;                      // per-thruster force [N], held between ticks
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();
   math::Vec6 tau_drag = math::Vec6::Zero();

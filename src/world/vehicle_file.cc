@@ -1,5 +1,7 @@
 #include "world/vehicle_file.h"
 
+#include <utility>
+
 namespace snookie::world {
 namespace {
 
@@ -49,6 +51,22 @@ void read_sensors(MapReader m, model::VehicleParams& p) {
   m.finish();
 }
 
+void read_gains(MapReader m, control::PdGains& g) {
+  m.read("kp", g.kp, Range::kNonNegative, false);
+  m.read("kd", g.kd, Range::kNonNegative, false);
+  m.read("limit", g.limit, Range::kPositive, false);
+  m.finish();
+}
+
+// §V-D PD gains, each loop optional over the defaults of control::AutopilotGains.
+void read_autopilot(MapReader m, control::AutopilotGains& a) {
+  for (auto [key, gains] : {std::pair{"roll", &a.roll}, {"pitch", &a.pitch}, {"yaw", &a.yaw},
+                            {"depth", &a.depth}, {"speed", &a.speed}}) {
+    if (m.has(key)) read_gains(m.map(key), *gains);
+  }
+  m.finish();
+}
+
 }  // namespace
 
 void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
@@ -85,6 +103,7 @@ void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
     }
   }
   if (map.has("sensors")) read_sensors(map.map("sensors"), p);
+  if (map.has("autopilot")) read_autopilot(map.map("autopilot"), p.autopilot);
   map.finish();
 }
 

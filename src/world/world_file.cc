@@ -100,6 +100,47 @@ void read_sensor_settings(MapReader m, model::SensorSettings& s) {
   m.finish();
 }
 
+// The closed-loop mission: initial set points, timed changes, the controller's rate.
+void read_mission(MapReader m, model::Mission& mission) {
+  mission.enabled = true;
+  auto read_set_points = [](MapReader& r, std::optional<double>& speed, std::optional<double>& depth,
+                            std::optional<double>& bearing, std::optional<double>& pitch) {
+    r.read("speed", speed);
+    r.read("depth", depth);
+    std::optional<double> bearing_deg, pitch_deg;
+    r.read("bearing_deg", bearing_deg);
+    r.read("pitch_deg", pitch_deg);
+    if (bearing_deg) bearing = math::deg_to_rad(*bearing_deg);
+    if (pitch_deg) pitch = math::deg_to_rad(*pitch_deg);
+  };
+  model::SetPointChange start;
+  read_set_points(m, start.speed, start.depth, start.bearing, start.pitch);
+  control::SetPoints& sp = mission.initial;
+  sp.speed = start.speed.value_or(sp.speed);
+  sp.depth = start.depth.value_or(sp.depth);
+  sp.bearing = start.bearing.value_or(sp.bearing);
+  sp.pitch = start.pitch.value_or(sp.pitch);
+  m.read("control_rate_hz", mission.control_rate, Range::kPositive, false);
+  if (m.has("changes")) {
+    const std::vector<YAML::Node> items = m.sequence("changes");
+    for (size_t i = 0; i < items.size(); ++i) {
+      MapReader c(items[i], m.file(), m.child_path("changes") + "[" + std::to_string(i) + "]");
+      model::SetPointChange change;
+      c.read("t", change.t, Range::kNonNegative);
+      if (!mission.changes.empty() && change.t < mission.changes.back().t) {
+        c.fail("t", "expected change times in increasing order");
+      }
+      read_set_points(c, change.speed, change.depth, change.bearing, change.pitch);
+      if (!change.speed && !change.depth && !change.bearing && !change.pitch) {
+        c.fail("t", "expected at least one of speed, depth, bearing_deg, pitch_deg with t");
+      }
+      c.finish();
+      mission.changes.push_back(change);
+    }
+  }
+  m.finish();
+}
+
 void read_simulation(MapReader m, model::SimParams& s) {
   m.read("duration", s.duration, Range::kPositive, false);
   m.read("dt", s.dt, Range::kPositive, false);
@@ -206,6 +247,13 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
     MapReader o = top.map("output");
     o.read("record_interval", model.sim.record_interval, Range::kNonNegative, false);
     o.finish();
+  }
+  if (top.has("mission")) {
+    if (top.has("schedule")) top.fail("mission", "give either `mission` (autopilot) or `schedule` (open loop), not both");
+    read_mission(top.map("mission"), model.mission);
+    if (model.mission.control_rate * model.sim.dt > 1) {
+      top.fail("mission", "expected a control rate of at most one tick per physics step");
+    }
   }
   if (top.has("schedule")) {
     model.schedule = read_schedule(top, top.sequence("schedule"), params.thrusters.size());

@@ -1,6 +1,8 @@
 // The resolved world: every value the run used, the vehicle inline, loadable again.
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <utility>
 #include <variant>
 
 #include "world/world_file.h"
@@ -37,6 +39,16 @@ void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
     e << YAML::Key << "max_force" << YAML::Value << t.max_force << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  e << YAML::Key << "autopilot" << YAML::Value << YAML::BeginMap;
+  const control::AutopilotGains& a = p.autopilot;
+  for (auto [key, g] : {std::pair{"roll", &a.roll}, {"pitch", &a.pitch}, {"yaw", &a.yaw},
+                        {"depth", &a.depth}, {"speed", &a.speed}}) {
+    e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "kp"
+      << YAML::Value << g->kp << YAML::Key << "kd" << YAML::Value << g->kd;
+    if (std::isfinite(g->limit)) e << YAML::Key << "limit" << YAML::Value << g->limit;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
   if (!p.sensors.empty()) {
     e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap << YAML::Key << "array"
       << YAML::Value << YAML::BeginSeq;
@@ -128,6 +140,28 @@ std::string resolved_world_yaml(const model::Model& m) {
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "record_interval"
     << YAML::Value << m.sim.record_interval << YAML::EndMap;
 
+  if (m.mission.enabled) {
+    const control::SetPoints& sp = m.mission.initial;
+    e << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "speed" << YAML::Value << sp.speed;
+    e << YAML::Key << "depth" << YAML::Value << sp.depth;
+    e << YAML::Key << "bearing_deg" << YAML::Value << math::rad_to_deg(sp.bearing);
+    e << YAML::Key << "pitch_deg" << YAML::Value << math::rad_to_deg(sp.pitch);
+    e << YAML::Key << "control_rate_hz" << YAML::Value << m.mission.control_rate;
+    if (!m.mission.changes.empty()) {
+      e << YAML::Key << "changes" << YAML::Value << YAML::BeginSeq;
+      for (const model::SetPointChange& c : m.mission.changes) {
+        e << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << c.t;
+        if (c.speed) e << YAML::Key << "speed" << YAML::Value << *c.speed;
+        if (c.depth) e << YAML::Key << "depth" << YAML::Value << *c.depth;
+        if (c.bearing) e << YAML::Key << "bearing_deg" << YAML::Value << math::rad_to_deg(*c.bearing);
+        if (c.pitch) e << YAML::Key << "pitch_deg" << YAML::Value << math::rad_to_deg(*c.pitch);
+        e << YAML::EndMap;
+      }
+      e << YAML::EndSeq;
+    }
+    e << YAML::EndMap;
+  }
   if (!m.schedule.pieces.empty()) {
     e << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
     const char* keys[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};

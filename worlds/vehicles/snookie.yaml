@@ -43,3 +43,14 @@ sensors:
     - {name: down_right,   polar_deg: 45, azimuth_deg: 247.5}
     - {name: down_left,    polar_deg: 45, azimuth_deg: 292.5}
     - {name: left_down,    polar_deg: 45, azimuth_deg: 337.5}
+# §V-D PD gains (the paper names the controllers, not their gains). Chosen for the linearised
+# loops: yaw and pitch μ66 ψ̈ = -kd ψ̇ + kp e with μ66 = 1.644 kg m² give ωn = 1.1 rad/s,
+# ζ = 0.69; depth with μ33 = 51.6 kg gives ωn = 0.62 rad/s, ζ = 0.62; roll (no added mass,
+# Ixx = 0.239 kg m²) ωn = 2.0 rad/s, ζ = 0.51; speed: a 0.7 s time constant. limit: the
+# largest output [N m or N] each loop may ask for.
+autopilot:
+  roll:  {kp: 1.0,  kd: 0.5,  limit: 2.0}
+  pitch: {kp: 2.0,  kd: 2.5,  limit: 3.0}
+  yaw:   {kp: 2.0,  kd: 2.5,  limit: 3.0}
+  depth: {kp: 20.0, kd: 40.0, limit: 12.0}
+  speed: {kp: 50.0, kd: 0.0,  limit: 28.0}
