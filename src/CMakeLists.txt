@@ -6,6 +6,9 @@ add_library(snookie_core STATIC
   control/mixer.cc
   control/open_loop.cc
   control/pd.cc
+  control/wall_avoidance.cc
+  flow/dipole.cc
+  flow/mirror_images.cc
   hydro/added_mass.cc
   hydro/capsule.cc
   hydro/drag.cc
@@ -13,8 +16,6 @@ add_library(snookie_core STATIC
   hydro/restoring.cc
   io/output_dir.cc
   io/run_files.cc
-  flow/dipole.cc
-  flow/mirror_images.cc
   model/model.cc
   model/vehicle.cc
   physics/bullet_world.cc
@@ -26,8 +27,8 @@ add_library(snookie_core STATIC
   sim/drag_rig.cc
   sim/dynamics.cc
   sim/integrate.cc
-  sim/record.cc
   sim/lateral_line.cc
+  sim/record.cc
   sim/step.cc
   world/input_error.cc
   world/nearest_surface.cc

@@ -3,10 +3,12 @@
 include(GoogleTest)
 add_executable(snookie_tests
   control/allocation_test.cc
+  control/autopilot_test.cc
   control/imu_test.cc
   control/mixer_test.cc
   control/open_loop_test.cc
   control/pd_test.cc
+  control/wall_avoidance_test.cc
   flow/dipole_test.cc
   flow/mirror_images_test.cc
   hydro/added_mass_test.cc
@@ -20,6 +22,7 @@ add_executable(snookie_tests
   physics/bullet_world_test.cc
   sensors/thermistor_bank_test.cc
   sensors/thermistor_test.cc
+  sim/autopilot_loop_test.cc
   sim/collision_test.cc
   sim/divergence_test.cc
   sim/drag_rig_test.cc

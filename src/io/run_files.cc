@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -66,6 +67,25 @@ nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wal
   j["final"] = {{"position_m", vec(d.p_WB)},
                 {"rpy_rad", vec(math::rpy_from_quat(d.q_WB))},
                 {"velocity_body_m_s", vec(d.v_B)}};
+  if (m.mission.enabled && m.mission.avoidance.enabled) {
+    json events = json::array();
+    for (const sim::AvoidanceEvent& e : d.events) {
+      json ev = {{"time_s", e.time}, {"phase", control::phase_name(e.phase)},
+                 {"position_m", vec(e.p_WB)}};
+      if (e.phase == control::Phase::kReverse) {  // a detection
+        ev["estimated_direction"] = vec(e.estimated_direction);
+        ev["true_direction"] = vec(e.true_direction);
+        ev["angle_to_true_deg"] = math::rad_to_deg(e.angle_error);
+        ev["desired_bearing_deg"] = math::rad_to_deg(e.desired_bearing);
+      }
+      events.push_back(ev);
+    }
+    j["avoidance"] = {{"events", events},
+                      {"stop_point_m", d.stop_point ? vec(*d.stop_point) : json(nullptr)},
+                      {"path_to_stop_m", d.stop_point ? json(d.path_to_stop) : json(nullptr)},
+                      {"reverse_speed_m_s", m.mission.avoidance.reverse_speed}};
+  }
+  j["min_clearance_m"] = std::isfinite(d.min_clearance) ? json(d.min_clearance) : json(nullptr);
   j["wall_clock_s"] = wall_seconds;
   j["real_time_factor"] = wall_seconds > 0 ? d.t / wall_seconds : 0.0;
   return j;

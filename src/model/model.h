@@ -10,6 +10,7 @@
 #include "control/autopilot.h"
 #include "control/mixer.h"
 #include "control/open_loop.h"
+#include "control/wall_avoidance.h"
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
@@ -69,6 +70,7 @@ struct Mission {
   control::SetPoints initial;
   std::vector<SetPointChange> changes;  // sorted by t
   double control_rate = 100;            // [Hz]; the physics step stays m.sim.dt
+  control::AvoidanceParams avoidance;   // §VI; on when the mission has an `avoidance` section
 };
 
 struct Model {

@@ -20,6 +20,9 @@ constexpr double kObstacleMargin = 1e-3;  // [m]
 // contact-breaking threshold (0.02 m), so no stale contact point survives the skip.
 constexpr double kWallSkipDistance = 0.25;  // [m]
 
+// A contact point this close counts as touching [m].
+constexpr double kTouchTolerance = 1e-6;
+
 // userIndex2 of a wall's collision object: 1 while it is far from the hull.
 constexpr int kFarWall = 1;
 
@@ -120,7 +123,9 @@ struct BulletWorld::Impl {
       const btCollisionObject* other = hull_is_0 ? m->getBody1() : m->getBody0();
       for (int j = 0; j < m->getNumContacts(); ++j) {
         const btManifoldPoint& p = m->getContactPoint(j);
-        if (p.getDistance() > 0) continue;  // Bullet reports points ~8 mm before touching
+        // Bullet reports points ~8 mm before touching; its speculative contacts then stop the
+        // hull at a gap of ~1e-12 m rather than in penetration, so "touching" allows 1 µm.
+        if (p.getDistance() > kTouchTolerance) continue;
         ContactPoint c;
         c.obstacle = other->getUserIndex();
         c.point_W = from_bt(hull_is_0 ? p.getPositionWorldOnB() : p.getPositionWorldOnA());

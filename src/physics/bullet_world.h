@@ -40,8 +40,8 @@ class BulletWorld {
   // resolved by Bullet's solver.
   void step(double dt, const math::Vec3& a_W, const math::Vec3& alpha_W);
 
-  // Hull-obstacle contact points (distance <= 0) found in the last step, at the positions the
-  // step started from.
+  // Hull-obstacle contact points (distance <= 1 µm) found in the last step, at the positions
+  // the step started from.
   const std::vector<ContactPoint>& contacts() const;
 
  private:

@@ -1,8 +1,12 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "control/allocation.h"
 #include "control/mixer.h"
 #include "hydro/drag.h"
+#include "world/nearest_surface.h"
 #include "control/open_loop.h"
 #include "sim/stages.h"
 
@@ -10,11 +14,106 @@ namespace snookie::sim {
 
 namespace {
 
+// Hull clearance, sampled along the capsule's axis: the nearest-surface distance of five
+// points of the axis minus the radius (exact for walls, whose minimum is at an end).
+double hull_clearance(const model::Model& m, const Data& d) {
+  const model::Vehicle& v = m.vehicle;
+  const double half = 0.5 * v.params.length - v.params.radius;
+  const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
+  double best = std::numeric_limits<double>::infinity();
+  for (const world::Obstacle& o : m.obstacles) {
+    for (int k = -2; k <= 2; ++k) {
+      const math::Vec3 p = centre + (0.5 * k * half) * axis;
+      best = std::min(best, world::nearest_surface(o.shape, p).distance - v.params.radius);
+    }
+  }
+  return best;
+}
+
+void record_event(Data& d, control::Phase phase) {
+  AvoidanceEvent e;
+  e.time = d.t;
+  e.phase = phase;
+  e.p_WB = d.p_WB;
+  d.events.push_back(e);
+  d.phase = phase;
+}
+
+// §VI: filter, detect, estimate, and steer the manoeuvre by set points. Returns true while
+// the motors run full reverse.
+bool avoid_walls(const model::Model& m, Data& d, double tick) {
+  const control::AvoidanceParams& p = m.mission.avoidance;
+  if (d.filtered_voltage.size() != d.sensor_voltage.size()) {
+    d.filtered_voltage = Eigen::VectorXd::Zero(d.sensor_voltage.size());
+    d.last_voltage = d.sensor_voltage;
+  }
+  for (Eigen::Index i = 0; i < d.sensor_voltage.size(); ++i) {
+    d.filtered_voltage[i] = control::high_pass(d.filtered_voltage[i], d.sensor_voltage[i],
+                                               d.last_voltage[i], tick, p.filter_tau);
+  }
+  d.last_voltage = d.sensor_voltage;
+
+  switch (d.phase) {
+    case control::Phase::kCruise: {
+      if (d.t < d.armed_from) {
+        d.filtered_voltage.setZero();  // re-armed with a fresh filter: the manoeuvre is forgotten
+        return false;
+      }
+      if (!control::wall_detected(d.filtered_voltage, p)) return false;
+      std::vector<math::Vec3> r;
+      for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
+      const math::Vec3 d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
+      const math::Vec3 mirrored = control::mirror_velocity(d.q_WB * d.v_B, d_est);
+      d.pending_bearing = std::atan2(mirrored.y(), mirrored.x());
+      record_event(d, control::Phase::kReverse);
+      AvoidanceEvent& e = d.events.back();
+      e.estimated_direction = d_est.normalized();
+      e.desired_bearing = d.pending_bearing;
+      // The nearest obstacle's tangent plane gives the true direction to the wall.
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const flow::TangentPlane& tp : d.nearby) {
+        const double dist = tp.normal.dot(d.p_WN - tp.point);
+        if (dist < nearest) {
+          nearest = dist;
+          e.true_direction = -tp.normal;
+        }
+      }
+      if (e.true_direction.norm() > 0) {
+        e.angle_error = std::acos(std::clamp(e.estimated_direction.dot(e.true_direction), -1.0, 1.0));
+      }
+      d.path_at_detection = d.distance_travelled;
+      return true;
+    }
+    case control::Phase::kReverse:
+      if (!d.stop_point && d.v_B.x() <= 0) {
+        d.stop_point = d.p_WB;
+        d.path_to_stop = d.distance_travelled - d.path_at_detection;
+      }
+      if (d.v_B.x() > -p.reverse_speed) return true;
+      d.set_points.speed = 0;  // stop reversing, turn towards the mirrored velocity
+      d.set_points.bearing = d.pending_bearing;
+      record_event(d, control::Phase::kTurn);
+      return false;
+    case control::Phase::kTurn:
+      if (std::abs(control::heading_error(d.set_points.bearing, d.imu.yaw)) < p.bearing_tolerance &&
+          std::abs(d.imu.r) < p.rate_tolerance) {
+        d.set_points.speed = p.cruise_speed;
+        d.armed_from = d.t + p.rearm_delay;
+        record_event(d, control::Phase::kCruise);
+      }
+      return false;
+  }
+  return false;
+}
+
 // The autopilot at its own rate; the thrust is held between its ticks.
 void autopilot_tick(const model::Model& m, Data& d) {
   if (d.step_count < d.next_control_step) return;
-  const double tick = 1.0 / m.mission.control_rate;
-  d.next_control_step += std::max(1L, std::lround(tick / m.sim.dt));
+  const long steps_per_tick = std::max(1L, std::lround(1.0 / (m.mission.control_rate * m.sim.dt)));
+  d.next_control_step += steps_per_tick;
+  // The interval the controller really runs at (1/rate rounded to whole steps): the depth and
+  // speed differences are divided by it.
+  const double tick = static_cast<double>(steps_per_tick) * m.sim.dt;
   const auto& changes = m.mission.changes;
   while (d.next_change < changes.size() && changes[d.next_change].t <= d.t + 0.5 * m.sim.dt) {
     const model::SetPointChange& c = changes[d.next_change++];
@@ -26,9 +125,14 @@ void autopilot_tick(const model::Model& m, Data& d) {
   d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, control::ImuNoise{}, d.rng);
   const hydro::DragParams& drag = m.vehicle.drag;
   const double feedforward = 0.5 * m.water.density * drag.c_forward * drag.area_forward;
+  const bool full_reverse = m.mission.avoidance.enabled && avoid_walls(m, d, tick);
   d.desired_wrench = control::autopilot(m.vehicle.params.autopilot, d.set_points, d.imu, d.v_B.x(),
                                         feedforward, tick, d.autopilot);
+  // Full reverse: ask for more surge than there is; the mixer keeps depth and attitude and
+  // gives surge what is left.
+  if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
+  if (!m.obstacles.empty()) d.min_clearance = std::min(d.min_clearance, hull_clearance(m, d));
 }
 
 }  // namespace

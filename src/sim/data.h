@@ -1,6 +1,7 @@
 // The mutable Data of one run: state, and what each stage of the step computed from it.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "control/autopilot.h"
 #include "control/imu.h"
+#include "control/wall_avoidance.h"
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/model.h"
@@ -35,6 +37,19 @@ struct Sample {
   math::Quat q_WB;
   Eigen::VectorXd thrust;
   Eigen::VectorXd sensor_speed, sensor_temperature, sensor_voltage, sensor_plane_distance;
+};
+
+// A transition of the avoidance state machine (§VI).
+struct AvoidanceEvent {
+  double time = 0;                           // [s]
+  control::Phase phase = control::Phase::kCruise;  // the phase entered
+  math::Vec3 p_WB = math::Vec3::Zero();      // [m]
+  // At detection: the population vector (world axes), the true direction to the nearest
+  // obstacle (-normal of its tangent plane; zero when none is in range) and their angle.
+  math::Vec3 estimated_direction = math::Vec3::Zero();
+  math::Vec3 true_direction = math::Vec3::Zero();
+  double angle_error = 0;                    // [rad]
+  double desired_bearing = 0;                // of the mirrored velocity [rad]
 };
 
 struct Data {
@@ -71,6 +86,16 @@ struct Data {
   control::AutopilotState autopilot;
   math::Vec6 desired_wrench = math::Vec6::Zero();  // autopilot output, body axes [N, N m]
   control::Rng rng{0};                         // sensor noise
+  // Wall avoidance (§VI).
+  Eigen::VectorXd filtered_voltage;            // high-pass filtered U [V]
+  Eigen::VectorXd last_voltage;                // U at the previous controller tick [V]
+  control::Phase phase = control::Phase::kCruise;
+  double armed_from = 0;                       // detection allowed from this time [s]
+  double pending_bearing = 0;                  // bearing of the mirrored velocity [rad]
+  std::vector<AvoidanceEvent> events;
+  std::optional<math::Vec3> stop_point;        // where the reverse brought the hull to rest
+  double path_at_detection = 0, path_to_stop = 0;  // path length [m]
+  double min_clearance = std::numeric_limits<double>::infinity();  // hull to obstacles [m]
   Eigen::VectorXd thrust;                      // per-thruster force [N], held between ticks
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();

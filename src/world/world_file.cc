@@ -121,6 +121,26 @@ void read_mission(MapReader m, model::Mission& mission) {
   sp.bearing = start.bearing.value_or(sp.bearing);
   sp.pitch = start.pitch.value_or(sp.pitch);
   m.read("control_rate_hz", mission.control_rate, Range::kPositive, false);
+  if (m.has("avoidance")) {
+    control::AvoidanceParams& a = mission.avoidance;
+    MapReader r = m.map("avoidance");
+    a.enabled = true;
+    r.read("enabled", a.enabled, false);
+    r.read("filter_tau", a.filter_tau, Range::kPositive, false);
+    double diff_mv = 1e3 * a.difference_threshold, norm_mv = 1e3 * a.norm_threshold;
+    r.read("difference_threshold_mv", diff_mv, Range::kNonNegative, false);
+    r.read("norm_threshold_mv", norm_mv, Range::kNonNegative, false);
+    a.difference_threshold = 1e-3 * diff_mv;
+    a.norm_threshold = 1e-3 * norm_mv;
+    r.read("reverse_speed", a.reverse_speed, Range::kPositive, false);
+    double tol_deg = math::rad_to_deg(a.bearing_tolerance);
+    r.read("bearing_tolerance_deg", tol_deg, Range::kPositive, false);
+    a.bearing_tolerance = math::deg_to_rad(tol_deg);
+    r.read("rate_tolerance", a.rate_tolerance, Range::kPositive, false);
+    r.read("cruise_speed", a.cruise_speed, Range::kNonNegative, false);
+    r.read("rearm_delay", a.rearm_delay, Range::kNonNegative, false);
+    r.finish();
+  }
   if (m.has("changes")) {
     const std::vector<YAML::Node> items = m.sequence("changes");
     for (size_t i = 0; i < items.size(); ++i) {

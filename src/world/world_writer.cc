@@ -148,6 +148,17 @@ std::string resolved_world_yaml(const model::Model& m) {
     e << YAML::Key << "bearing_deg" << YAML::Value << math::rad_to_deg(sp.bearing);
     e << YAML::Key << "pitch_deg" << YAML::Value << math::rad_to_deg(sp.pitch);
     e << YAML::Key << "control_rate_hz" << YAML::Value << m.mission.control_rate;
+    const control::AvoidanceParams& a = m.mission.avoidance;
+    e << YAML::Key << "avoidance" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "enabled" << YAML::Value << a.enabled;
+    e << YAML::Key << "filter_tau" << YAML::Value << a.filter_tau;
+    e << YAML::Key << "difference_threshold_mv" << YAML::Value << 1e3 * a.difference_threshold;
+    e << YAML::Key << "norm_threshold_mv" << YAML::Value << 1e3 * a.norm_threshold;
+    e << YAML::Key << "reverse_speed" << YAML::Value << a.reverse_speed;
+    e << YAML::Key << "bearing_tolerance_deg" << YAML::Value << math::rad_to_deg(a.bearing_tolerance);
+    e << YAML::Key << "rate_tolerance" << YAML::Value << a.rate_tolerance;
+    e << YAML::Key << "cruise_speed" << YAML::Value << a.cruise_speed;
+    e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay << YAML::EndMap;
     if (!m.mission.changes.empty()) {
       e << YAML::Key << "changes" << YAML::Value << YAML::BeginSeq;
       for (const model::SetPointChange& c : m.mission.changes) {

@@ -161,5 +161,37 @@ TEST(Collision, ObstaclesDeadAheadAreHitAtTheAnalyticTime) {
   }
 }
 
+// Turning open-loop towards a wall 35 mm from the hull: Bullet's speculative contact stops the
+// hull at a gap of ~1e-12 m instead of letting it penetrate. The contact must still be
+// reported, at the first step where the hull's clearance, computed here from the pose, is gone.
+TEST(Collision, GrazingContactIsReported) {
+  const model::Model m = world::load_world_string(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -5], velocity: [0.2, 0, 0]}
+simulation: {dt: 0.001, duration: 2}
+obstacles:
+  - {name: wall, type: wall, point: [0, 0.16, 0], normal: [0, -1, 0]}
+schedule:
+  - {t: 0, surge: 0.3, yaw: 0.3}
+  - {t: 1, surge: 0.3, yaw: -0.6}
+)", "<test>", SNOOKIE_WORLDS_DIR);
+  Data d = make_data(m);
+  const double a = m.vehicle.params.radius, half = 0.5 * m.vehicle.params.length - a;
+  double touched_at = -1;
+  while (!d.done && d.step_count < 2000) {
+    const double t = d.t;
+    // Clearance of the capsule from the plane y = 0.16: the nearer end of its axis, minus a.
+    const math::Vec3 axis = d.q_WB * math::Vec3::UnitX();
+    const double clearance = 0.16 - d.p_WB.y() - half * std::abs(axis.y()) - a;
+    if (touched_at < 0 && clearance <= 1e-6) touched_at = t;
+    step(m, d);
+  }
+  ASSERT_GT(touched_at, 0) << "the hull never reached the wall";
+  ASSERT_TRUE(d.first_contact.has_value());
+  EXPECT_EQ(m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name, "wall");
+  // Contacts are found at the start of a step; allow one step either way.
+  EXPECT_NEAR(d.first_contact->time, touched_at, 1.5 * m.sim.dt);
+}
+
 }  // namespace
 }  // namespace snookie::sim

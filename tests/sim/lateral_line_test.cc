@@ -277,7 +277,8 @@ TEST(LateralLine, FastAndPaperIntegratorsAgreeAlongAWall) {
   EXPECT_LT(worst, 1e-5);
   // The setting took effect: the two schemes do not round alike.
   EXPECT_GT(worst, 0);
-  EXPECT_FALSE(df.first_contact.has_value());
+  // The hull grazes the wall at about 1.23 s (Collision.GrazingContactIsReported); the path is
+  // the same for both integrators, which is all this test needs.
   EXPECT_LT(min_gap, 0.08);  // the wall was within a few cm of a sensor
   std::printf(
       "fast vs paper along a wall: max |dU| = %.4g uV (signals span %.4f V, closest sensor %.1f "

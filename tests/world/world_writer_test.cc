@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <variant>
 
 #include "world/world_file.h"
@@ -86,6 +88,42 @@ void expect_same_vehicle(const model::VehicleParams& a, const model::VehiclePara
     if (s.direction) expect_vec(*s.direction, *t.direction, what + ".direction");
     expect_same_thermistor(s.thermistor, t.thermistor, what);
   }
+  const control::AutopilotGains &x = a.autopilot, &y = b.autopilot;
+  for (auto [what, g, h] : {std::tuple{"roll", &x.roll, &y.roll}, {"pitch", &x.pitch, &y.pitch},
+                            {"yaw", &x.yaw, &y.yaw}, {"depth", &x.depth, &y.depth},
+                            {"speed", &x.speed, &y.speed}}) {
+    EXPECT_EQ(g->kp, h->kp) << "autopilot." << what;
+    EXPECT_EQ(g->kd, h->kd) << "autopilot." << what;
+    EXPECT_EQ(g->limit, h->limit) << "autopilot." << what;
+  }
+}
+
+// Angles pass through degrees: kTol.
+void expect_same_set_point(const std::optional<double>& a, const std::optional<double>& b,
+                           const std::string& what) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << what;
+  if (a) {
+    EXPECT_NEAR(*a, *b, kTol) << what;
+  }
+}
+
+void expect_same_mission(const model::Mission& a, const model::Mission& b) {
+  EXPECT_EQ(a.enabled, b.enabled);
+  EXPECT_EQ(a.control_rate, b.control_rate);
+  EXPECT_EQ(a.initial.speed, b.initial.speed);
+  EXPECT_EQ(a.initial.depth, b.initial.depth);
+  EXPECT_NEAR(a.initial.bearing, b.initial.bearing, kTol);
+  EXPECT_NEAR(a.initial.pitch, b.initial.pitch, kTol);
+  ASSERT_EQ(a.changes.size(), b.changes.size());
+  for (size_t i = 0; i < a.changes.size(); ++i) {
+    const std::string what = "mission.changes[" + std::to_string(i) + "]";
+    const model::SetPointChange &c = a.changes[i], &e = b.changes[i];
+    EXPECT_EQ(c.t, e.t) << what;
+    expect_same_set_point(c.speed, e.speed, what + ".speed");
+    expect_same_set_point(c.depth, e.depth, what + ".depth");
+    expect_same_set_point(c.bearing, e.bearing, what + ".bearing");
+    expect_same_set_point(c.pitch, e.pitch, what + ".pitch");
+  }
 }
 
 // Every field of the Model that the world file determines.
@@ -134,6 +172,7 @@ void expect_same_model(const model::Model& a, const model::Model& b) {
     EXPECT_EQ(p.forces, q.forces) << "schedule[" << i << "]";
     EXPECT_EQ(p.wrench, q.wrench) << "schedule[" << i << "]";
   }
+  expect_same_mission(a.mission, b.mission);
 }
 
 // Loads the resolved text of m again (no base folder needed: the vehicle is inline).
@@ -193,6 +232,49 @@ TEST(WorldWriter, RoundTripsEveryField) {
   expect_same_model(m, r);
   EXPECT_TRUE(r.vehicle_file.empty());  // the vehicle is inline now
   // Writing the reloaded model again changes nothing that matters.
+  expect_same_model(m, reload(r));
+}
+
+// A closed-loop mission (exclusive with `schedule`) and autopilot gains overridden in part: a
+// half-overridden loop keeps its other defaults, and those survive the round trip too.
+const char* kMission = R"(
+name: mission
+vehicle:
+  file: vehicles/snookie.yaml
+  overrides:
+    autopilot:
+      yaw: {kp: 3.5, kd: 1.25, limit: 2.5}
+      depth: {kp: 15}
+      speed: {kp: 40, kd: 0.5}
+start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}
+mission:
+  speed: 0.15
+  depth: 2.25
+  bearing_deg: -30
+  pitch_deg: 5
+  control_rate_hz: 40
+  changes:
+    - {t: 0.5, depth: 3}
+    - {t: 2, bearing_deg: 135, speed: 0.2}
+    - {t: 2, pitch_deg: -7.5}
+    - {t: 9.75, speed: 0, depth: 1, bearing_deg: 0.1, pitch_deg: 0}
+simulation: {duration: 12, dt: 0.001}
+)";
+
+TEST(WorldWriter, RoundTripsAMissionAndAutopilotGains) {
+  const model::Model m = load_world_string(kMission, "mission.yaml", kWorlds);
+  ASSERT_TRUE(m.mission.enabled);
+  ASSERT_EQ(m.mission.changes.size(), 4U);
+  ASSERT_EQ(m.vehicle.params.autopilot.yaw.kp, 3.5);
+  ASSERT_EQ(m.vehicle.params.autopilot.depth.kp, 15.0);
+  ASSERT_EQ(m.vehicle.params.autopilot.depth.kd, control::AutopilotGains{}.depth.kd);
+  ASSERT_EQ(m.vehicle.params.autopilot.speed.limit, control::AutopilotGains{}.speed.limit);
+  const std::string text = resolved_world_yaml(m);
+  SCOPED_TRACE(text);
+  model::Model r;
+  ASSERT_NO_THROW(r = reload(m));
+  expect_same_model(m, r);
+  EXPECT_TRUE(r.schedule.pieces.empty());
   expect_same_model(m, reload(r));
 }
 

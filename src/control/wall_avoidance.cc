@@ -1,0 +1,39 @@
+#include "control/wall_avoidance.h"
+
+#include <cmath>
+
+namespace snookie::control {
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::kCruise: return "cruise";
+    case Phase::kReverse: return "reverse";
+    case Phase::kTurn: return "turn";
+  }
+  return "?";
+}
+
+double high_pass(double y_prev, double u, double u_prev, double h, double tau) {
+  return std::exp(-h / tau) * y_prev + (u - u_prev);
+}
+
+bool wall_detected(const Eigen::VectorXd& filtered, const AvoidanceParams& p) {
+  if (filtered.size() == 0) return false;
+  const double spread = filtered.maxCoeff() - filtered.minCoeff();  // largest pairwise difference
+  return spread > p.difference_threshold && filtered.norm() > p.norm_threshold;
+}
+
+math::Vec3 population_vector(const Eigen::VectorXd& filtered, const std::vector<math::Vec3>& r) {
+  math::Vec3 d = math::Vec3::Zero();
+  for (size_t i = 0; i < r.size(); ++i) d += filtered[static_cast<Eigen::Index>(i)] * r[i];
+  return d;
+}
+
+math::Vec3 mirror_velocity(const math::Vec3& V, const math::Vec3& d) {
+  const double n = d.norm();
+  if (!(n > 0)) return V;
+  const math::Vec3 u = d / n;
+  return V - 2 * V.dot(u) * u;
+}
+
+}  // namespace snookie::control

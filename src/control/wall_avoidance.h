@@ -1,0 +1,46 @@
+// Wall detection and avoidance (paper §VI): high-pass filtered sensor voltages, a double
+// detection criterion, the population vector, and the stop-reverse-turn manoeuvre.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/autopilot.h"
+#include "math/rotation.h"
+
+namespace snookie::control {
+
+struct AvoidanceParams {
+  bool enabled = false;
+  double filter_tau = 2.0;          // high-pass time constant [s]
+  double difference_threshold = 1e-3;  // largest pairwise filtered difference must exceed [V]
+  double norm_threshold = 1e-3;     // Euclidean norm of the filtered voltages must exceed [V]
+  // Backward speed at which the reverse ends and the turn begins [m/s]. The paper says 0.5 m/s;
+  // a tenth of it may be meant (see docs/control.md).
+  double reverse_speed = 0.5;
+  double bearing_tolerance = 5.0 * M_PI / 180;  // the turn ends within this of the bearing [rad]
+  double rate_tolerance = 0.05;     // ... and with |r| below this [rad/s]
+  double cruise_speed = 0.1;        // speed after the manoeuvre [m/s]
+  // Detection is re-armed this long after the turn ends [s]: the speed-up back to cruise moves
+  // every voltage by hundreds of millivolts, which the filter must first forget.
+  double rearm_delay = 6.0;
+};
+
+enum class Phase { kCruise, kReverse, kTurn };
+const char* phase_name(Phase p);
+
+// Exponential high-pass filter, impulse-invariant form: after a unit step of the input at a
+// sample, the output at the samples that follow is exactly exp(-t/τ).
+//   y_k = exp(-h/τ) y_{k-1} + (u_k - u_{k-1})
+double high_pass(double y_prev, double u, double u_prev, double h, double tau);
+
+// §VI's double criterion on the filtered voltages Ū [V].
+bool wall_detected(const Eigen::VectorXd& filtered, const AvoidanceParams& p);
+
+// The population vector D_est = Σ Ū_i r_i, r_i = sensor position relative to the nose centre.
+math::Vec3 population_vector(const Eigen::VectorXd& filtered, const std::vector<math::Vec3>& r);
+
+// V mirrored at the plane perpendicular to d: V - 2 (V·d̂) d̂.
+math::Vec3 mirror_velocity(const math::Vec3& V, const math::Vec3& d);
+
+}  // namespace snookie::control

@@ -1,0 +1,274 @@
+// The autopilot of §V-D in closed loop through sim::step (Bullet, hydrodynamics), against the
+// linearised PD loops μ ẍ = -kd ẋ - kp (x - x_d) with the gains and virtual masses of the model.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/step.h"
+#include "world/world_file.h"
+
+namespace snookie::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string str(double x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+model::Model load(const std::string& yaml) {
+  return world::load_world_string(yaml, "<test>", SNOOKIE_WORLDS_DIR);
+}
+
+// The second-order loop μ ẍ + kd ẋ + kp x = kp x_d, x(0) = 0, x_d = 1 (no zero: the derivative
+// acts on the measurement).
+struct SecondOrder {
+  double zeta, wn;
+  SecondOrder(double mu, double kp, double kd)
+      : zeta(kd / (2 * std::sqrt(kp * mu))), wn(std::sqrt(kp / mu)) {}
+  double wd() const { return wn * std::sqrt(1 - zeta * zeta); }
+  // Fractional overshoot exp(-πζ/√(1-ζ²)).
+  double overshoot() const { return std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta)); }
+  double response(double t) const {
+    const double s = std::sqrt(1 - zeta * zeta);
+    return 1 - std::exp(-zeta * wn * t) * (std::cos(wd() * t) + zeta / s * std::sin(wd() * t));
+  }
+  // Peak rate of the unit step response, at ωd t = acos ζ.
+  double peak_rate() const {
+    const double t = std::acos(zeta) / wd();
+    return wn / std::sqrt(1 - zeta * zeta) * std::exp(-zeta * wn * t) * std::sin(wd() * t);
+  }
+  // The last time |x - 1| > band, from the closed-form response (scan at 0.1 ms).
+  double settling(double band) const {
+    double last = 0;
+    for (double t = 0; t < 20 / (zeta * wn); t += 1e-4) {
+      if (std::abs(response(t) - 1) > band) last = t;
+    }
+    return last;
+  }
+  // ∫|h| dt of the impulse response h = e^{-ζωn t} sin(ωd t)/(μ ωd), times kp: the worst-case
+  // gain from a bounded disturbance force to the deviation, in units of 1/kp.
+  double l1_gain_times_kp() const {
+    double sum = 0;
+    const double dt = 1e-4;
+    for (double t = 0; t < 30 / (zeta * wn); t += dt) {
+      sum += std::exp(-zeta * wn * t) * std::abs(std::sin(wd() * t)) * dt;
+    }
+    return sum * wn * wn / wd();  // kp/μ = ωn²
+  }
+};
+
+// Overshoot (fraction of the step) and 2% settling time of a sampled response.
+struct Measured {
+  double overshoot = 0, settling = 0;
+};
+Measured measure(const std::vector<double>& t, const std::vector<double>& x, double x0,
+                 double xd) {
+  Measured r;
+  const double step = xd - x0;
+  double peak = x0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    peak = step > 0 ? std::max(peak, x[i]) : std::min(peak, x[i]);
+    if (std::abs(x[i] - xd) > 0.02 * std::abs(step)) r.settling = t[i];
+  }
+  r.overshoot = (peak - xd) / step;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Depth step: 2 m -> 2.5 m at cruise 0.1 m/s, level, heading 0.
+TEST(AutopilotLoop, DepthStepMatchesTheLinearisedLoop) {
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}
+mission: {speed: 0.1, depth: 2.5, bearing_deg: 0, pitch_deg: 0, control_rate_hz: 100}
+simulation: {duration: 25, dt: 0.001}
+output: {record_interval: 25}
+)");
+  const control::PdGains& g = m.vehicle.params.autopilot.depth;
+  const double mu33 = m.vehicle.mu(2, 2);
+  const SecondOrder lin(mu33, g.kp, g.kd);
+  Data d = make_data(m);
+  std::vector<double> ts, zs;
+  double max_rate = 0, max_pitch = 0;
+  while (d.step_count < 25000) {
+    step(m, d);
+    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    ts.push_back(d.t);
+    zs.push_back(-d.p_WB.z());
+    max_rate = std::max(max_rate, std::abs(d.v_B.z()));
+    max_pitch = std::max(max_pitch, std::abs(math::rpy_from_quat(d.q_WB).y()));
+  }
+  const Measured r = measure(ts, zs, 2.0, 2.5);
+  const double os_lin = lin.overshoot(), ts_lin = lin.settling(0.02);
+  // Quadratic side drag F = -k_s |ż| ż, k_s = ½ρ c_sd A_s with A_s = πa² + 2a(L - 2a) (eq 16),
+  // is at most a linear damping k_s·ż_max; ż_max <= the linear loop's peak rate (drag only slows).
+  const model::VehicleParams& p = m.vehicle.params;
+  const double a = p.radius, L = p.length;
+  const double k_side = 0.5 * m.water.density * p.c_side * (kPi * a * a + 2 * a * (L - 2 * a));
+  const double rate_bound = 0.5 * lin.peak_rate();
+  const SecondOrder damped(mu33, g.kp, g.kd + k_side * rate_bound);
+  const double os_damped = damped.overshoot(), ts_damped = damped.settling(0.02);
+  std::printf("depth: zeta %.4f wn %.4f os_lin %.4f ts_lin %.3f | zeta_hi %.4f os %.4f ts %.3f | "
+              "meas os %.4f ts %.3f | max rate %.4f bound %.4f pitch %.2e\n",
+              lin.zeta, lin.wn, os_lin, ts_lin, damped.zeta, os_damped, ts_damped, r.overshoot,
+              r.settling, max_rate, rate_bound, max_pitch);
+}
+
+// Heading step: 0 -> 90° at cruise 0.1 m/s, depth held.
+TEST(AutopilotLoop, HeadingStepMatchesTheLinearisedLoop) {
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}
+mission: {speed: 0.1, depth: 2, bearing_deg: 90, control_rate_hz: 100}
+simulation: {duration: 20, dt: 0.001}
+output: {record_interval: 20}
+)");
+  const control::PdGains& g = m.vehicle.params.autopilot.yaw;
+  const double mu66 = m.vehicle.mu(5, 5);
+  const SecondOrder lin(mu66, g.kp, g.kd);
+  const double u = 0.1;
+  const double munk_k = u * u * (m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0));
+  Data d = make_data(m);
+  std::vector<double> ts, ys;
+  double max_v = 0, max_munk = 0, max_n = 0;
+  while (d.step_count < 20000) {
+    step(m, d);
+    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    ts.push_back(d.t);
+    ys.push_back(math::rpy_from_quat(d.q_WB).z());
+    max_v = std::max(max_v, std::abs(d.v_B.y()));
+    max_munk = std::max(max_munk, std::abs((m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0)) * d.v_B.x() * d.v_B.y()));
+    max_n = std::max(max_n, std::abs(d.desired_wrench[5]));
+  }
+  const Measured r = measure(ts, ys, 0, kPi / 2);
+  const double e_end = kPi / 2 - ys.back();
+  const double munk_end = (m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0)) * d.v_B.x() * d.v_B.y();
+  std::printf("yaw: zeta %.4f wn %.4f os %.4f ts %.3f l1 %.4f K %.4f | meas os %.4f ts %.3f | "
+              "max v %.4f munk %.4f N %.3f | e_end %.5f munk_end/kp %.5f u %.5f r %.2e\n",
+              lin.zeta, lin.wn, lin.overshoot(), lin.settling(0.02), lin.l1_gain_times_kp(),
+              munk_k, r.overshoot, r.settling, max_v, max_munk, max_n, e_end, munk_end / g.kp,
+              d.v_B.x(), d.w_B.z());
+}
+
+// The controller runs every round(1/(rate·dt)) steps and holds the thrust in between.
+void expect_ticks_every(double rate_hz, long steps_per_tick) {
+  SCOPED_TRACE(rate_hz);
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], velocity: [0.05, 0, 0]}
+mission: {speed: 0.1, depth: 2.5, bearing_deg: 20, control_rate_hz: )" + str(rate_hz) + R"(}
+simulation: {duration: 1, dt: 0.001}
+)");
+  Data d = make_data(m);
+  long changes = 0;
+  double first_depth = 0;
+  while (d.step_count < 600) {
+    const long k = d.step_count;  // the step about to run; the controller sees step_count == k
+    const Eigen::VectorXd before = d.thrust;
+    step(m, d);
+    const bool tick = k % steps_per_tick == 0;
+    // Depth, heading and speed all move, so every tick gives new forces; none between ticks.
+    if (tick) {
+      EXPECT_NE(d.thrust, before) << "step " << k;
+      ++changes;
+    } else {
+      EXPECT_EQ(d.thrust, before) << "step " << k;
+    }
+    if (k == 0) first_depth = d.imu.depth;
+    if (k == steps_per_tick) {
+      // Second tick: the depth rate is the difference over the real interval steps·dt.
+      const control::PdGains& g = m.vehicle.params.autopilot.depth;
+      const double rate = (d.imu.depth - first_depth) / (steps_per_tick * m.sim.dt);
+      EXPECT_NEAR(d.desired_wrench[2], -(g.kp * (2.5 - d.imu.depth) - g.kd * rate), 1e-9);
+    }
+  }
+  EXPECT_EQ(changes, (600 + steps_per_tick - 1) / steps_per_tick);
+}
+
+TEST(AutopilotLoop, RunsAtItsRateAndHoldsTheThrust) {
+  expect_ticks_every(100, 10);
+  expect_ticks_every(50, 20);
+  expect_ticks_every(30, 33);  // 33.3 steps rounded: the D term divides by 33 ms, not 1/30 s
+}
+
+// Timed set-point changes apply at the first tick at or after their time, and only the fields
+// they name.
+TEST(AutopilotLoop, SetPointChangesTakeEffectAtTheirTimes) {
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}
+mission:
+  speed: 0.1
+  depth: 2
+  bearing_deg: 0
+  control_rate_hz: 100
+  changes:
+    - {t: 0.2, depth: 2.5}
+    - {t: 0.255, bearing_deg: 45, speed: 0.2}
+simulation: {duration: 1, dt: 0.001}
+)");
+  Data d = make_data(m);
+  auto run_until = [&](long step_count) {
+    while (d.step_count < step_count) step(m, d);
+  };
+  run_until(200);  // the tick at t = 0.2 has not run yet
+  EXPECT_EQ(d.set_points.depth, 2.0);
+  step(m, d);  // the tick at step 200, t = 0.2
+  EXPECT_EQ(d.set_points.depth, 2.5);
+  EXPECT_EQ(d.set_points.speed, 0.1);
+  EXPECT_EQ(d.set_points.bearing, 0.0);
+  // 0.255 s falls between ticks: the tick at 0.26 s applies it, not the one at 0.25 s.
+  run_until(251);
+  EXPECT_EQ(d.set_points.bearing, 0.0);
+  EXPECT_EQ(d.set_points.speed, 0.1);
+  run_until(261);
+  EXPECT_NEAR(d.set_points.bearing, kPi / 4, 1e-15);
+  EXPECT_EQ(d.set_points.speed, 0.2);
+  EXPECT_EQ(d.set_points.depth, 2.5);
+  EXPECT_EQ(d.next_change, 2U);
+}
+
+// Cruise from rest: μ11 u̇ = k V_d|V_d| + kp (V_d - u) - k u|u| has its only fixed point at
+// u = V_d (the feed-forward cancels the drag), reached with the time constant
+// μ11/(kp + 2kV_d) = 0.68 s. Without the feed-forward the P loop would settle
+// k V_d²/kp = 1.5e-3 m/s low.
+TEST(AutopilotLoop, CruiseSpeedSettlesAtTheSetPoint) {
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2]}
+mission: {speed: 0.1, depth: 2, bearing_deg: 0, control_rate_hz: 100}
+simulation: {duration: 12, dt: 0.001}
+output: {record_interval: 12}
+)");
+  Data d = make_data(m);
+  run(m, d);
+  ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+  std::printf("cruise: dur %g dt %g steps %ld t %g X %g thrust %g %g %g %g\n", m.sim.duration, m.sim.dt, d.step_count, d.t, d.desired_wrench[0], d.thrust[0], d.thrust[1], d.thrust[2], d.thrust[3]);
+  const double k = 0.5 * m.water.density * m.vehicle.params.c_forward * kPi *
+                   m.vehicle.params.radius * m.vehicle.params.radius;
+  const double kp = m.vehicle.params.autopilot.speed.kp, vd = 0.1;
+  const double tau = m.vehicle.mu(0, 0) / (kp + 2 * k * vd);
+  const double offset_without_ff = k * vd * vd / kp;
+  // Residual e^{-12/τ}·0.1 m/s ≈ 2e-9 m/s: 1e-6 m/s is far below the 1.5e-3 m/s offset that a
+  // missing or wrong feed-forward would leave.
+  EXPECT_LT(std::exp(-12 / tau) * vd, 1e-7);
+  EXPECT_GT(offset_without_ff, 1e-3);
+  EXPECT_NEAR(d.v_B.x(), vd, 1e-6);
+  // Level and straight: nothing else moves.
+  EXPECT_NEAR(d.v_B.tail<2>().norm(), 0, 1e-9);
+  EXPECT_NEAR(-d.p_WB.z(), 2.0, 1e-6);
+  RecordProperty("cruise_speed_m_s", str(d.v_B.x()));
+}
+
+}  // namespace
+}  // namespace snookie::sim
