@@ -24,6 +24,7 @@ add_executable(snookie_tests
   sensors/thermistor_test.cc
   sim/autopilot_loop_test.cc
   sim/collision_test.cc
+  sim/controller_test.cc
   sim/divergence_test.cc
   sim/drag_rig_test.cc
   sim/free_motion_test.cc

@@ -251,7 +251,8 @@ simulation: {duration: 12, dt: 0.001}
 output: {record_interval: 12}
 )");
   Data d = make_data(m);
-  run(m, d);
+  std::printf("steps %ld done %d\n", std::lround(m.sim.duration / m.sim.dt), (int)d.done);
+  run(m, d, [](const Data& x) { std::printf("progress %g\n", x.t); });
   ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
   std::printf("cruise: dur %g dt %g steps %ld t %g X %g thrust %g %g %g %g\n", m.sim.duration, m.sim.dt, d.step_count, d.t, d.desired_wrench[0], d.thrust[0], d.thrust[1], d.thrust[2], d.thrust[3]);
   const double k = 0.5 * m.water.density * m.vehicle.params.c_forward * kPi *

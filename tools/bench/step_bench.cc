@@ -105,6 +105,22 @@ void BM_Run60s(benchmark::State& state) {
 }
 BENCHMARK(BM_Run60s)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
+// The closed-loop Fig. 9 run (15 s: autopilot, lateral line, wall avoidance) with fast (0) and
+// paper (1) sensor integration; real_time_factor = simulated / wall seconds.
+void BM_Fig9ClosedLoop(benchmark::State& state) {
+  Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml");
+  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
+                                        : snookie::model::SensorSettings::Integrator::kFast;
+  for (auto _ : state) {
+    snookie::sim::Data d = snookie::sim::make_data(m);
+    snookie::sim::run(m, d);
+    benchmark::DoNotOptimize(d.p_WB);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,0 +1,65 @@
+// The controller stage closed-loop: the paper's Fig. 9 worlds with wall avoidance on and off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/step.h"
+#include "world/world_file.h"
+
+namespace snookie::sim {
+namespace {
+
+model::Model fig9(const std::string& name) {
+  return world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/" + name + ".yaml");
+}
+
+// §VI in the Fig. 9 worlds at 30°, 45° and 60° incidence: the wall is detected, the hull never
+// touches it, and the bearing chosen from the mirrored velocity points away from the wall
+// (its angle to the wall's outward normal is below 90°).
+TEST(WallAvoidance, Fig9WallsAreAvoided) {
+  for (const char* name : {"fig9_wall30", "fig9_wall45", "fig9_wall60"}) {
+    const model::Model m = fig9(name);
+    ASSERT_TRUE(m.mission.avoidance.enabled) << name;
+    Data d = make_data(m);
+    run(m, d);
+    EXPECT_EQ(d.outcome, Outcome::kOk) << name;
+    EXPECT_FALSE(d.first_contact.has_value()) << name;
+    EXPECT_GT(d.min_clearance, 0.01) << name;  // centimetres to spare
+    ASSERT_GE(d.events.size(), 3u) << name;    // reverse, turn, cruise
+    EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
+    EXPECT_EQ(d.events[1].phase, control::Phase::kTurn);
+    EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
+    const auto& wall = std::get<world::Wall>(m.obstacles[0].shape);
+    const double b = d.events[0].desired_bearing;
+    EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(wall.normal), 0) << name;
+    // The detection saw the wall in range: its true direction is the wall's inward normal.
+    EXPECT_NEAR((d.events[0].true_direction + wall.normal).norm(), 0, 1e-9) << name;
+    // Full reverse from 0.1 m/s: the closed form μ11 V²/(2F) ln-corrected for drag is
+    // 6.3 mm (Step.StoppingTimeAndDistanceUnderFullReverse); the mixer keeps depth and
+    // attitude, so allow 20%.
+    ASSERT_TRUE(d.stop_point.has_value()) << name;
+    EXPECT_NEAR(d.path_to_stop, 6.3e-3, 1.3e-3) << name;
+  }
+}
+
+// With avoidance off the autopilot holds 0.1 m/s straight on, and the nose sphere (radius a,
+// centre 0.245 m ahead of G) meets the 45° wall through (1, 0) when its centre is a from the
+// plane: x_N = 1 - a·√2, so at t = (1 - a√2 - 0.245)/0.1 s.
+TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
+  model::Model m = fig9("fig9_wall45");
+  m.mission.avoidance.enabled = false;
+  Data d = make_data(m);
+  run(m, d);
+  EXPECT_EQ(d.outcome, Outcome::kCollision);
+  ASSERT_TRUE(d.first_contact.has_value());
+  const double a = m.vehicle.params.radius;
+  const double x_nose = m.vehicle.r_GN.x();
+  const double predicted = (1 - a * std::sqrt(2.0) - x_nose) / 0.1;
+  // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
+  EXPECT_NEAR(d.first_contact->time, predicted, 0.01);
+  EXPECT_TRUE(d.events.empty());
+}
+
+}  // namespace
+}  // namespace snookie::sim
