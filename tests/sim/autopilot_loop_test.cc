@@ -118,10 +118,26 @@ output: {record_interval: 25}
   const double rate_bound = 0.5 * lin.peak_rate();
   const SecondOrder damped(mu33, g.kp, g.kd + k_side * rate_bound);
   const double os_damped = damped.overshoot(), ts_damped = damped.settling(0.02);
-  std::printf("depth: zeta %.4f wn %.4f os_lin %.4f ts_lin %.3f | zeta_hi %.4f os %.4f ts %.3f | "
-              "meas os %.4f ts %.3f | max rate %.4f bound %.4f pitch %.2e\n",
-              lin.zeta, lin.wn, os_lin, ts_lin, damped.zeta, os_damped, ts_damped, r.overshoot,
-              r.settling, max_rate, rate_bound, max_pitch);
+  // Bounds: the drag can only add damping, between none (ζ) and k_s·ż_max (ζ_hi); 10% more
+  // either way for the 10 ms hold and difference (≈0.4° of phase at ωn) and the pitch coupling
+  // (the Munk pitch moment of u·ż tilts the hull by up to ~6°, so u·sinθ adds to ż).
+  EXPECT_LE(max_rate, rate_bound * 1.05);  // the premise of the damping bound
+  EXPECT_GT(r.overshoot, 0.9 * os_damped);
+  EXPECT_LT(r.overshoot, 1.1 * os_lin);
+  EXPECT_GT(r.settling, 0.9 * std::min(ts_lin, ts_damped));
+  EXPECT_LT(r.settling, 1.1 * std::max(ts_lin, ts_damped));
+  // Settled at the end: the P loop has no steady error (neutral buoyancy, no depth force).
+  EXPECT_NEAR(zs.back(), 2.5, 0.02 * 0.5);
+  RecordProperty("zeta", str(lin.zeta));
+  RecordProperty("overshoot_linear", str(os_lin));
+  RecordProperty("overshoot_drag_bound", str(os_damped));
+  RecordProperty("overshoot_measured", str(r.overshoot));
+  RecordProperty("settling_linear_s", str(ts_lin));
+  RecordProperty("settling_drag_bound_s", str(ts_damped));
+  RecordProperty("settling_measured_s", str(r.settling));
+  RecordProperty("max_pitch_rad", str(max_pitch));
+  std::printf("depth: os %.4f (bounds %.4f..%.4f) ts2%% %.2f s (%.2f..%.2f s)\n", r.overshoot,
+              os_damped, os_lin, r.settling, ts_lin, ts_damped);
 }
 
 // Heading step: 0 -> 90° at cruise 0.1 m/s, depth held.
@@ -151,13 +167,40 @@ output: {record_interval: 20}
     max_n = std::max(max_n, std::abs(d.desired_wrench[5]));
   }
   const Measured r = measure(ts, ys, 0, kPi / 2);
+  // Munk moment N = -(μ22 - μ11) u v (Kirchhoff, v × P): while turning left the sway the turn
+  // induces, μ22 v̇ = -μ11 u r (drag only shrinks it), is negative, so N >= 0 pushes the turn on;
+  // linearised about straight motion it is a negative stiffness K = u²(μ22 - μ11).
+  // Bound: |v| <= (μ11/μ22) u Δψ_max, so |N| <= D = (μ22 - μ11) u² (μ11/μ22) (π/2)(1 + OS);
+  // the extra deviation is at most D·∫|h| = D·l1/kp.
+  const double mu11 = m.vehicle.mu(0, 0), mu22 = m.vehicle.mu(1, 1);
+  const double os_lin = lin.overshoot();
+  const double v_bound = mu11 / mu22 * u * (kPi / 2) * (1 + 2 * os_lin);
+  const double d_max = (mu22 - mu11) * u * v_bound;
+  const double extra = d_max * lin.l1_gain_times_kp() / g.kp / (kPi / 2);
+  EXPECT_LE(max_v, v_bound);
+  EXPECT_LE(max_munk, d_max);
+  EXPECT_LE(max_n, g.limit) << "the mixer input respects the yaw limit";
+  EXPECT_EQ(max_n, g.limit) << "kp·π/2 > limit: the yaw moment saturates at first";
+  // Lower: the push is >= 0 up to the peak; 10% for the brief saturation and the 10 ms delays.
+  EXPECT_GT(r.overshoot, 0.9 * os_lin);
+  EXPECT_LT(r.overshoot, os_lin + extra + 0.1 * os_lin);
+  // The Munk bias decays only with the quadratic sway drag, so the heading does not enter the
+  // 2% band (closed form 5.4 s) within 20 s; at the end the loop is quasi-static,
+  // kp e = kd r + (μ22 - μ11) u v, up to μ66 ṙ (|ṙ| < 1e-3 rad/s² here: 2e-3 rad).
   const double e_end = kPi / 2 - ys.back();
-  const double munk_end = (m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0)) * d.v_B.x() * d.v_B.y();
-  std::printf("yaw: zeta %.4f wn %.4f os %.4f ts %.3f l1 %.4f K %.4f | meas os %.4f ts %.3f | "
-              "max v %.4f munk %.4f N %.3f | e_end %.5f munk_end/kp %.5f u %.5f r %.2e\n",
-              lin.zeta, lin.wn, lin.overshoot(), lin.settling(0.02), lin.l1_gain_times_kp(),
-              munk_k, r.overshoot, r.settling, max_v, max_munk, max_n, e_end, munk_end / g.kp,
-              d.v_B.x(), d.w_B.z());
+  const double e_static = (g.kd * d.w_B.z() + (mu22 - mu11) * d.v_B.x() * d.v_B.y()) / g.kp;
+  EXPECT_NEAR(e_end, e_static, 2e-3);
+  RecordProperty("zeta", str(lin.zeta));
+  RecordProperty("munk_stiffness_Nm_rad", str(munk_k));
+  RecordProperty("overshoot_linear", str(os_lin));
+  RecordProperty("overshoot_upper_bound", str(os_lin + extra + 0.1 * os_lin));
+  RecordProperty("overshoot_measured", str(r.overshoot));
+  RecordProperty("settling_linear_s", str(lin.settling(0.02)));
+  RecordProperty("settling_measured_s", str(r.settling));
+  RecordProperty("final_error_rad", str(e_end));
+  std::printf("yaw: os %.4f (linear %.4f, upper %.4f) ts2%% %.2f s (linear %.2f s) e_end %.5f"
+              " static %.5f\n", r.overshoot, os_lin, os_lin + extra + 0.1 * os_lin, r.settling,
+              lin.settling(0.02), e_end, e_static);
 }
 
 // The controller runs every round(1/(rate·dt)) steps and holds the thrust in between.
@@ -251,10 +294,10 @@ simulation: {duration: 12, dt: 0.001}
 output: {record_interval: 12}
 )");
   Data d = make_data(m);
-  std::printf("steps %ld done %d\n", std::lround(m.sim.duration / m.sim.dt), (int)d.done);
-  run(m, d, [](const Data& x) { std::printf("progress %g\n", x.t); });
-  ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
-  std::printf("cruise: dur %g dt %g steps %ld t %g X %g thrust %g %g %g %g\n", m.sim.duration, m.sim.dt, d.step_count, d.t, d.desired_wrench[0], d.thrust[0], d.thrust[1], d.thrust[2], d.thrust[3]);
+  while (d.step_count < 12000) {
+    step(m, d);
+    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+  }
   const double k = 0.5 * m.water.density * m.vehicle.params.c_forward * kPi *
                    m.vehicle.params.radius * m.vehicle.params.radius;
   const double kp = m.vehicle.params.autopilot.speed.kp, vd = 0.1;
