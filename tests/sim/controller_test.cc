@@ -1,7 +1,9 @@
 // The controller stage closed-loop: the paper's Fig. 9 worlds with wall avoidance on and off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "sim/step.h"
@@ -59,6 +61,27 @@ TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
   // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
   EXPECT_NEAR(d.first_contact->time, predicted, 0.01);
   EXPECT_TRUE(d.events.empty());
+}
+
+// Issue requirement for the thermistor integrators: `fast` agrees with the paper's 0.01 ms
+// Euler within 0.01 mV over a whole closed-loop run. In the Fig. 9 run the voltages feed the
+// detection, so both runs also take the same decisions at the same ticks.
+TEST(WallAvoidance, FastAndPaperSensorsAgreeOverTheClosedLoopRun) {
+  model::Model fast = fig9("fig9_wall45"), paper = fig9("fig9_wall45");
+  fast.sensors.integrator = model::SensorSettings::Integrator::kFast;
+  paper.sensors.integrator = model::SensorSettings::Integrator::kPaper;
+  Data df = make_data(fast), dp = make_data(paper);
+  double worst = 0;
+  const long steps = std::lround(fast.sim.duration / fast.sim.dt);
+  for (long k = 0; k < steps; ++k) {
+    step(fast, df);
+    step(paper, dp);
+    worst = std::max(worst, (df.sensor_voltage - dp.sensor_voltage).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-5);  // 0.01 mV
+  ASSERT_EQ(df.events.size(), dp.events.size());
+  for (size_t i = 0; i < df.events.size(); ++i) EXPECT_EQ(df.events[i].time, dp.events[i].time);
+  std::printf("fast vs paper over the closed-loop fig9 run: max |dU| = %.3g uV\n", worst * 1e6);
 }
 
 }  // namespace
