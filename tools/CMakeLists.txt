@@ -7,6 +7,8 @@ add_executable(snookie
   snookie/figure_command.cc
 )
 target_link_libraries(snookie PRIVATE snookie_core CLI11::CLI11 spdlog::spdlog)
+# Where `snookie figure fig9` finds its default world.
+target_compile_definitions(snookie PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 if(SNOOKIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)

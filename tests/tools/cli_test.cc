@@ -236,6 +236,26 @@ TEST_F(CliTest, RunWallAheadWritesTheRunFolder) {
   EXPECT_EQ(m.sim.duration, 30);
 }
 
+// `snookie figure fig9` runs the 45° wall world closed-loop and reports the figure's numbers:
+// avoided, and the path to the full stop from the start, which is the path to the detection
+// plus the stop itself (a few mm from 0.1 m/s under full reverse).
+TEST_F(CliTest, FigureFig9ReportsAvoidanceAndThePathToTheStop) {
+  const fs::path out = dir_ / "fig9";
+  const Result r = snookie("-q figure fig9 -o " + quote(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read(out / "fig9.json"));
+  EXPECT_TRUE(j.at("avoided").get<bool>());
+  const double to_stop = j.at("path_from_start_to_full_stop_m").get<double>();
+  const double stop_only = j.at("path_from_detection_to_full_stop_m").get<double>();
+  EXPECT_GT(stop_only, 0);
+  EXPECT_LT(stop_only, 0.01);
+  // Straight on at the start: the path to the stop is the stop point's distance from (0, 0).
+  const auto& p = j.at("stop_point_m");
+  EXPECT_NEAR(to_stop, std::hypot(p[0].get<double>(), p[1].get<double>()), 1e-3);
+  EXPECT_TRUE(fs::is_regular_file(out / "trajectory.csv"));
+  EXPECT_EQ(nlohmann::json::parse(read(out / "summary.json")).at("outcome"), "ok");
+}
+
 TEST_F(CliTest, RefusesAnOutputFolderThatIsNotARun) {
   const fs::path out = dir_ / "thesis";
   fs::create_directory(out);

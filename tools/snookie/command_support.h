@@ -7,8 +7,11 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "io/output_dir.h"
 #include "model/model.h"
+#include "sim/data.h"
 
 namespace snookie::cli {
 
@@ -17,5 +20,20 @@ std::optional<model::Model> load_world_or_report(const std::string& world_file);
 
 // A staged output folder, or nullptr after logging why `out` may not be replaced.
 std::unique_ptr<io::OutputDir> stage_output_or_report(const std::filesystem::path& out);
+
+// A finished run and its summary.json content.
+struct FinishedRun {
+  sim::Data data;
+  nlohmann::json summary;
+  double wall_seconds = 0;
+};
+
+// Runs m to its end, logging progress, and writes trajectory.csv, world.resolved.yaml and
+// summary.json into `folder`.
+FinishedRun simulate_into(const model::Model& m, const std::string& label,
+                          const std::filesystem::path& folder);
+
+// Logs the outcome of a run written to `out`; the exit status (kDiverged when it diverged).
+int report_outcome(const model::Model& m, const FinishedRun& run, const std::filesystem::path& out);
 
 }  // namespace snookie::cli

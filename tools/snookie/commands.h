@@ -35,7 +35,8 @@ void add_sensor_options(CLI::App& app, SensorOptions& o);
 int sensor_command(const SensorOptions& o);
 
 struct FigureOptions {
-  std::string figure;  // fig7, fig8
+  std::string figure;  // fig7, fig8, fig9
+  std::string world;   // fig9's world file
   std::string out_dir;
   bool paper_integrator = false;
 };

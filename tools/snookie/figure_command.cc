@@ -7,6 +7,7 @@
 
 #include "command_support.h"
 #include "commands.h"
+#include "sim/data.h"
 #include "flow/flow_model.h"
 #include "io/output_dir.h"
 #include "io/run_files.h"
@@ -113,12 +114,41 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
   return 0;
 }
 
+// Fig. 9: the closed-loop avoidance run; the run folder plus the figure's numbers.
+int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
+  std::optional<model::Model> loaded = load_world_or_report(o.world);
+  if (!loaded) return kUsageError;
+  model::Model& m = *loaded;
+  if (o.paper_integrator) m.sensors.integrator = model::SensorSettings::Integrator::kPaper;
+  const FinishedRun r = simulate_into(m, o.world, dir);
+  const sim::Data& d = r.data;
+  nlohmann::json j = {{"figure", "fig9"},
+                      {"world", o.world},
+                      {"avoided", d.outcome == sim::Outcome::kOk && !d.first_contact},
+                      {"outcome", sim::outcome_name(d.outcome)},
+                      {"paper_path_to_full_stop_m", 0.34}};
+  if (d.stop_point) {
+    // The paper: "The robot starts at (0,0), detects the wall, comes to a full stop after 0.34 m".
+    j["path_from_start_to_full_stop_m"] = d.path_at_detection + d.path_to_stop;
+    j["path_from_detection_to_full_stop_m"] = d.path_to_stop;
+    j["stop_point_m"] = {d.stop_point->x(), d.stop_point->y(), d.stop_point->z()};
+  }
+  j["min_clearance_m"] = r.summary["min_clearance_m"];
+  io::write_text(dir / "fig9.json", j.dump(2) + "\n");
+  spdlog::info("fig9: {}; path to the full stop {} m (the paper: 0.34 m)",
+               j["avoided"].get<bool>() ? "wall avoided" : "wall NOT avoided",
+               d.stop_point ? fmt::format("{:.3f}", d.path_at_detection + d.path_to_stop) : "-");
+  return report_outcome(m, r, o.out_dir.empty() ? "out/fig9" : o.out_dir);
+}
+
 }  // namespace
 
 void add_figure_options(CLI::App& app, FigureOptions& o) {
-  app.add_option("figure", o.figure, "Which figure: fig7 or fig8")
+  app.add_option("figure", o.figure, "Which figure: fig7, fig8 (drag rig) or fig9 (avoidance)")
       ->required()
-      ->check(CLI::IsMember({"fig7", "fig8"}));
+      ->check(CLI::IsMember({"fig7", "fig8", "fig9"}));
+  o.world = std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml";
+  app.add_option("--world", o.world, "fig9: the world to run")->capture_default_str();
   app.add_option("-o,--out", o.out_dir, "Folder to write (default: out/<figure>)");
   app.add_flag("--paper-integrator", o.paper_integrator,
                "Integrate the thermistors with the paper's 0.01 ms Euler steps");
@@ -132,9 +162,15 @@ int figure_command(const FigureOptions& o) {
   try {
     io::OutputDir& dir = *staged;
     // OutputDir replaces only folders holding a summary.json; figures write one too.
-    const int rc = o.figure == "fig7" ? fig7(o, dir.staging()) : fig8(o, dir.staging());
-    io::write_text(dir.staging() / "summary.json",
-                   nlohmann::json{{"figure", o.figure}, {"outcome", "ok"}}.dump(2) + "\n");
+    int rc = 0;
+    if (o.figure == "fig9") {
+      rc = fig9(o, dir.staging());  // writes the run's own summary.json
+      if (rc == kUsageError) return rc;
+    } else {
+      rc = o.figure == "fig7" ? fig7(o, dir.staging()) : fig8(o, dir.staging());
+      io::write_text(dir.staging() / "summary.json",
+                     nlohmann::json{{"figure", o.figure}, {"outcome", "ok"}}.dump(2) + "\n");
+    }
     dir.commit();
     spdlog::info("wrote {}", out.string());
     return rc;

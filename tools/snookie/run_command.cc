@@ -34,35 +34,9 @@ int run_command(const RunOptions& o) {
   const std::unique_ptr<io::OutputDir> staged = stage_output_or_report(out);
   if (!staged) return kUsageError;
   try {
-    io::OutputDir& dir = *staged;
-    spdlog::info("running {} for {} s at dt = {} s", o.world, m.sim.duration, m.sim.dt);
-    sim::Data d = sim::make_data(m);
-    const auto t0 = std::chrono::steady_clock::now();
-    sim::run(m, d, [&](const sim::Data& s) {
-      if (s.step_count % std::max(1L, std::lround(10.0 / m.sim.dt)) == 0) {
-        spdlog::info("t = {:.0f} s  position ({:.3f}, {:.3f}, {:.3f}) m  speed {:.3f} m/s", s.t,
-                     s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.v_B.norm());
-      }
-    });
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const nlohmann::json summary = io::run_summary(m, d, wall);
-    io::write_trajectory_csv(dir.staging() / "trajectory.csv", m, d);
-    io::write_text(dir.staging() / "world.resolved.yaml", world::resolved_world_yaml(m));
-    io::write_text(dir.staging() / "summary.json", summary.dump(2) + "\n");
-    dir.commit();
-    if (d.first_contact) {
-      spdlog::warn("collision with '{}' at t = {:.3f} s",
-                   m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name,
-                   d.first_contact->time);
-    }
-    spdlog::info("outcome {}: {:.1f} s simulated in {:.3f} s ({:.0f}x real time); wrote {}",
-                 sim::outcome_name(d.outcome), d.t, wall, wall > 0 ? d.t / wall : 0.0,
-                 out.string());
-    if (d.outcome == sim::Outcome::kDiverged) {
-      spdlog::error("{}", d.diverged_reason);
-      return kDiverged;
-    }
-    return 0;
+    const FinishedRun r = simulate_into(m, o.world, staged->staging());
+    staged->commit();
+    return report_outcome(m, r, out);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
