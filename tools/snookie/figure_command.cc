@@ -7,11 +7,11 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "sim/data.h"
 #include "flow/flow_model.h"
 #include "io/output_dir.h"
 #include "io/run_files.h"
 #include "math/rotation.h"
+#include "sim/data.h"
 #include "sim/drag_rig.h"
 
 namespace snookie::cli {

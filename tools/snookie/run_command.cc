@@ -1,15 +1,11 @@
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <filesystem>
 #include <memory>
 
 #include "command_support.h"
 #include "commands.h"
 #include "io/output_dir.h"
-#include "io/run_files.h"
-#include "sim/step.h"
-#include "world/world_file.h"
 
 namespace snookie::cli {
 
