@@ -1,6 +1,5 @@
 #include "model/model.h"
 
-#include "control/allocation.h"
 
 namespace snookie::model {
 
@@ -10,7 +9,6 @@ const char* integrator_name(SensorSettings::Integrator i) {
 
 void finalize(Model& model, const VehicleParams& params) {
   model.vehicle = build_vehicle(params, model.water.density);
-  model.allocation = control::allocation_matrix(model.vehicle.thruster_matrix);
   model.thrust_limits.resize(static_cast<Eigen::Index>(params.thrusters.size()));
   for (size_t i = 0; i < params.thrusters.size(); ++i) {
     model.thrust_limits[static_cast<Eigen::Index>(i)] = params.thrusters[i].max_force;

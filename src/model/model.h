@@ -78,19 +78,18 @@ struct Model {
   std::filesystem::path vehicle_file;
   Water water;
   Vehicle vehicle;
-  Eigen::MatrixXd allocation;         // pseudo-inverse of vehicle.thruster_matrix
   Eigen::VectorXd thrust_limits;      // per thruster [N]
   StartState start;
   std::vector<world::Obstacle> obstacles;
   std::vector<world::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
   control::Schedule schedule;
   Mission mission;
-  control::Mixer mixer;               // the autopilot's priority mixer
+  control::Mixer mixer;               // pseudo-inverse of the thruster matrix, priority mixing
   SensorSettings sensors;
   SimParams sim;
 };
 
-// Fills the derived members (vehicle, allocation, limits, obstacle bounds) from the vehicle
+// Fills the derived members (vehicle, limits, mixer, obstacle bounds) from the vehicle
 // params, the water and the obstacles.
 void finalize(Model& model, const VehicleParams& params);
 

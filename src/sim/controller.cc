@@ -145,7 +145,7 @@ void control(const model::Model& m, Data& d) {
   } else if (piece->kind == control::SchedulePiece::Kind::kThrusters) {
     d.thrust = piece->forces.cwiseMax(-m.thrust_limits).cwiseMin(m.thrust_limits);
   } else {
-    control::allocate(m.allocation, piece->wrench, m.thrust_limits, d.thrust);
+    control::allocate(m.mixer.pinv, piece->wrench, m.thrust_limits, d.thrust);
   }
 }
 
