@@ -38,6 +38,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
+find_package(assimp REQUIRED)
 
 add_subdirectory(src)
 if(SNOOKIE_BUILD_RENDER)

@@ -13,6 +13,9 @@ packages=(
   libspdlog-dev libfmt-dev  # logging and formatting
   libgtest-dev libgmock-dev # tests
   libbenchmark-dev       # benchmarks
+  libassimp-dev          # obstacle meshes (OBJ, STL, PLY, glTF, OFF)
+  libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core  # offscreen rendering, PNG, text
+  ffmpeg                 # video encoding (frames piped to the command-line tool)
 )
 
 missing=()
