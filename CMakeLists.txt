@@ -6,6 +6,7 @@ option(SNOOKIE_BUILD_RENDER "Build the offscreen rendering library" ON)
 option(SNOOKIE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SNOOKIE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SNOOKIE_WERROR "Treat warnings as errors" OFF)
+option(SNOOKIE_BUILD_FUZZ "Build the libFuzzer targets (clang only; see docs/fuzzing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +28,16 @@ if(SNOOKIE_SANITIZE)
   target_link_options(snookie_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(SNOOKIE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SNOOKIE_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation and AddressSanitizer for everything the fuzz targets run.
+  target_compile_options(snookie_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(snookie_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: the float build loses millimetres at millisecond steps.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -41,6 +52,7 @@ find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(src/api)
 if(SNOOKIE_BUILD_RENDER)
   add_subdirectory(render)
 endif()
@@ -51,3 +63,8 @@ if(SNOOKIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+if(SNOOKIE_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+include(cmake/SnookieInstall.cmake)

@@ -1,4 +1,5 @@
-# The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/.
+# The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/,
+# assimp only in mesh/mesh_loader.cc.
 add_library(snookie_core STATIC
   control/allocation.cc
   control/autopilot.cc
@@ -16,6 +17,11 @@ add_library(snookie_core STATIC
   hydro/restoring.cc
   io/output_dir.cc
   io/run_files.cc
+  mesh/mesh_loader.cc
+  mesh/mesh_query.cc
+  mesh/mesh_writer.cc
+  mesh/shapes.cc
+  mesh/triangle_mesh.cc
   model/model.cc
   model/vehicle.cc
   physics/bullet_world.cc
@@ -33,12 +39,14 @@ add_library(snookie_core STATIC
   world/input_error.cc
   world/nearest_surface.cc
   world/obstacles.cc
+  world/start_clearance.cc
   world/vehicle_file.cc
   world/world_file.cc
   world/world_writer.cc
   world/yaml_reader.cc
 )
-target_include_directories(snookie_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed only as the implementation of snookie::snookie: its headers and flags stay in the tree.
+target_include_directories(snookie_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(snookie_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt snookie_flags
-  PRIVATE PkgConfig::BULLET yaml-cpp)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt $<BUILD_INTERFACE:snookie_flags>
+  PRIVATE PkgConfig::BULLET yaml-cpp assimp::assimp)

@@ -2,6 +2,10 @@
 # src/hydro/drag.cc). CTest discovers every TEST.
 include(GoogleTest)
 add_executable(snookie_tests
+  api/controller_test.cc
+  api/error_test.cc
+  api/simulation_test.cc
+  api/world_test.cc
   control/allocation_test.cc
   control/autopilot_test.cc
   control/imu_test.cc
@@ -18,6 +22,10 @@ add_executable(snookie_tests
   hydro/restoring_test.cc
   io/output_dir_test.cc
   io/run_files_test.cc
+  mesh/mesh_loader_test.cc
+  mesh/mesh_query_test.cc
+  mesh/shapes_test.cc
+  mesh/triangle_mesh_test.cc
   model/vehicle_test.cc
   physics/bullet_world_test.cc
   sensors/thermistor_bank_test.cc
@@ -33,10 +41,24 @@ add_executable(snookie_tests
   tools/cli_test.cc
   world/malformed_test.cc
   world/nearest_surface_test.cc
+  world/start_clearance_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc
 )
-target_link_libraries(snookie_tests PRIVATE snookie_core GTest::gtest_main)
+target_link_libraries(snookie_tests PRIVATE snookie_api snookie_core GTest::gtest_main)
+if(SNOOKIE_BUILD_RENDER)
+  target_sources(snookie_tests PRIVATE
+    render/camera_test.cc
+    render/dashboard_test.cc
+    render/osmesa_backend_test.cc
+    render/plot_test.cc
+    render/scene_test.cc
+    render/video_test.cc
+  )
+  target_link_libraries(snookie_tests PRIVATE snookie_render)
+  target_compile_definitions(snookie_tests PRIVATE SNOOKIE_HAVE_RENDER
+                             $<$<BOOL:${SNOOKIE_OSMESA}>:SNOOKIE_HAVE_OSMESA>)
+endif()
 target_compile_definitions(snookie_tests PRIVATE
   SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds"
   SNOOKIE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -6,9 +6,18 @@ add_executable(snookie
   snookie/sensor_command.cc
   snookie/figure_command.cc
 )
-target_link_libraries(snookie PRIVATE snookie_core CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(snookie PRIVATE snookie_api snookie_core CLI11::CLI11 spdlog::spdlog)
+if(SNOOKIE_BUILD_RENDER)
+  target_sources(snookie PRIVATE snookie/render_command.cc)
+  target_link_libraries(snookie PRIVATE snookie_render)
+  target_compile_definitions(snookie PRIVATE SNOOKIE_HAVE_RENDER)
+endif()
 # Where `snookie figure fig9` finds its default world.
 target_compile_definitions(snookie PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+
+# Writes the meshes in assets/ (`make_assets assets` from the source folder).
+add_executable(make_assets make-assets/make_assets.cc)
+target_link_libraries(make_assets PRIVATE snookie_core)
 
 if(SNOOKIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -16,4 +25,12 @@ if(SNOOKIE_BUILD_BENCH)
   target_link_libraries(snookie_bench PRIVATE snookie_core benchmark::benchmark)
   target_compile_definitions(snookie_bench PRIVATE
     SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  if(SNOOKIE_BUILD_RENDER)
+    add_executable(snookie_render_bench bench/render_bench.cc)
+    target_link_libraries(snookie_render_bench PRIVATE snookie_render benchmark::benchmark)
+    target_compile_definitions(snookie_render_bench PRIVATE
+      SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  endif()
+  add_executable(snookie_mesh_bench bench/mesh_bench.cc)
+  target_link_libraries(snookie_mesh_bench PRIVATE snookie_core benchmark::benchmark)
 endif()

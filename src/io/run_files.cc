@@ -24,6 +24,9 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
   for (const model::Sensor& x : m.vehicle.sensors) {
     s += ",vs_" + x.name + "_m_s,T_" + x.name + "_K,U_" + x.name + "_V,dplane_" + x.name + "_m";
   }
+  // The avoidance phase as a number (0 cruise, 1 reverse, 2 turn) keeps every cell numeric.
+  s += ",phase";
+  for (const model::Sensor& x : m.vehicle.sensors) s += ",Uhp_" + x.name + "_V";
   s += '\n';
   auto out = std::back_inserter(s);
   for (const sim::Sample& r : d.trajectory) {
@@ -37,6 +40,11 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
       // Voltages to 0.1 µV: wall signals are millivolts on a ~5 V baseline.
       fmt::format_to(out, ",{:.9g},{:.9g},{:.10g},{:.9g}", r.sensor_speed[i],
                      r.sensor_temperature[i], r.sensor_voltage[i], r.sensor_plane_distance[i]);
+    }
+    fmt::format_to(out, ",{}", static_cast<int>(r.phase));
+    for (Eigen::Index i = 0; i < r.sensor_voltage.size(); ++i) {
+      const double f = i < r.sensor_filtered.size() ? r.sensor_filtered[i] : 0.0;
+      fmt::format_to(out, ",{:.6g}", f);
     }
     s += '\n';
   }

@@ -1,6 +1,7 @@
 // The immutable Model: everything fixed once a world file is loaded.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "control/autopilot.h"
+#include "control/imu.h"
 #include "control/mixer.h"
 #include "control/open_loop.h"
 #include "control/wall_avoidance.h"
@@ -71,6 +73,8 @@ struct Mission {
   std::vector<SetPointChange> changes;  // sorted by t
   double control_rate = 100;            // [Hz]; the physics step stays m.sim.dt
   control::AvoidanceParams avoidance;   // §VI; on when the mission has an `avoidance` section
+  control::ImuNoise imu_noise;          // bias and noise of the IMU channels; exact by default
+  std::uint64_t imu_seed = 0;           // seed of the IMU noise (runs are reproducible)
 };
 
 struct Model {

@@ -4,6 +4,8 @@
 
 #include <variant>
 
+#include "mesh/mesh_query.h"
+
 namespace snookie::physics {
 namespace {
 
@@ -42,6 +44,10 @@ struct BulletWorld::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  // Triangle meshes: Bullet reads the vertices and indices in place, so the meshes (shared with
+  // the Model) and the index arrays describing them outlive the shapes (declared first, destroyed last).
+  std::vector<std::shared_ptr<const mesh::MeshQuery>> meshes;
+  std::vector<std::unique_ptr<btTriangleIndexVertexArray>> mesh_arrays;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> obstacles;
   std::unique_ptr<btDefaultMotionState> motion_state;
@@ -84,6 +90,30 @@ struct BulletWorld::Impl {
     return shapes.back().get();
   }
 
+  // A static triangle mesh over the mesh's own double vertices and int indices. Margin 0: a
+  // triangle's margin would move its surface outwards (a convex primitive's margin lies inside
+  // its extent), so the hull would stop short of the surface the flow model sees.
+  btCollisionShape* add_mesh(const std::shared_ptr<const mesh::MeshQuery>& query) {
+    meshes.push_back(query);
+    const mesh::TriangleMesh& m = query->mesh();
+    btIndexedMesh part;
+    part.m_numTriangles = static_cast<int>(m.triangles.size());
+    part.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(m.triangles.data());
+    part.m_triangleIndexStride = static_cast<int>(sizeof(std::array<int, 3>));
+    part.m_indexType = PHY_INTEGER;
+    part.m_numVertices = static_cast<int>(m.vertices.size());
+    part.m_vertexBase = reinterpret_cast<const unsigned char*>(m.vertices.data());
+    static_assert(sizeof(math::Vec3) == 3 * sizeof(double), "Bullet reads packed xyz doubles");
+    part.m_vertexStride = static_cast<int>(sizeof(math::Vec3));
+    part.m_vertexType = PHY_DOUBLE;
+    auto array = std::make_unique<btTriangleIndexVertexArray>();
+    array->addIndexedMesh(part, PHY_INTEGER);
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(array.get(), /*useQuantizedAabbCompression=*/true);
+    shape->setMargin(0);
+    mesh_arrays.push_back(std::move(array));
+    return add_shape(std::move(shape));
+  }
+
   void add_obstacle(int index, const world::Shape& shape) {
     btTransform pose = btTransform::getIdentity();
     btCollisionShape* s = nullptr;
@@ -100,8 +130,13 @@ struct BulletWorld::Impl {
     } else if (const auto* sp = std::get_if<world::Sphere>(&shape)) {
       s = add_shape(std::make_unique<btSphereShape>(sp->radius));
       pose.setOrigin(to_bt(sp->center));
+    } else if (const auto* m = std::get_if<world::Mesh>(&shape)) {
+      s = add_mesh(m->query);  // already in world coordinates: identity pose
     }
-    if (!std::holds_alternative<world::Wall>(shape)) s->setMargin(kObstacleMargin);
+    if (std::holds_alternative<world::Box>(shape) || std::holds_alternative<world::Cylinder>(shape) ||
+        std::holds_alternative<world::Sphere>(shape)) {
+      s->setMargin(kObstacleMargin);
+    }
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(s);
     object->setWorldTransform(pose);

@@ -106,14 +106,32 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
   return false;
 }
 
-// The autopilot at its own rate; the thrust is held between its ticks.
-void autopilot_tick(const model::Model& m, Data& d) {
-  if (d.step_count < d.next_control_step) return;
+// Whether the controller runs in this step; if so, schedules its next tick and returns the
+// interval it really runs at (1/rate rounded to whole steps) [s] in `tick`.
+bool controller_due(const model::Model& m, Data& d, double& tick) {
+  if (d.step_count < d.next_control_step) return false;
   const long steps_per_tick = std::max(1L, std::lround(1.0 / (m.mission.control_rate * m.sim.dt)));
   d.next_control_step += steps_per_tick;
-  // The interval the controller really runs at (1/rate rounded to whole steps): the depth and
-  // speed differences are divided by it.
-  const double tick = static_cast<double>(steps_per_tick) * m.sim.dt;
+  tick = static_cast<double>(steps_per_tick) * m.sim.dt;
+  return true;
+}
+
+// A controller from outside the library, at the same rate; its commands are held between ticks.
+void external_tick(const model::Model& m, Data& d) {
+  double tick = 0;
+  if (!controller_due(m, d, tick)) return;
+  if (d.commands.size() != d.thrust.size()) d.commands = Eigen::VectorXd::Zero(d.thrust.size());
+  d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
+  d.external_controller(d.t, d.imu, d.sensor_voltage, d.commands);
+  control::commands_to_forces(m.mixer, d.commands, d.thrust);
+  if (!m.obstacles.empty()) d.min_clearance = std::min(d.min_clearance, hull_clearance(m, d));
+}
+
+// The autopilot at its own rate; the thrust is held between its ticks.
+void autopilot_tick(const model::Model& m, Data& d) {
+  // The depth and speed differences are divided by the real tick interval.
+  double tick = 0;
+  if (!controller_due(m, d, tick)) return;
   const auto& changes = m.mission.changes;
   while (d.next_change < changes.size() && changes[d.next_change].t <= d.t + 0.5 * m.sim.dt) {
     const model::SetPointChange& c = changes[d.next_change++];
@@ -122,7 +140,7 @@ void autopilot_tick(const model::Model& m, Data& d) {
     if (c.bearing) d.set_points.bearing = *c.bearing;
     if (c.pitch) d.set_points.pitch = *c.pitch;
   }
-  d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, control::ImuNoise{}, d.rng);
+  d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
   const hydro::DragParams& drag = m.vehicle.drag;
   const double feedforward = 0.5 * m.water.density * drag.c_forward * drag.area_forward;
   const bool full_reverse = m.mission.avoidance.enabled && avoid_walls(m, d, tick);
@@ -138,6 +156,7 @@ void autopilot_tick(const model::Model& m, Data& d) {
 }  // namespace
 
 void control(const model::Model& m, Data& d) {
+  if (d.external_controller) return external_tick(m, d);
   if (m.mission.enabled) return autopilot_tick(m, d);
   const control::SchedulePiece* piece = control::piece_at(m.schedule, d.t);
   if (piece == nullptr) {

@@ -26,6 +26,7 @@ Data make_data(const model::Model& model) {
   d.v_B = model.start.v_B;
   d.w_B = model.start.w_B;
   d.set_points = model.mission.initial;
+  d.rng.seed(model.mission.imu_seed);
   d.thrust = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
   d.world = std::make_unique<physics::BulletWorld>(model);  // takes d's state in each step
   settle_sensors(model, d);

@@ -1,6 +1,7 @@
 // The mutable Data of one run: state, and what each stage of the step computed from it.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -37,6 +38,8 @@ struct Sample {
   math::Quat q_WB;
   Eigen::VectorXd thrust;
   Eigen::VectorXd sensor_speed, sensor_temperature, sensor_voltage, sensor_plane_distance;
+  control::Phase phase = control::Phase::kCruise;  // avoidance state machine
+  Eigen::VectorXd sensor_filtered;  // high-pass filtered voltages (empty without a mission) [V]
 };
 
 // A transition of the avoidance state machine (§VI).
@@ -51,6 +54,15 @@ struct AvoidanceEvent {
   double angle_error = 0;                    // [rad]
   double desired_bearing = 0;                // of the mirrored velocity [rad]
 };
+
+// A controller in place of the autopilot (and of an open-loop schedule), run by stage 4 at
+// Model::mission.control_rate. It receives the time [s], the IMU reading and the sensor voltages
+// U [V] of the step, and writes one motor command per thruster into `commands` (held at its
+// previous value, zero at first): the fraction of full thrust in [-1, 1] that
+// control::command_to_force turns into a force; values outside are clipped.
+using ExternalController =
+    std::function<void(double t, const control::ImuReading& imu,
+                       const Eigen::VectorXd& sensor_voltage, Eigen::VectorXd& commands)>;
 
 struct Data {
   Data();
@@ -86,6 +98,9 @@ struct Data {
   control::AutopilotState autopilot;
   math::Vec6 desired_wrench = math::Vec6::Zero();  // autopilot output, body axes [N, N m]
   control::Rng rng{0};                         // sensor noise
+  // Per run, not in the Model: a controller may keep state, and a Model is shared by many runs.
+  ExternalController external_controller;      // when set, replaces the autopilot
+  Eigen::VectorXd commands;                    // its last motor commands [-1, 1]
   // Wall avoidance (§VI).
   Eigen::VectorXd filtered_voltage;            // high-pass filtered U [V]
   Eigen::VectorXd last_voltage;                // U at the previous controller tick [V]

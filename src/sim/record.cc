@@ -18,6 +18,8 @@ void record(const model::Model& m, Data& d) {
   s.sensor_temperature = d.sensor_temperature;
   s.sensor_voltage = d.sensor_voltage;
   s.sensor_plane_distance = d.sensor_plane_distance;
+  s.phase = d.phase;
+  s.sensor_filtered = d.filtered_voltage;
   d.trajectory.push_back(std::move(s));
   d.next_record_time += m.sim.record_interval;
 }

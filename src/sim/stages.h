@@ -15,7 +15,8 @@ void update_sensors(const model::Model& m, Data& d);
 // Thermistors at their steady state for the current flow (start of a run).
 void settle_sensors(const model::Model& m, Data& d);
 
-// 4: thruster forces for this step: the autopilot at its rate, or the open-loop schedule.
+// 4: thruster forces for this step: an external controller or the autopilot at its rate, or the
+// open-loop schedule.
 void control(const model::Model& m, Data& d);
 // 5: thrust + drag (eqs 15-16) + restoring wrench, then ν̇ from Kirchhoff's equations (12-14).
 void compute_wrench(const model::Model& m, Data& d);

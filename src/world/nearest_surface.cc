@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mesh/mesh_query.h"
+
 namespace snookie::world {
 namespace {
 
@@ -80,6 +82,11 @@ SurfacePoint query(const Cylinder& c, const Vec3& p) {
   return {c.center + rho * u + s * hl * c.axis, s * c.axis, -to_cap};
 }
 
+SurfacePoint query(const Mesh& m, const Vec3& p) {
+  const mesh::NearestPoint n = m.query->nearest(p);
+  return {n.point, n.normal, n.distance};
+}
+
 }  // namespace
 
 BoundingSphere bounding_sphere(const Shape& shape) {
@@ -88,6 +95,9 @@ BoundingSphere bounding_sphere(const Shape& shape) {
     return {c->center, std::sqrt(c->radius * c->radius + 0.25 * c->length * c->length)};
   }
   if (const auto* s = std::get_if<Sphere>(&shape)) return {s->center, s->radius};
+  if (const auto* m = std::get_if<Mesh>(&shape)) {
+    return {m->query->bounding_center(), m->query->bounding_radius()};
+  }
   return {Vec3::Zero(), std::numeric_limits<double>::infinity()};
 }
 

@@ -1,6 +1,7 @@
 // Nearest surface point, outward normal and signed distance of an obstacle from a query point:
 // what the flow model needs to replace an obstacle by its tangent plane. Analytic for the
-// primitives; triangle meshes join this interface with their own query.
+// primitives; triangle meshes through their bounding-volume tree (mesh::MeshQuery): signed for a
+// closed mesh, unsigned with the normal facing the point for an open one.
 #pragma once
 
 #include "math/rotation.h"

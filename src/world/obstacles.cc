@@ -8,6 +8,7 @@ const char* shape_type_name(const Shape& shape) {
     const char* operator()(const Box&) const { return "box"; }
     const char* operator()(const Cylinder&) const { return "cylinder"; }
     const char* operator()(const Sphere&) const { return "sphere"; }
+    const char* operator()(const Mesh&) const { return "mesh"; }
   };
   return std::visit(Name{}, shape);
 }

@@ -1,11 +1,16 @@
 // Static obstacles of a world, in world coordinates.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "math/rotation.h"
+
+namespace snookie::mesh {
+class MeshQuery;
+}
 
 namespace snookie::world {
 
@@ -34,14 +39,26 @@ struct Sphere {
   double radius = 1;                       // [m]
 };
 
-using Shape = std::variant<Wall, Box, Cylinder, Sphere>;
+// A triangle mesh from a file, placed in the world: p_W = position + R · (scale ∘ (unit · p)),
+// R = Rz(yaw)·Ry(pitch)·Rx(roll) as for the box. The query holds the placed mesh (world
+// coordinates) and its bounding-volume tree; it is shared, never changed after loading.
+struct Mesh {
+  std::shared_ptr<const mesh::MeshQuery> query;
+  std::string file;                              // the mesh file, absolute
+  std::string units = "m";                       // m, cm or mm
+  math::Vec3 scale = math::Vec3::Ones();         // per axis [-]
+  math::Quat rotation = math::Quat::Identity();  // R_W,mesh
+  math::Vec3 position = math::Vec3::Zero();      // [m]
+};
+
+using Shape = std::variant<Wall, Box, Cylinder, Sphere, Mesh>;
 
 struct Obstacle {
   std::string name;
   Shape shape;
 };
 
-// The obstacle type's name as world files spell it ("wall", "box", "cylinder", "sphere").
+// The obstacle type's name as world files spell it ("wall", "box", "cylinder", "sphere", "mesh").
 const char* shape_type_name(const Shape& shape);
 
 }  // namespace snookie::world

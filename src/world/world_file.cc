@@ -3,6 +3,11 @@
 #include <cmath>
 #include <set>
 
+#include <fmt/format.h>
+
+#include "mesh/mesh_loader.h"
+#include "mesh/mesh_query.h"
+#include "world/start_clearance.h"
 #include "world/vehicle_file.h"
 #include "world/yaml_reader.h"
 
@@ -39,11 +44,55 @@ void read_start(MapReader m, model::StartState& s) {
   m.finish();
 }
 
-Obstacle read_obstacle(MapReader m) {
+// A mesh obstacle: the file (relative to the world file), its units and scale, then the
+// rotation and position of the box's convention.
+Mesh read_mesh(MapReader& m, const fs::path& base_dir) {
+  Mesh mesh;
+  std::string file;
+  m.read("file", file);
+  const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : base_dir / file;
+  mesh.file = fs::absolute(path).lexically_normal().string();
+  mesh::MeshPlacement placement;
+  m.read("units", mesh.units, false);
+  const std::optional<double> unit = mesh::unit_length(mesh.units);
+  if (!unit) m.fail("units", "expected m, cm or mm; got '" + mesh.units + "'");
+  placement.unit = *unit;
+  if (m.has("scale")) {
+    if (m.node()["scale"].IsSequence()) {
+      const std::vector<double> s = m.numbers("scale", Range::kPositive);
+      if (s.size() != 3) {
+        m.fail("scale", "expected a positive number or a list of 3 positive numbers [x, y, z], got " +
+                            std::to_string(s.size()) + " numbers");
+      }
+      mesh.scale = Vec3(s[0], s[1], s[2]);
+    } else {
+      double s = 1;
+      m.read("scale", s, Range::kPositive);
+      mesh.scale = Vec3::Constant(s);
+    }
+  }
+  placement.scale = mesh.scale;
+  m.read("position", mesh.position, false);
+  Vec3 rpy = Vec3::Zero();
+  m.read("rotation_deg", rpy, false);
+  mesh.rotation = rotation_from_deg(rpy);
+  placement.rotation = mesh.rotation;
+  placement.position = mesh.position;
+  try {
+    mesh.query = std::make_shared<const mesh::MeshQuery>(
+        std::make_shared<const mesh::TriangleMesh>(mesh::load_mesh(path, placement)));
+  } catch (const InputError& e) {
+    // The world's position of the `file` key, then the mesh file's own message.
+    m.fail("file", e.what());
+  }
+  return mesh;
+}
+
+Obstacle read_obstacle(MapReader m, const fs::path& base_dir) {
   Obstacle o;
   m.read("name", o.name);
   std::string type;
-  if (!m.has("type")) m.fail("type", "missing; expected one of wall, box, cylinder, sphere");
+  if (!m.has("type")) m.fail("type", "missing; expected one of wall, box, cylinder, sphere, mesh");
   m.read("type", type);
   if (type == "wall") {
     Wall w;
@@ -75,8 +124,10 @@ Obstacle read_obstacle(MapReader m) {
     m.read("center", s.center);
     m.read("radius", s.radius, Range::kPositive);
     o.shape = s;
+  } else if (type == "mesh") {
+    o.shape = read_mesh(m, base_dir);
   } else {
-    m.fail("type", "expected one of wall, box, cylinder, sphere; got '" + type + "'");
+    m.fail("type", "expected one of wall, box, cylinder, sphere, mesh; got '" + type + "'");
   }
   m.finish();
   return o;
@@ -139,6 +190,34 @@ void read_mission(MapReader m, model::Mission& mission) {
     r.read("rate_tolerance", a.rate_tolerance, Range::kPositive, false);
     r.read("cruise_speed", a.cruise_speed, Range::kNonNegative, false);
     r.read("rearm_delay", a.rearm_delay, Range::kNonNegative, false);
+    r.finish();
+  }
+  if (m.has("imu")) {
+    // Per channel {bias, stddev}; angles in degrees, rates in degrees per second.
+    MapReader r = m.map("imu");
+    control::ImuNoise& n = mission.imu_noise;
+    auto channel = [&r](const char* key, control::ImuChannelNoise& c, double to_si) {
+      if (!r.has(key)) return;
+      MapReader k = r.map(key);
+      double bias = c.bias / to_si, stddev = c.stddev / to_si;
+      k.read("bias", bias, Range::kAny, false);
+      k.read("stddev", stddev, Range::kNonNegative, false);
+      c.bias = bias * to_si;
+      c.stddev = stddev * to_si;
+      k.finish();
+    };
+    const double deg = math::deg_to_rad(1);
+    channel("depth", n.depth, 1);
+    channel("roll_deg", n.roll, deg);
+    channel("pitch_deg", n.pitch, deg);
+    channel("yaw_deg", n.yaw, deg);
+    channel("p_deg_s", n.p, deg);
+    channel("q_deg_s", n.q, deg);
+    channel("r_deg_s", n.r, deg);
+    double seed = 0;
+    r.read("seed", seed, Range::kNonNegative, false);
+    if (seed != std::floor(seed) || seed > 9.0e15) r.fail("seed", "expected a whole number below 9e15");
+    mission.imu_seed = static_cast<std::uint64_t>(seed);
     r.finish();
   }
   if (m.has("changes")) {
@@ -213,6 +292,23 @@ control::Schedule read_schedule(MapReader& parent, const std::vector<YAML::Node>
   return s;
 }
 
+// A hull that starts inside or touching an obstacle is an error at the start pose. Touching
+// allows 1 µm, as the contacts do (src/physics/bullet_world.cc).
+void check_start_clearance(MapReader& top, const model::Model& model) {
+  constexpr double kTouching = 1e-6;  // [m]
+  for (const Obstacle& o : model.obstacles) {
+    const double c = hull_clearance(model.vehicle, o.shape, model.start.p_WB, model.start.q_WB);
+    if (c > kTouching) continue;
+    const std::string message = fmt::format(
+        "the vehicle starts inside or touching obstacle '{}' (hull clearance {:.4g} m); expected "
+        "the hull clear of every obstacle",
+        o.name, c);
+    if (!top.has("start")) top.fail("start", message);
+    MapReader start = top.map("start");
+    start.fail("position", message);
+  }
+}
+
 model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir, model::Model& model) {
   model::VehicleParams p;
   if (m.has("definition")) {
@@ -256,7 +352,7 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
     const std::vector<YAML::Node> items = top.sequence("obstacles");
     for (size_t i = 0; i < items.size(); ++i) {
       MapReader m(items[i], name, "obstacles[" + std::to_string(i) + "]");
-      Obstacle o = read_obstacle(m);
+      Obstacle o = read_obstacle(m, base_dir);
       if (!names.insert(o.name).second) m.fail("name", "duplicate obstacle name '" + o.name + "'");
       model.obstacles.push_back(std::move(o));
     }
@@ -284,6 +380,7 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
   } catch (const std::invalid_argument& e) {
     top.fail("vehicle", e.what());
   }
+  check_start_clearance(top, model);
   return model;
 }
 

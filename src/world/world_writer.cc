@@ -88,6 +88,13 @@ void obstacle(YAML::Emitter& e, const Obstacle& o) {
   } else if (const auto* s = std::get_if<Sphere>(&o.shape)) {
     key_vec(e, "center", s->center);
     e << YAML::Key << "radius" << YAML::Value << s->radius;
+  } else if (const auto* m = std::get_if<Mesh>(&o.shape)) {
+    // The file again (absolute, so the resolved world loads from anywhere) and its placement.
+    e << YAML::Key << "file" << YAML::Value << m->file;
+    e << YAML::Key << "units" << YAML::Value << m->units;
+    key_vec(e, "scale", m->scale);
+    key_vec(e, "position", m->position);
+    key_vec(e, "rotation_deg", math::rad_to_deg(1.0) * math::rpy_from_quat(m->rotation));
   }
   e << YAML::EndMap;
 }
@@ -159,6 +166,23 @@ std::string resolved_world_yaml(const model::Model& m) {
     e << YAML::Key << "rate_tolerance" << YAML::Value << a.rate_tolerance;
     e << YAML::Key << "cruise_speed" << YAML::Value << a.cruise_speed;
     e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay << YAML::EndMap;
+    {
+      const control::ImuNoise& n = m.mission.imu_noise;
+      const double deg = math::rad_to_deg(1);
+      e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
+      auto channel = [&e](const char* key, const control::ImuChannelNoise& c, double from_si) {
+        e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bias" << YAML::Value
+          << c.bias * from_si << YAML::Key << "stddev" << YAML::Value << c.stddev * from_si << YAML::EndMap;
+      };
+      channel("depth", n.depth, 1);
+      channel("roll_deg", n.roll, deg);
+      channel("pitch_deg", n.pitch, deg);
+      channel("yaw_deg", n.yaw, deg);
+      channel("p_deg_s", n.p, deg);
+      channel("q_deg_s", n.q, deg);
+      channel("r_deg_s", n.r, deg);
+      e << YAML::Key << "seed" << YAML::Value << m.mission.imu_seed << YAML::EndMap;
+    }
     if (!m.mission.changes.empty()) {
       e << YAML::Key << "changes" << YAML::Value << YAML::BeginSeq;
       for (const model::SetPointChange& c : m.mission.changes) {

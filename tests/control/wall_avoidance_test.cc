@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#include "flow/flow_model.h"
+#include "sensors/thermistor.h"
+#include "world/world_file.h"
+
 namespace snookie::control {
 namespace {
 
@@ -51,6 +55,56 @@ TEST(PopulationVector, WeightsSensorPositionsByFilteredVoltage) {
   u << 2e-3, 1e-3, 0.5e-3;
   const math::Vec3 d = population_vector(u, r);
   EXPECT_NEAR((d - math::Vec3(0.5e-3, 1e-3, 0)).norm(), 0, 1e-18);
+}
+
+// The population vector of Snookie's eight sensors, fed with the voltage changes the mirror
+// flow model gives when a wall appears at a gap from the nose (steady states with and without
+// the wall: what the 2 s high-pass filter sees during an approach), heading along +x at
+// 0.1 m/s. It does not point at the wall: every sensor's voltage rises and every r_i leans
+// forward by the same a·cos 45°, so D_est stays within 15° of the heading for walls at 0-75°
+// incidence and 5-40 cm gaps, and its angle to the true wall direction is the incidence within
+// those 15° (closed loop, docs/control.md: 25.8°, 40.3°, 58.6° at 30°, 45°, 60°). Head-on it is
+// the heading itself, by symmetry.
+TEST(PopulationVector, StaysNearTheHeadingForWallsAtAnyIncidenceWithTheMirrorFlow) {
+  const model::Model m = world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml");
+  const flow::MirrorSphereFlow flow;
+  flow::Nose nose;
+  nose.radius = m.vehicle.params.radius;
+  nose.velocity = {0.1, 0, 0};
+  const double T_inf = m.water.temperature;
+  std::vector<math::Vec3> r;
+  for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
+
+  auto voltages = [&](const std::vector<flow::TangentPlane>& planes) {
+    Eigen::VectorXd u(static_cast<Eigen::Index>(r.size()));
+    for (size_t i = 0; i < r.size(); ++i) {
+      const model::Sensor& s = m.vehicle.sensors[i];
+      const double vs = (flow.velocity(nose, planes, nose.center + r[i]) - nose.velocity).dot(s.direction);
+      u[static_cast<Eigen::Index>(i)] =
+          sensors::voltage(s.thermistor, sensors::steady_temperature(s.thermistor, std::abs(vs), T_inf));
+    }
+    return u;
+  };
+  const Eigen::VectorXd open = voltages({});
+
+  for (double gap : {0.05, 0.1, 0.2, 0.4}) {
+    for (double alpha_deg : {0.0, 15.0, 30.0, 45.0, 60.0, 75.0}) {
+      const double alpha = math::deg_to_rad(alpha_deg);
+      const math::Vec3 to_wall(std::cos(alpha), -std::sin(alpha), 0);  // ahead, to the right
+      flow::TangentPlane plane;
+      plane.point = nose.center + (nose.radius + gap) * to_wall;
+      plane.normal = -to_wall;
+      const math::Vec3 d = population_vector(voltages({plane}) - open, r);
+      ASSERT_GT(d.norm(), 0) << alpha_deg;
+      const double off_heading = std::acos(std::clamp(d.normalized().x(), -1.0, 1.0));
+      const double to_true = std::acos(std::clamp(d.normalized().dot(to_wall), -1.0, 1.0));
+      EXPECT_LT(off_heading, math::deg_to_rad(15)) << "gap " << gap << ", " << alpha_deg << "°";
+      EXPECT_NEAR(to_true, alpha, math::deg_to_rad(15)) << "gap " << gap << ", " << alpha_deg << "°";
+      if (alpha_deg == 0) {
+        EXPECT_LT(off_heading, 1e-6) << "gap " << gap;
+      }
+    }
+  }
 }
 
 // Mirroring at the plane perpendicular to d keeps the part along the plane and flips the rest;

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
+#include <variant>
 
+#include "mesh/mesh_query.h"
+#include "mesh/shapes.h"
 #include "world/world_file.h"
 
 namespace snookie::physics {
@@ -131,12 +135,14 @@ TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   // A wall 1 cm beyond the nose tip: no contact (Bullet's manifold already holds points there);
   // moved into the nose by 1 mm, one contact with the wall's index, the point on the wall, the
   // normal towards the hull and distance -1 mm.
+  // (A world file may not start the hull touching a wall, so the wall is moved in afterwards.)
   auto world_with_wall = [](double x_wall) {
-    return world::load_world_string(
+    model::Model m = world::load_world_string(
         "vehicle: {file: vehicles/snookie.yaml}\nobstacles:\n"
-        "  - {name: w, type: wall, point: [" +
-            std::to_string(x_wall) + ", 0, 0], normal: [-1, 0, 0]}\n",
+        "  - {name: w, type: wall, point: [1, 0, 0], normal: [-1, 0, 0]}\n",
         "<test>", SNOOKIE_WORLDS_DIR);
+    std::get<world::Wall>(m.obstacles[0].shape).point.x() = x_wall;
+    return m;
   };
   const double tip = 0.37;  // L/2
   {
@@ -148,6 +154,39 @@ TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   {
     const model::Model m = world_with_wall(tip - 0.001);
     BulletWorld w(m);
+    w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+    ASSERT_FALSE(w.contacts().empty());
+    const ContactPoint& c = w.contacts().front();
+    EXPECT_EQ(c.obstacle, 0);
+    EXPECT_NEAR(c.distance, -0.001, 1e-9);
+    EXPECT_NEAR(c.point_W.x(), tip - 0.001, 1e-9);
+    EXPECT_NEAR((c.normal_W - Vec3(-1, 0, 0)).norm(), 0, 1e-9);
+  }
+}
+
+
+TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
+  // The same as for the wall, with a closed slab mesh whose face is the wall's plane; Bullet
+  // collides the hull with the mesh's own triangles (no margin), so the numbers are the wall's.
+  auto world_with_slab = [](double x_face) {
+    model::Model m = world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
+                                              SNOOKIE_WORLDS_DIR);
+    mesh::TriangleMesh slab = mesh::box_mesh(Vec3(0.25, 1, 1));
+    for (Vec3& v : slab.vertices) v.x() += x_face + 0.25;
+    world::Mesh shape;
+    shape.query = std::make_shared<const mesh::MeshQuery>(
+        std::make_shared<const mesh::TriangleMesh>(std::move(slab)));
+    m.obstacles.push_back({"slab", shape});
+    return m;
+  };
+  const double tip = 0.37;  // L/2
+  {
+    BulletWorld w(world_with_slab(tip + 0.01));
+    w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+    EXPECT_TRUE(w.contacts().empty());
+  }
+  {
+    BulletWorld w(world_with_slab(tip - 0.001));
     w.step(1e-3, Vec3::Zero(), Vec3::Zero());
     ASSERT_FALSE(w.contacts().empty());
     const ContactPoint& c = w.contacts().front();

@@ -314,5 +314,48 @@ output: {record_interval: 12}
   RecordProperty("cruise_speed_m_s", str(d.v_B.x()));
 }
 
+// A biased depth gauge: the autopilot holds the reading at the set point, so the true depth
+// settles one bias short of it. Noise drawn from a seeded generator makes runs reproducible,
+// and a different seed a different run.
+TEST(AutopilotLoop, ImuBiasAndNoiseFromTheWorldFile) {
+  auto make = [](double bias, double stddev_deg, int seed) {
+    return load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], heading_deg: 0}
+simulation: {duration: 40, dt: 0.001}
+output: {record_interval: 1}
+mission:
+  speed: 0
+  depth: 2
+  bearing_deg: 0
+  imu:
+    depth: {bias: )" + str(bias) + R"(, stddev: 0}
+    yaw_deg: {bias: 0, stddev: )" + str(stddev_deg) + R"(}
+    seed: )" + std::to_string(seed) + "\n");
+  };
+  const model::Model m = make(0.1, 0, 0);
+  EXPECT_DOUBLE_EQ(m.mission.imu_noise.depth.bias, 0.1);
+  sim::Data d = sim::make_data(m);
+  sim::run(m, d);
+  EXPECT_NEAR(-d.p_WB.z(), 1.9, 0.005);
+
+  // The resolved world keeps the error model.
+  const model::Model again = world::load_world_string(world::resolved_world_yaml(m), "<resolved>", SNOOKIE_WORLDS_DIR);
+  EXPECT_DOUBLE_EQ(again.mission.imu_noise.depth.bias, 0.1);
+
+  auto final_yaw = [](const model::Model& mm) {
+    sim::Data dd = sim::make_data(mm);
+    sim::run(mm, dd);
+    return math::rpy_from_quat(dd.q_WB).z();
+  };
+  const model::Model noisy = make(0, 2.0, 7), same = make(0, 2.0, 7), other = make(0, 2.0, 8);
+  EXPECT_DOUBLE_EQ(noisy.mission.imu_noise.yaw.stddev, math::deg_to_rad(2.0));
+  const double a = final_yaw(noisy), b = final_yaw(same), c = final_yaw(other);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_NE(a, 0.0);  // 2° of noise moves the heading
+  EXPECT_LT(std::abs(a), math::deg_to_rad(2.0));  // but the PD loop averages it out
+}
+
 }  // namespace
 }  // namespace snookie::sim

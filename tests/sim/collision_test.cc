@@ -2,10 +2,14 @@
 // its nose tip covers the gap.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
+#include "mesh/mesh_writer.h"
+#include "mesh/shapes.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -191,6 +195,63 @@ schedule:
   EXPECT_EQ(m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name, "wall");
   // Contacts are found at the start of a step; allow one step either way.
   EXPECT_NEAR(d.first_contact->time, touched_at, 1.5 * m.sim.dt);
+}
+
+
+// Mesh obstacles: a closed slab mesh and an icosphere dead ahead are hit when the nose covers
+// the gap, like the primitives, and the mesh does not throw the hull back: after the first
+// contact the hull stays at the surface with no velocity away from it (split impulse with a
+// zero penetration threshold; TOOLCHAIN.md §3c measured 0.22 m/s of bounce-back without it).
+TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "snookie_collision_mesh";
+  std::filesystem::create_directories(dir);
+  mesh::write_stl(mesh::box_mesh(math::Vec3(0.1, 2, 2)), dir / "slab.stl", /*binary=*/true);
+  const double R = 0.3;
+  const mesh::TriangleMesh ball = mesh::icosphere(R, 3);
+  mesh::write_obj(ball, dir / "ball.obj");
+  // The icosphere's surface lies inside the sphere by at most the largest face-plane gap.
+  double tessellation = 0;
+  for (const auto& t : ball.triangles) {
+    const Vec3 &a = ball.vertices[static_cast<size_t>(t[0])], &b = ball.vertices[static_cast<size_t>(t[1])],
+               &c = ball.vertices[static_cast<size_t>(t[2])];
+    tessellation = std::max(tessellation, R - (b - a).cross(c - a).normalized().dot(a));
+  }
+  struct Case {
+    const char* what;
+    std::string obstacle;
+    double gap, slack;
+  };
+  const Case cases[] = {
+      {"slab", "  - {name: slab, type: mesh, file: " + (dir / "slab.stl").string() +
+                   ", position: [0.9, 0.05, -0.02]}",
+       0.9 - 0.1 - kHalfLength, 0},
+      {"icosphere", "  - {name: ball, type: mesh, file: " + (dir / "ball.obj").string() +
+                        ", position: [1.1, 0, 0]}",
+       1.1 - R - kHalfLength, tessellation},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const model::Model m = coasting(c.obstacle, "", 1.5);
+    Data d = make_data(m);
+    double worst_back = 0, furthest = -1e9;
+    const long steps = std::lround(m.sim.duration / m.sim.dt);
+    while (!d.done && d.step_count < steps) {
+      step(m, d);
+      if (d.first_contact) {
+        worst_back = std::min(worst_back, d.v_B.x());
+        furthest = std::max(furthest, d.p_WB.x() + kHalfLength);
+      }
+    }
+    expect_contact_time(d, c.gap, c.slack);
+    ASSERT_TRUE(d.first_contact);
+    EXPECT_EQ(d.first_contact->obstacle, 0);
+    EXPECT_GT(d.contact_steps, 100);  // held at the surface for the rest of the run
+    EXPECT_GT(worst_back, -1e-3) << "bounce-back velocity [m/s]";
+    EXPECT_LT(std::abs(d.v_B.x()), 1e-3);
+    // The nose went no further than one step beyond the surface.
+    EXPECT_LT(furthest, kHalfLength + c.gap + c.slack + kSpeed * kDt + 1e-6);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_writer.h"
+#include "mesh/shapes.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -304,6 +307,57 @@ TEST(LateralLine, PlaneDistanceIsTheSensorsDistanceToTheWall) {
           << "step " << k << " sensor " << i;
     }
   }
+}
+
+
+// A mesh obstacle reaches the flow model as primitives do: gliding at an angle towards the face
+// of a closed slab mesh, the sensors feel exactly the flow of the wall primitive in that
+// face's plane (the mirror model sees only the tangent plane at the nearest point).
+TEST(LateralLine, MeshSlabFeelsLikeTheWallInItsFacePlane) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "snookie_lateral_mesh";
+  std::filesystem::create_directories(dir);
+  // Half extents that are floats exactly: assimp reads vertices in single precision.
+  mesh::write_obj(mesh::box_mesh(Vec3(0.125, 3, 3)), dir / "slab.obj");
+  // The face x = -0.125 of the slab, turned by 30° about z and centred at c, is the plane
+  // through c + R(-0.125, 0, 0) with normal R(-1, 0, 0).
+  const Vec3 c(0.9, 0.2, -5);
+  const math::Mat3 R = math::quat_from_rpy(0, 0, 30 * kPi / 180).toRotationMatrix();
+  const Vec3 point = c + R * Vec3(-0.125, 0, 0), normal = R * Vec3(-1, 0, 0);
+  auto text = [](const Vec3& v) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
+    return std::string(buf);
+  };
+  const std::string head = "vehicle: {file: " + std::string(SNOOKIE_WORLDS_DIR) +
+                           "/vehicles/snookie.yaml}\n"
+                           "start: {position: [0, 0, -5], heading_deg: 10, velocity: [0.2, 0, 0]}\n"
+                           "simulation: {dt: 0.001, duration: 1}\n"
+                           "obstacles:\n";
+  const model::Model slab = world::load_world_string(
+      head + "  - {name: slab, type: mesh, file: slab.obj, position: " + text(c) +
+          ", rotation_deg: [0, 0, 30]}\n",
+      "slab.yaml", dir);
+  const model::Model wall = world::load_world_string(
+      head + "  - {name: wall, type: wall, point: " + text(point) + ", normal: " + text(normal) + "}\n",
+      "wall.yaml", dir);
+  Data ds = make_data(slab), dw = make_data(wall);
+  double worst = 0, largest_change = 0;
+  const Eigen::VectorXd v0 = dw.sensor_speed;
+  for (int k = 0; k < 1000; ++k) {
+    step(slab, ds);
+    step(wall, dw);
+    ASSERT_EQ(ds.nearby.size(), 1U);
+    ASSERT_EQ(dw.nearby.size(), 1U);
+    worst = std::max({worst, (ds.sensor_speed - dw.sensor_speed).cwiseAbs().maxCoeff(),
+                      (ds.p_WB - dw.p_WB).norm()});
+    largest_change = std::max(largest_change, (dw.sensor_speed - v0).cwiseAbs().maxCoeff());
+  }
+  EXPECT_FALSE(ds.first_contact.has_value());
+  // The same plane up to rounding of the rotation: 1e-12 m/s.
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR((ds.sensor_voltage - dw.sensor_voltage).cwiseAbs().maxCoeff(), 0, 1e-12);
+  EXPECT_GT(largest_change, 1e-3);  // the wall is felt
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

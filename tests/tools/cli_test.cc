@@ -314,3 +314,109 @@ TEST_F(CliTest, HelpExitsZeroForEverySubcommand) {
 
 }  // namespace
 }  // namespace snookie::cli
+
+#ifdef SNOOKIE_HAVE_RENDER
+namespace snookie::cli {
+namespace {
+
+// Width and height from a PNG's IHDR chunk; {0, 0} when the file is not a PNG.
+std::pair<int, int> png_size(const fs::path& file) {
+  const std::string b = read(file);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be32 = [&](size_t at) {
+    int v = 0;
+    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+std::string probe_video(const fs::path& file) {
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                          "stream=width,height,nb_read_frames -of default=noprint_wrappers=1 " +
+                          quote(file.string());
+  std::string out;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    ::pclose(p);
+  }
+  return out;
+}
+
+TEST_F(CliTest, RenderWritesPlotsAndViewsOfTheRequestedSize) {
+  const fs::path run = dir_ / "fig9";
+  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string())).status, 0);
+  const Result r = snookie("-q render " + quote(run.string()) + " --dashboard " + quote((dir_ / "d.png").string()) +
+                           " --path " + quote((dir_ / "p.png").string()) + " --width 640 --height 360");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(png_size(dir_ / "d.png"), std::make_pair(640, 360));
+  EXPECT_EQ(png_size(dir_ / "p.png"), std::make_pair(640, 360));
+
+  const Result v = snookie("-q render " + quote(run.string()) + " --image " + quote((dir_ / "v.png").string()) +
+                           " --width 400 --height 300 --samples 1");
+#ifdef SNOOKIE_HAVE_OSMESA
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(png_size(dir_ / "v.png"), std::make_pair(400, 300));
+#else
+  EXPECT_EQ(v.status, 1);
+  EXPECT_NE(v.err.find("without OSMesa"), std::string::npos) << v.err;
+  EXPECT_FALSE(fs::exists(dir_ / "v.png"));
+#endif
+}
+
+// 15 s at 4 frames per second: frames at t = 0, 0.25, ..., 15.
+TEST_F(CliTest, RenderVideosHaveOneFramePerInterval) {
+  const fs::path run = dir_ / "fig9";
+  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string())).status, 0);
+  const Result d = snookie("-q render " + quote(run.string()) + " --dashboard-video " +
+                           quote((dir_ / "d.mp4").string()) + " --fps 4 --width 480 --height 320 --no-progress");
+  ASSERT_EQ(d.status, 0) << d.err;
+  const std::string pd = probe_video(dir_ / "d.mp4");
+  EXPECT_NE(pd.find("width=480"), std::string::npos) << pd;
+  EXPECT_NE(pd.find("height=320"), std::string::npos) << pd;
+  EXPECT_NE(pd.find("nb_read_frames=61"), std::string::npos) << pd;
+#ifdef SNOOKIE_HAVE_OSMESA
+  const Result v = snookie("-q render " + quote(run.string()) + " --video " + quote((dir_ / "v.mp4").string()) +
+                           " --fps 4 --width 320 --height 240 --samples 1 --camera fixed --no-progress");
+  ASSERT_EQ(v.status, 0) << v.err;
+  const std::string pv = probe_video(dir_ / "v.mp4");
+  EXPECT_NE(pv.find("width=320"), std::string::npos) << pv;
+  EXPECT_NE(pv.find("nb_read_frames=61"), std::string::npos) << pv;
+#endif
+  // An odd size cannot be a yuv420p video: bad input, nothing written.
+  const Result odd = snookie("-q render " + quote(run.string()) + " --video " + quote((dir_ / "odd.mp4").string()) +
+                             " --width 321 --height 240");
+  EXPECT_EQ(odd.status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "odd.mp4"));
+}
+
+TEST_F(CliTest, RenderOfAFolderThatIsNotARunExitsTwo) {
+  fs::create_directories(dir_ / "empty");
+  const Result r = snookie("-q render " + quote((dir_ / "empty").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("has no world.resolved.yaml"), std::string::npos) << r.err;
+  const Result m = snookie("-q render " + quote((dir_ / "missing").string()));
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("is not a run folder"), std::string::npos) << m.err;
+}
+
+#ifdef SNOOKIE_HAVE_OSMESA
+// The README's main job: the Fig. 9 world, rendered into the run folder.
+TEST_F(CliTest, RunWithRenderWritesPicturesAndAVideo) {
+  const fs::path run = dir_ / "demo";
+  const Result r = snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string()) +
+                           " --render");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"views.png", "path.png", "dashboard.png"}) EXPECT_NE(png_size(run / f).first, 0) << f;
+  const std::string p = probe_video(run / "run.mp4");
+  EXPECT_NE(p.find("nb_read_frames=451"), std::string::npos) << p;  // 15 s at 30 fps
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find(".staging"), std::string::npos) << e.path();
+  }
+}
+#endif
+
+}  // namespace
+}  // namespace snookie::cli
+#endif

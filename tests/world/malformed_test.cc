@@ -121,7 +121,7 @@ std::string test_name(const testing::TestParamInfo<fs::path>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Malformed, MalformedWorld, testing::ValuesIn(corpus_files()), test_name);
 
-TEST(MalformedCorpus, HasAtLeastTwentyFiles) { EXPECT_GE(corpus_files().size(), 20U); }
+TEST(MalformedCorpus, HasAtLeastThirtyFiles) { EXPECT_GE(corpus_files().size(), 30U); }
 
 TEST(MalformedCorpus, MissingWorldFileIsAnInputError) {
   const fs::path file = kCorpusDir / "no_such_world.yaml";

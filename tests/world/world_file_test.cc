@@ -9,7 +9,11 @@
 #include <utility>
 #include <variant>
 
+#include "mesh/mesh_query.h"
+#include "mesh/mesh_writer.h"
+#include "mesh/shapes.h"
 #include "world/input_error.h"
+#include "world/nearest_surface.h"
 
 namespace snookie::world {
 namespace {
@@ -391,6 +395,41 @@ TEST(WorldFile, ErrorsInAVehicleFileNameTheVehicleFile) {
     EXPECT_EQ(e.key(), "thrusters[1].direction");
     EXPECT_GT(e.line(), 0);
   }
+}
+
+
+// A mesh obstacle: the cube written to a file in centimetres, loaded with a per-axis scale, a
+// rotation and a position, is the box primitive of the same placement.
+TEST(WorldFile, MeshObstacleIsPlacedAsTheBoxOfTheSamePlacement) {
+  const fs::path dir = fs::temp_directory_path() / "snookie_world_mesh_test";
+  fs::create_directories(dir);
+  mesh::write_obj(mesh::box_mesh(math::Vec3::Constant(50)), dir / "cube_cm.obj");  // 1 m edges
+  const model::Model m = load_world_string(
+      "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() +
+          "}\n"
+          "obstacles:\n"
+          "  - {name: crate, type: mesh, file: cube_cm.obj, units: cm, scale: [0.4, 1, 2],\n"
+          "     position: [3, 1, -2], rotation_deg: [10, -20, 30]}\n"
+          "  - {name: twin, type: box, center: [3, 1, -2], size: [0.4, 1, 2], rotation_deg: [10, -20, 30]}\n",
+      "world.yaml", dir);
+  ASSERT_EQ(m.obstacles.size(), 2U);
+  const auto* mesh = std::get_if<Mesh>(&m.obstacles[0].shape);
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(std::string(shape_type_name(m.obstacles[0].shape)), "mesh");
+  EXPECT_EQ(mesh->file, (dir / "cube_cm.obj").string());
+  EXPECT_TRUE(mesh->query->mesh().closed);
+  const Shape& box = m.obstacles[1].shape;
+  for (const math::Vec3& p : {math::Vec3(0, 0, -2), math::Vec3(3.1, 1.2, -2.3), math::Vec3(5, -1, 0)}) {
+    const SurfacePoint a = nearest_surface(m.obstacles[0].shape, p), b = nearest_surface(box, p);
+    EXPECT_NEAR(a.distance, b.distance, 1e-12) << p.transpose();
+    EXPECT_NEAR((a.point - b.point).norm(), 0, 1e-12) << p.transpose();
+    EXPECT_NEAR((a.normal - b.normal).norm(), 0, 1e-12) << p.transpose();
+  }
+  // The bounding sphere holds the box's corners (half diagonal 1.1489 m about the centre).
+  const BoundingSphere bs = bounding_sphere(m.obstacles[0].shape);
+  EXPECT_NEAR((bs.center - math::Vec3(3, 1, -2)).norm(), 0, 1e-12);
+  EXPECT_NEAR(bs.radius, 0.5 * std::sqrt(0.16 + 1 + 4), 1e-12);
+  fs::remove_all(dir);
 }
 
 }  // namespace

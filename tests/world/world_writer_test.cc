@@ -8,6 +8,7 @@
 #include <tuple>
 #include <variant>
 
+#include "mesh/mesh_query.h"
 #include "world/world_file.h"
 
 namespace snookie::world {
@@ -46,6 +47,20 @@ void expect_same_shape(const Shape& a, const Shape& b, const std::string& what) 
     const Sphere& t = std::get<Sphere>(b);
     expect_vec(s->center, t.center, what + ".center");
     EXPECT_EQ(s->radius, t.radius) << what;
+  } else if (const auto* m = std::get_if<Mesh>(&a)) {
+    const Mesh& n = std::get<Mesh>(b);
+    EXPECT_EQ(m->file, n.file) << what;
+    EXPECT_EQ(m->units, n.units) << what;
+    expect_vec(m->scale, n.scale, what + ".scale");
+    expect_vec(m->position, n.position, what + ".position");
+    EXPECT_LT(m->rotation.angularDistance(n.rotation), kTol) << what << ".rotation";
+    // The placed vertices agree to the rounding of the rotation through degrees.
+    const mesh::TriangleMesh &mx = m->query->mesh(), &my = n.query->mesh();
+    ASSERT_EQ(mx.vertices.size(), my.vertices.size()) << what;
+    EXPECT_EQ(mx.triangles, my.triangles) << what;
+    for (size_t i = 0; i < mx.vertices.size(); ++i) {
+      ASSERT_LT((mx.vertices[i] - my.vertices[i]).norm(), 1e-9) << what << " vertex " << i;
+    }
   }
 }
 
@@ -279,7 +294,7 @@ TEST(WorldWriter, RoundTripsAMissionAndAutopilotGains) {
 }
 
 TEST(WorldWriter, RoundTripsTheExampleWorlds) {
-  for (const char* name : {"open_water.yaml", "wall_ahead.yaml"}) {
+  for (const char* name : {"open_water.yaml", "wall_ahead.yaml", "rocks.yaml", "tank.yaml"}) {
     SCOPED_TRACE(name);
     const model::Model m = load_world(kWorlds / name);
     model::Model r;

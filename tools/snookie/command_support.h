@@ -28,12 +28,21 @@ struct FinishedRun {
   double wall_seconds = 0;
 };
 
-// Runs m to its end, logging progress, and writes trajectory.csv, world.resolved.yaml and
-// summary.json into `folder`.
+// Logs the time, position and speed of a run in progress.
+void log_progress(const sim::Data& d);
+
+// Writes trajectory.csv, world.resolved.yaml and summary.json of a finished run into `folder`;
+// returns the summary.
+nlohmann::json write_run_files(const model::Model& m, const sim::Data& d, double wall_seconds,
+                               const std::filesystem::path& folder);
+
+// Runs m to its end, logging progress, and writes its run files into `folder`.
 FinishedRun simulate_into(const model::Model& m, const std::string& label,
                           const std::filesystem::path& folder);
 
 // Logs the outcome of a run written to `out`; the exit status (kDiverged when it diverged).
+int report_outcome(const model::Model& m, const sim::Data& d, double wall_seconds,
+                   const std::filesystem::path& out);
 int report_outcome(const model::Model& m, const FinishedRun& run, const std::filesystem::path& out);
 
 }  // namespace snookie::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct RunOptions {
   std::string world;
   std::string out_dir;  // default: out/<world stem>
   std::string sensor_integrator;  // "", fast or paper: overrides the world's sensors.integrator
+  bool render = false;            // images and a video into the run folder
 };
 void add_run_options(CLI::App& app, RunOptions& o);
 int run_command(const RunOptions& o);
@@ -42,5 +44,19 @@ struct FigureOptions {
 };
 void add_figure_options(CLI::App& app, FigureOptions& o);
 int figure_command(const FigureOptions& o);
+
+struct RenderOptions {
+  std::string run_dir;
+  std::string image, video, dashboard, dashboard_video, path_plot;  // outputs; none: RUN_DIR/views.png
+  int width = 1280, height = 720, samples = 4;
+  double fps = 30, speedup = 1;
+  std::string camera = "follow", color = "phase";
+  bool quiet = false;
+};
+void add_render_options(CLI::App& app, RenderOptions& o);
+int render_command(const RenderOptions& o);
+// Writes views.png, path.png, dashboard.png and run.mp4 into a run folder (captioned `name`);
+// throws on failure.
+void render_run_folder(const std::filesystem::path& dir, const std::string& name, bool quiet);
 
 }  // namespace snookie::cli

@@ -13,6 +13,10 @@
 #include "math/rotation.h"
 #include "sim/data.h"
 #include "sim/drag_rig.h"
+#ifdef SNOOKIE_HAVE_RENDER
+#include "render/dashboard.h"
+#include "render/run_record.h"
+#endif
 
 namespace snookie::cli {
 namespace {
@@ -71,6 +75,12 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
                                  {"integrator", o.paper_integrator ? "paper" : "fast"}}},
                       {"sensor", summary_json(s)}};
   io::write_text(dir / "fig7.json", j.dump(2) + "\n");
+#ifdef SNOOKIE_HAVE_RENDER
+  render::write_png(render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
+                                       "U [V]", tr.t, {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
+                                       "closest approach"),
+                    dir / "fig7.png");
+#endif
   spdlog::info("fig7: baseline {:.4f} V, peak change {:+.3f} mV at t = {:+.3f} s", s.baseline,
                1e3 * s.peak_change, s.peak_time);
   return 0;
@@ -111,6 +121,17 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
                                  {"integrator", o.paper_integrator ? "paper" : "fast"}}},
                       {"gaps", per_gap}};
   io::write_text(dir / "fig8.json", j.dump(2) + "\n");
+#ifdef SNOOKIE_HAVE_RENDER
+  std::vector<render::Trace> plotted;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const int cm = 1 << (k / 2);
+    plotted.push_back({fmt::format("{} sensor, gap {} cm", k % 2 ? "right" : "left", cm), cols[k],
+                       render::series_color(k)});
+  }
+  render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]", traces[0].t,
+                                       plotted, "closest approach"),
+                    dir / "fig8.png");
+#endif
   return 0;
 }
 
@@ -135,6 +156,11 @@ int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
   }
   j["min_clearance_m"] = r.summary["min_clearance_m"];
   io::write_text(dir / "fig9.json", j.dump(2) + "\n");
+#ifdef SNOOKIE_HAVE_RENDER
+  render::RunRecord run = render::load_run(dir);
+  run.name = std::filesystem::path(o.world).stem().string();
+  render::write_png(render::path_plot(run), dir / "fig9.png");
+#endif
   spdlog::info("fig9: {}; path to the full stop {} m (the paper: 0.34 m)",
                j["avoided"].get<bool>() ? "wall avoided" : "wall NOT avoided",
                d.stop_point ? fmt::format("{:.3f}", d.path_at_detection + d.path_to_stop) : "-");

@@ -34,6 +34,12 @@ int main(int argc, char** argv) {
   CLI::App* figure = app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8)");
   snookie::cli::add_figure_options(*figure, figure_opts);
 
+#ifdef SNOOKIE_HAVE_RENDER
+  snookie::cli::RenderOptions render_opts;
+  CLI::App* render = app.add_subcommand("render", "Images, videos and the dashboard of a run folder");
+  snookie::cli::add_render_options(*render, render_opts);
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,5 +51,8 @@ int main(int argc, char** argv) {
   if (*info) return snookie::cli::info_command(info_opts);
   if (*sensor) return snookie::cli::sensor_command(sensor_opts);
   if (*figure) return snookie::cli::figure_command(figure_opts);
+#ifdef SNOOKIE_HAVE_RENDER
+  if (*render) return snookie::cli::render_command(render_opts);
+#endif
   return snookie::cli::kUsageError;
 }

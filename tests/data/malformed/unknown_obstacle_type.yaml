@@ -1,4 +1,4 @@
-# expect: expected one of wall, box, cylinder, sphere; got 'cone'
+# expect: expected one of wall, box, cylinder, sphere, mesh; got 'cone'
 # key: obstacles[0].type
 # line: 7
 vehicle: {file: ../../../worlds/vehicles/snookie.yaml}

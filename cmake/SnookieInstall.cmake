@@ -1,0 +1,45 @@
+# `cmake --install`: the public headers, the libraries, the `snookie` tool, the example worlds
+# and assets, a CMake package (find_package(snookie) gives snookie::snookie) and snookie.pc.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(SNOOKIE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/snookie")
+set(SNOOKIE_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/snookie")
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/snookie" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# The API library is static, so its implementation library goes with it.
+set_target_properties(snookie_core PROPERTIES EXPORT_NAME core)
+install(TARGETS snookie_api snookie_core EXPORT snookieTargets
+        ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS snookie RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/worlds/" DESTINATION "${SNOOKIE_INSTALL_DATADIR}/worlds")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION "${SNOOKIE_INSTALL_DATADIR}/assets"
+        PATTERN ".gitkeep" EXCLUDE)
+
+install(EXPORT snookieTargets NAMESPACE snookie:: DESTINATION "${SNOOKIE_INSTALL_CMAKEDIR}")
+
+# Consumers link the private dependencies of the static libraries: the package re-finds them.
+# assimp only once the core links it (mesh obstacles).
+get_target_property(_snookie_core_libs snookie_core LINK_LIBRARIES)
+set(SNOOKIE_NEEDS_ASSIMP OFF)
+set(SNOOKIE_PC_REQUIRES "bullet-float64 yaml-cpp fmt")
+if("assimp::assimp" IN_LIST _snookie_core_libs OR "assimp" IN_LIST _snookie_core_libs)
+  set(SNOOKIE_NEEDS_ASSIMP ON)
+  string(APPEND SNOOKIE_PC_REQUIRES " assimp")
+endif()
+
+configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/snookieConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/snookieConfig.cmake"
+  INSTALL_DESTINATION "${SNOOKIE_INSTALL_CMAKEDIR}"
+  PATH_VARS SNOOKIE_INSTALL_DATADIR CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/snookieConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/snookieConfig.cmake"
+              "${PROJECT_BINARY_DIR}/snookieConfigVersion.cmake"
+        DESTINATION "${SNOOKIE_INSTALL_CMAKEDIR}")
+
+# snookie.pc finds the prefix from its own folder, so that `cmake --install --prefix` works.
+file(RELATIVE_PATH SNOOKIE_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+string(REGEX REPLACE "/$" "" SNOOKIE_PC_TO_PREFIX "${SNOOKIE_PC_TO_PREFIX}")
+configure_file("${CMAKE_CURRENT_LIST_DIR}/snookie.pc.in" "${PROJECT_BINARY_DIR}/snookie.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/snookie.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

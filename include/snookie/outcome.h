@@ -1,0 +1,58 @@
+// How a run ended: collision outcome, clearance and the wall-avoidance events (paper §VI).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "snookie/types.h"
+
+namespace snookie {
+
+enum class Result {
+  kOk,         // no contact (so far)
+  kCollision,  // the hull touched an obstacle
+  kDiverged,   // the state became non-finite or left the world's limits; the run stopped
+};
+const char* result_name(Result r);  // "ok", "collision", "diverged"
+
+// Phase of the wall-avoidance manoeuvre (§VI): cruise, full reverse after a detection, turn
+// towards the mirrored velocity, then cruise again.
+enum class Phase { kCruise, kReverse, kTurn };
+const char* phase_name(Phase p);  // "cruise", "reverse", "turn"
+
+struct Contact {
+  std::string obstacle;   // the obstacle's name
+  double time = 0;        // [s]
+  Vec3 point{};           // contact point on the obstacle, world frame [m]
+  double depth = 0;       // penetration [m], >= 0
+};
+
+// A transition of the avoidance state machine. The first kReverse is the wall detection.
+struct AvoidanceEvent {
+  double time = 0;               // [s]
+  Phase phase = Phase::kCruise;  // the phase entered
+  Vec3 position{};               // centre of gravity, world frame [m]
+  // At a detection: the population vector (unit, world axes), the true direction to the nearest
+  // obstacle (zero when none is in range), the angle between them [rad], and the bearing of
+  // the mirrored velocity the vehicle turns to [rad].
+  Vec3 estimated_direction{}, true_direction{};
+  double angle_error = 0;
+  double desired_bearing = 0;
+};
+
+struct Outcome {
+  Result result = Result::kOk;
+  std::optional<Contact> first_contact;
+  long contact_steps = 0;  // physics steps with at least one hull contact
+  // Smallest hull-to-obstacle distance seen at the controller's ticks [m]; infinity when the
+  // world has no obstacle or no controller runs (open-loop schedule).
+  double min_clearance = 0;
+  std::vector<AvoidanceEvent> events;
+  std::string diverged_reason;    // with Result::kDiverged
+  double time = 0;                // simulated [s]
+  double distance_travelled = 0;  // path length of the centre of gravity [m]
+  double max_speed = 0;           // [m/s]
+};
+
+}  // namespace snookie

@@ -1,0 +1,15 @@
+// Plain value types of the public API. SI units; frames as in the simulator: world W right-handed
+// with z up (depth = -z), body B at the centre of gravity with x forward, y left, z up.
+#pragma once
+
+#include <array>
+
+namespace snookie {
+
+// A vector (x, y, z).
+using Vec3 = std::array<double, 3>;
+
+// A unit quaternion (w, x, y, z): the rotation from body to world axes.
+using Quat = std::array<double, 4>;
+
+}  // namespace snookie

@@ -1,0 +1,296 @@
+#include "snookie/world.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
+
+#include "api/access.h"
+#include "api/convert.h"
+#include "api/default_vehicle.h"
+#include "snookie/error.h"
+#include "world/world_file.h"
+
+namespace snookie {
+
+struct World::Impl {
+  model::Model model;
+};
+
+namespace {
+
+// `text` with every line but the first indented by `spaces`.
+std::string indent_continuation(const std::string& text, int spaces) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == '\n') out.append(static_cast<size_t>(spaces), ' ');
+  }
+  return out;
+}
+
+// A world file's text around the built-in vehicle: the loader checks what is added to it.
+std::string with_default_vehicle(const std::string& rest) {
+  return rest + "vehicle:\n  definition:\n    " +
+         indent_continuation(api::kDefaultVehicleYaml, 4) + "\n";
+}
+
+model::Model load_text(const std::string& yaml, const std::string& name,
+                       const std::string& base_dir) {
+  try {
+    return world::load_world_string(yaml, name, base_dir);
+  } catch (const world::InputError& e) {
+    throw api::to_public(e);
+  }
+}
+
+const model::Model& default_model() {
+  static const model::Model m = load_text(with_default_vehicle(""), "<built-in world>", ".");
+  return m;
+}
+
+bool finite(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+bool nonzero(const Vec3& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
+
+// The simulator's shape for a public one, checked as the world-file loader checks it.
+world::Shape to_internal(const Shape& shape, const std::string& key) {
+  auto fail = [&](const std::string& field, const std::string& what) {
+    throw Error("<world>", 0, 0, key + "." + field, what);
+  };
+  auto vec = [&](const std::string& field, const Vec3& v, bool must_be_nonzero) {
+    if (!finite(v)) fail(field, "expected three finite numbers");
+    if (must_be_nonzero && !nonzero(v)) fail(field, "expected a nonzero vector");
+    return api::to_eigen(v);
+  };
+  auto positive = [&](const std::string& field, double x) {
+    if (!(x > 0) || !std::isfinite(x)) fail(field, "expected a positive finite number");
+    return x;
+  };
+  if (const Wall* w = std::get_if<Wall>(&shape)) {
+    return world::Wall{vec("point", w->point, false), vec("normal", w->normal, true).normalized()};
+  }
+  if (const Box* b = std::get_if<Box>(&shape)) {
+    world::Box box;
+    box.center = vec("center", b->center, false);
+    const math::Vec3 size = vec("size", b->size, false);
+    if (!(size.minCoeff() > 0)) fail("size", "expected three positive edge lengths [m]");
+    box.half_extents = 0.5 * size;
+    const math::Vec3 rpy = vec("rotation", b->rotation, false);
+    box.rotation = math::quat_from_rpy(rpy.x(), rpy.y(), rpy.z());
+    return box;
+  }
+  if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
+    return world::Cylinder{vec("center", c->center, false), vec("axis", c->axis, true).normalized(),
+                           positive("radius", c->radius), positive("length", c->length)};
+  }
+  if (const Sphere* s = std::get_if<Sphere>(&shape)) {
+    return world::Sphere{vec("center", s->center, false), positive("radius", s->radius)};
+  }
+  fail("type", "expected a wall, box, cylinder or sphere");
+  return {};
+}
+
+// YAML scalars that read back exactly.
+std::string yaml_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+std::string yaml_vec(const Vec3& v) {
+  return "[" + yaml_number(v[0]) + ", " + yaml_number(v[1]) + ", " + yaml_number(v[2]) + "]";
+}
+std::string yaml_string(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+// A mesh as a world file's obstacle entry, for the loader.
+std::string mesh_entry(const std::string& name, const Mesh& m) {
+  const double to_deg = 180.0 / M_PI;
+  return "{name: " + yaml_string(name) + ", type: mesh, file: " + yaml_string(m.file) +
+         ", units: " + yaml_string(m.units) + ", scale: " + yaml_vec(m.scale) +
+         ", position: " + yaml_vec(m.position) + ", rotation_deg: " +
+         yaml_vec({m.rotation[0] * to_deg, m.rotation[1] * to_deg, m.rotation[2] * to_deg}) + "}";
+}
+
+// Exhaustive: a new obstacle type in the simulator does not compile until the API has it.
+struct ToPublic {
+  Shape operator()(const world::Wall& w) const {
+    return Wall{api::to_public(w.point), api::to_public(w.normal)};
+  }
+  Shape operator()(const world::Box& b) const {
+    return Box{api::to_public(b.center), api::to_public(2 * b.half_extents),
+               api::to_public(math::rpy_from_quat(b.rotation))};
+  }
+  Shape operator()(const world::Cylinder& c) const {
+    return Cylinder{api::to_public(c.center), api::to_public(c.axis), c.radius, c.length};
+  }
+  Shape operator()(const world::Sphere& s) const {
+    return Sphere{api::to_public(s.center), s.radius};
+  }
+  Shape operator()(const world::Mesh& m) const {
+    return Mesh{m.file, api::to_public(m.position), api::to_public(math::rpy_from_quat(m.rotation)),
+                api::to_public(m.scale), m.units};
+  }
+};
+
+Shape to_public(const world::Shape& shape) { return std::visit(ToPublic{}, shape); }
+
+void add_obstacle(model::Model& m, world::Obstacle o, const std::string& file, int line,
+                  int column) {
+  for (const world::Obstacle& other : m.obstacles) {
+    if (other.name == o.name) {
+      throw Error(file, line, column, "obstacles[" + std::to_string(m.obstacles.size()) + "].name",
+                  "duplicate obstacle name '" + o.name + "'");
+    }
+  }
+  m.obstacles.push_back(std::move(o));
+  m.obstacle_bounds.push_back(world::bounding_sphere(m.obstacles.back().shape));
+}
+
+}  // namespace
+
+World::World() : impl_(std::make_unique<Impl>(Impl{default_model()})) {}
+World::~World() = default;
+World::World(const World& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+World& World::operator=(const World& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+World World::load(const std::string& file) {
+  World w;
+  try {
+    w.impl_->model = world::load_world(file);
+  } catch (const world::InputError& e) {
+    throw api::to_public(e);
+  }
+  return w;
+}
+
+World World::parse(const std::string& yaml, const std::string& name, const std::string& base_dir) {
+  World w;
+  w.impl_->model = load_text(yaml, name, base_dir);
+  return w;
+}
+
+World& World::add(const std::string& name, const Shape& shape) {
+  const std::string key = "obstacles[" + std::to_string(impl_->model.obstacles.size()) + "]";
+  if (name.empty()) throw Error("<world>", 0, 0, key + ".name", "expected a non-empty name");
+  if (const Mesh* mesh = std::get_if<Mesh>(&shape)) return add_yaml(mesh_entry(name, *mesh));
+  add_obstacle(impl_->model, world::Obstacle{name, to_internal(shape, key)}, "<world>", 0, 0);
+  return *this;
+}
+
+World& World::add_wall(const std::string& name, const Vec3& point, const Vec3& normal) {
+  return add(name, Wall{point, normal});
+}
+World& World::add_box(const std::string& name, const Vec3& center, const Vec3& size,
+                      const Vec3& rotation) {
+  return add(name, Box{center, size, rotation});
+}
+World& World::add_cylinder(const std::string& name, const Vec3& center, const Vec3& axis,
+                           double radius, double length) {
+  return add(name, Cylinder{center, axis, radius, length});
+}
+World& World::add_sphere(const std::string& name, const Vec3& center, double radius) {
+  return add(name, Sphere{center, radius});
+}
+
+World& World::add_mesh(const std::string& name, const Mesh& mesh) { return add(name, mesh); }
+
+World& World::add_yaml(const std::string& obstacle, const std::string& base_dir) {
+  // The entry becomes the obstacle list of a world around the built-in vehicle, so that the
+  // loader reads it with every check a world file gets (messages count the entry from line 2).
+  const std::string name = "<obstacle>";
+  const model::Model m = load_text(
+      with_default_vehicle("obstacles:\n  - " + indent_continuation(obstacle, 4) + "\n"), name,
+      base_dir);
+  if (m.obstacles.size() != 1) throw Error(name, 0, 0, "obstacles", "expected one obstacle");
+  add_obstacle(impl_->model, m.obstacles.front(), name, 1, 0);
+  return *this;
+}
+
+World& World::set_start(const Start& s) {
+  model::StartState& st = impl_->model.start;
+  for (const Vec3* v : {&s.position, &s.velocity, &s.angular_velocity}) {
+    if (!finite(*v)) throw Error("<world>", 0, 0, "start", "expected finite numbers");
+  }
+  if (!std::isfinite(s.roll) || !std::isfinite(s.pitch) || !std::isfinite(s.heading)) {
+    throw Error("<world>", 0, 0, "start", "expected finite angles");
+  }
+  st.p_WB = api::to_eigen(s.position);
+  st.q_WB = math::quat_from_rpy(s.roll, s.pitch, s.heading);
+  st.v_B = api::to_eigen(s.velocity);
+  st.w_B = api::to_eigen(s.angular_velocity);
+  return *this;
+}
+
+World& World::set_vehicle_file(const std::string& file) {
+  model::Model& m = impl_->model;
+  try {
+    const model::VehicleParams params = world::load_vehicle(file);
+    model::finalize(m, params);
+    m.vehicle_file = file;
+  } catch (const world::InputError& e) {
+    throw api::to_public(e);
+  } catch (const std::invalid_argument& e) {
+    throw Error(file, 0, 0, "", e.what());
+  }
+  return *this;
+}
+
+std::vector<Obstacle> World::obstacles() const {
+  std::vector<Obstacle> out;
+  for (const world::Obstacle& o : impl_->model.obstacles) {
+    out.push_back({o.name, to_public(o.shape)});
+  }
+  return out;
+}
+
+Start World::start() const {
+  const model::StartState& st = impl_->model.start;
+  const math::Vec3 rpy = math::rpy_from_quat(st.q_WB);
+  return Start{api::to_public(st.p_WB), rpy.x(), rpy.y(), rpy.z(), api::to_public(st.v_B),
+               api::to_public(st.w_B)};
+}
+
+VehicleInfo World::vehicle() const {
+  const model::Vehicle& v = impl_->model.vehicle;
+  VehicleInfo info;
+  info.name = v.params.name;
+  info.radius = v.params.radius;
+  info.length = v.params.length;
+  info.mass = v.mass;
+  info.nose_center = api::to_public(v.r_GN);
+  for (const model::Thruster& t : v.params.thrusters) {
+    info.thrusters.push_back(t.name);
+    info.max_thrust.push_back(t.max_force);
+  }
+  for (const model::Sensor& s : v.sensors) info.sensors.push_back(s.name);
+  return info;
+}
+
+MissionInfo World::mission() const {
+  const model::Mission& m = impl_->model.mission;
+  return MissionInfo{m.enabled,
+                     SetPoints{m.initial.speed, m.initial.depth, m.initial.bearing, m.initial.pitch},
+                     m.control_rate, m.avoidance.enabled};
+}
+
+double World::duration() const { return impl_->model.sim.duration; }
+double World::dt() const { return impl_->model.sim.dt; }
+std::string World::file() const { return impl_->model.world_file.string(); }
+
+model::Model& Access::model(World& w) { return w.impl_->model; }
+const model::Model& Access::model(const World& w) { return w.impl_->model; }
+
+}  // namespace snookie

@@ -1,0 +1,164 @@
+#include "mesh/mesh_loader.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <fmt/format.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+#include "world/input_error.h"
+
+namespace snookie::mesh {
+namespace {
+
+namespace fs = std::filesystem;
+using math::Vec3;
+
+[[noreturn]] void fail(const std::string& file, const std::string& message) {
+  throw world::InputError(file, 0, 0, "", message);
+}
+
+// Triangulated, with points and lines split off and dropped; assimp checks its own output
+// (indices in range). Vertices are welded afterwards by position alone: assimp's
+// JoinIdenticalVertices also compares normals and texture coordinates, which keeps the corners
+// of a faceted mesh apart and the mesh open.
+constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_SortByPType |
+                            aiProcess_ValidateDataStructure;
+
+void configure(Assimp::Importer& importer) {
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+}
+
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             TriangleMesh& out, const std::string& file, const MeshLimits& limits) {
+  const aiMatrix4x4 to_root = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    if (node.mMeshes[i] >= scene.mNumMeshes) fail(file, "a node refers to a mesh that does not exist");
+    const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
+    if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    if (out.triangles.size() + m.mNumFaces > limits.max_triangles) {
+      fail(file, "the mesh has more than " + std::to_string(limits.max_triangles) +
+                     " triangles; expected at most that many");
+    }
+    const auto base = static_cast<long long>(out.vertices.size());
+    out.vertices.reserve(out.vertices.size() + m.mNumVertices);
+    for (unsigned v = 0; v < m.mNumVertices; ++v) {
+      const aiVector3D& raw = m.mVertices[v];
+      // Checked before any transform, which would smear one bad coordinate over all three.
+      if (!std::isfinite(raw.x) || !std::isfinite(raw.y) || !std::isfinite(raw.z)) {
+        fail(file, fmt::format("vertex {} is ({}, {}, {}); expected finite coordinates",
+                               static_cast<long long>(out.vertices.size()), raw.x, raw.y, raw.z));
+      }
+      const aiVector3D p = to_root * raw;
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    out.triangles.reserve(out.triangles.size() + m.mNumFaces);
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      std::array<int, 3> t{};
+      for (int k = 0; k < 3; ++k) {
+        const unsigned idx = face.mIndices[k];
+        // An index past the mesh's vertices stays out of range, for validate() to report.
+        t[static_cast<std::size_t>(k)] =
+            idx < m.mNumVertices ? static_cast<int>(base + idx) : -1;
+      }
+      out.triangles.push_back(t);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    if (node.mChildren[c]) collect(scene, *node.mChildren[c], to_root, out, file, limits);
+  }
+}
+
+TriangleMesh from_scene(const aiScene* scene, const Assimp::Importer& importer,
+                        const std::string& file, const MeshPlacement& placement,
+                        const MeshLimits& limits) {
+  if (!scene) {
+    std::string why = importer.GetErrorString();
+    if (why.empty() || why.find("No suitable reader") != std::string::npos) {
+      fail(file, "no reader could parse the file (an unknown format, or malformed); expected an "
+                 "OBJ, STL, PLY, glTF/GLB or OFF file");
+    }
+    if (why.back() == '.') why.pop_back();
+    fail(file, "cannot read the mesh: " + why);
+  }
+  TriangleMesh mesh;
+  mesh.source = file;
+  mesh.name = fs::path(file).filename().string();
+  if (scene->mRootNode) collect(*scene, *scene->mRootNode, aiMatrix4x4(), mesh, file, limits);
+  if (mesh.triangles.empty()) fail(file, "the file has no triangles; expected a triangle mesh");
+  validate(mesh, limits);  // before placing, so that messages show the file's own coordinates
+  const Vec3 s = placement.unit * placement.scale;
+  const math::Mat3 R = placement.rotation.toRotationMatrix();
+  for (Vec3& v : mesh.vertices) v = placement.position + R * s.cwiseProduct(v);
+  prepare(mesh, limits);
+  return mesh;
+}
+
+// assimp 5.2.5's PLY reader loops forever on a header without `end_header` (found by
+// fuzzing, tests/fuzz/mesh_fuzz.cc); such a file is refused before assimp sees it.
+void refuse_known_hangs(std::string_view head, const std::string& file) {
+  if (head.substr(0, 3) == "ply" && head.find("end_header") == std::string_view::npos) {
+    fail(file, "the PLY header has no end_header line; expected a PLY header closed by end_header");
+  }
+}
+
+// The first bytes of a file, enough to hold any header refuse_known_hangs looks at.
+std::string file_head(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+}  // namespace
+
+std::optional<double> unit_length(const std::string& units) {
+  if (units == "m") return 1.0;
+  if (units == "cm") return 1e-2;
+  if (units == "mm") return 1e-3;
+  return std::nullopt;
+}
+
+TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
+                       const MeshLimits& limits) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(name, "cannot open the mesh file (no such file)");
+  if (!std::ifstream(file, std::ios::binary)) fail(name, "cannot open the mesh file for reading");
+  if (fs::file_size(file, ec) == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
+  refuse_known_hangs(file_head(file), name);
+  Assimp::Importer importer;
+  configure(importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(name, kFlags);
+  } catch (const std::exception& e) {
+    fail(name, std::string("cannot read the mesh: ") + e.what());
+  }
+  return from_scene(scene, importer, name, placement, limits);
+}
+
+TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
+                                   const std::string& name, const MeshPlacement& placement,
+                                   const MeshLimits& limits) {
+  if (size == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
+  refuse_known_hangs(std::string_view(static_cast<const char*>(data), std::min<std::size_t>(size, 64 * 1024)), name);
+  Assimp::Importer importer;
+  configure(importer);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFileFromMemory(data, size, kFlags, format_hint.c_str());
+  } catch (const std::exception& e) {
+    fail(name, std::string("cannot read the mesh: ") + e.what());
+  }
+  return from_scene(scene, importer, name, placement, limits);
+}
+
+}  // namespace snookie::mesh

@@ -1,0 +1,39 @@
+// Loading triangle meshes from files (OBJ, STL ASCII and binary, PLY, glTF/GLB, OFF and what
+// else assimp reads) into a TriangleMesh placed in the world. The only place that sees assimp.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "math/rotation.h"
+#include "mesh/triangle_mesh.h"
+
+namespace snookie::mesh {
+
+// From file coordinates to world coordinates: p_W = position + rotation · (scale ∘ (unit · p)).
+struct MeshPlacement {
+  double unit = 1;                                 // metres per file unit [m]
+  math::Vec3 scale = math::Vec3::Ones();           // per axis, positive [-]
+  math::Quat rotation = math::Quat::Identity();    // R_W,mesh
+  math::Vec3 position = math::Vec3::Zero();        // [m]
+};
+
+// Metres per unit for "m", "cm", "mm"; nothing for another name.
+std::optional<double> unit_length(const std::string& units);
+
+// Loads every triangle of every mesh in the file's scene graph (node transforms applied;
+// polygons triangulated; points and lines ignored), places it, and runs mesh::prepare.
+// Throws world::InputError naming the file for a missing or unreadable file, a file assimp
+// cannot parse, a file without triangles, or a mesh that fails validation.
+TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},
+                       const MeshLimits& limits = {});
+
+// The same from bytes in memory; `format_hint` is the file extension ("stl", "obj", ...),
+// `name` stands for the file in messages.
+TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
+                                   const std::string& name, const MeshPlacement& placement = {},
+                                   const MeshLimits& limits = {});
+
+}  // namespace snookie::mesh

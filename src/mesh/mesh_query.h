@@ -1,0 +1,99 @@
+// Nearest point on a triangle mesh, in double precision: a bounding-volume hierarchy of
+// axis-aligned boxes over the triangles, built once, walked nearer-child-first with the best
+// distance so far pruning boxes. For a closed mesh the distance is signed (negative inside),
+// the sign taken from the angle-weighted pseudo-normal of the face, edge or vertex the nearest
+// point lies on (Bærentzen and Aanæs, "Signed distance computation using the angle weighted
+// pseudonormal", IEEE TVCG 11(3), 2005). Bullet's own mesh distances are unsigned, flip the
+// normal inside and cost milliseconds on 20k triangles (TOOLCHAIN.md §3).
+#pragma once
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "math/rotation.h"
+#include "mesh/triangle_mesh.h"
+
+namespace snookie::mesh {
+
+struct NearestPoint {
+  math::Vec3 point = math::Vec3::Zero();    // nearest point on the surface [m]
+  // Closed mesh: outward unit normal (from the surface towards the query point outside, away
+  // from it inside). Open mesh: the unit normal facing the query point. [-]
+  math::Vec3 normal = math::Vec3::UnitX();
+  double distance = 0;  // signed for a closed mesh (negative inside), unsigned for an open one [m]
+  int triangle = -1;    // index into TriangleMesh::triangles
+};
+
+// Where the nearest point of a triangle lies: inside the face, on edge k (from corner k to
+// corner k+1 mod 3) or at corner k.
+enum class Feature { kFace, kEdge, kVertex };
+struct TrianglePoint {
+  math::Vec3 point = math::Vec3::Zero();
+  Feature feature = Feature::kFace;
+  int index = 0;  // the edge or corner
+};
+// The nearest point of triangle (a, b, c) to p, by its Voronoi regions (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+TrianglePoint closest_point_on_triangle(const math::Vec3& p, const math::Vec3& a,
+                                        const math::Vec3& b, const math::Vec3& c);
+
+struct Aabb {
+  math::Vec3 lo = math::Vec3::Constant(std::numeric_limits<double>::infinity());
+  math::Vec3 hi = math::Vec3::Constant(-std::numeric_limits<double>::infinity());
+};
+
+class MeshQuery {
+ public:
+  // The mesh must have passed mesh::prepare (valid indices, finite vertices, no zero-area
+  // triangles).
+  explicit MeshQuery(std::shared_ptr<const TriangleMesh> mesh);
+
+  NearestPoint nearest(const math::Vec3& p) const;
+  // Starting from a triangle believed near p (the previous answer for a moving point) gives a
+  // tight bound from the first step; the answer is the same.
+  NearestPoint nearest(const math::Vec3& p, int hint_triangle) const;
+
+  const TriangleMesh& mesh() const { return *mesh_; }
+  const std::shared_ptr<const TriangleMesh>& mesh_ptr() const { return mesh_; }
+  const Aabb& bounds() const { return nodes_.front().box; }
+  // A sphere around every vertex [m].
+  const math::Vec3& bounding_center() const { return center_; }
+  double bounding_radius() const { return radius_; }
+  std::size_t node_count() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    Aabb box;
+    int first = 0;  // leaf: first slot in tris_; inner: index of the right child (left is next)
+    int count = 0;  // triangles in a leaf; 0 for an inner node
+  };
+  struct Tri {
+    math::Vec3 a, b, c;
+  };
+  int build(int first, int count, std::vector<math::Vec3>& centroids);
+  NearestPoint finish(const math::Vec3& p, int slot, const TrianglePoint& tp) const;
+
+  std::shared_ptr<const TriangleMesh> mesh_;
+  std::vector<Node> nodes_;
+  std::vector<Tri> tris_;        // triangles in leaf order
+  std::vector<int> order_;       // slot -> triangle index
+  std::vector<int> slot_of_;     // triangle index -> slot
+  // Pseudo-normals, per triangle index: face, then edges 0..2; per vertex.
+  std::vector<math::Vec3> face_normal_;
+  std::vector<std::array<math::Vec3, 3>> edge_normal_;
+  std::vector<math::Vec3> vertex_normal_;
+  math::Vec3 center_ = math::Vec3::Zero();
+  double radius_ = 0;
+};
+
+// The reference: every triangle tried, the sign of a closed mesh from its winding number
+// (independent of the pseudo-normals). For tests and benchmarks.
+NearestPoint nearest_brute_force(const TriangleMesh& mesh, const math::Vec3& p);
+
+// Generalised winding number of a closed mesh about p: 1 inside, 0 outside (Jacobson et al.,
+// "Robust inside-outside segmentation using generalized winding numbers", 2013).
+double winding_number(const TriangleMesh& mesh, const math::Vec3& p);
+
+}  // namespace snookie::mesh

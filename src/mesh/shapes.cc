@@ -1,0 +1,65 @@
+#include "mesh/shapes.h"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace snookie::mesh {
+
+using math::Vec3;
+
+TriangleMesh icosphere(double radius, int subdivisions) {
+  TriangleMesh m;
+  m.name = "icosphere";
+  const double t = (1 + std::sqrt(5.0)) / 2;  // golden ratio: the icosahedron's corners
+  m.vertices = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  for (Vec3& v : m.vertices) v.normalize();
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < subdivisions; ++level) {
+    std::unordered_map<std::uint64_t, int> midpoint;
+    auto mid = [&](int a, int b) {
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+                                static_cast<std::uint32_t>(std::max(a, b));
+      const auto [it, inserted] = midpoint.try_emplace(key, static_cast<int>(m.vertices.size()));
+      if (inserted) {
+        m.vertices.push_back((m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]).normalized());
+      }
+      return it->second;
+    };
+    std::vector<std::array<int, 3>> finer;
+    finer.reserve(4 * m.triangles.size());
+    for (const auto& f : m.triangles) {
+      const int ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      finer.push_back({f[0], ab, ca});
+      finer.push_back({f[1], bc, ab});
+      finer.push_back({f[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(finer);
+  }
+  for (Vec3& v : m.vertices) v *= radius;
+  m.closed = true;
+  return m;
+}
+
+TriangleMesh box_mesh(const Vec3& h) {
+  TriangleMesh m;
+  m.name = "box";
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  }
+  // Two triangles per face, counter-clockwise seen from outside.
+  m.triangles = {{0, 2, 3}, {0, 3, 1},   // -z
+                 {4, 5, 7}, {4, 7, 6},   // +z
+                 {0, 1, 5}, {0, 5, 4},   // -y
+                 {2, 6, 7}, {2, 7, 3},   // +y
+                 {0, 4, 6}, {0, 6, 2},   // -x
+                 {1, 3, 7}, {1, 7, 5}};  // +x
+  m.closed = true;
+  return m;
+}
+
+}  // namespace snookie::mesh

@@ -1,0 +1,177 @@
+#include "mesh/triangle_mesh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+
+#include "world/input_error.h"
+
+namespace snookie::mesh {
+namespace {
+
+using math::Vec3;
+
+// Corners this close to collinear, relative to the longest edge squared, make a zero-area
+// triangle: its normal is noise.
+constexpr double kDegenerateRatio = 1e-12;
+
+struct VertexKey {
+  std::uint64_t x, y, z;
+  bool operator==(const VertexKey&) const = default;
+};
+
+struct VertexKeyHash {
+  std::size_t operator()(const VertexKey& k) const {
+    std::uint64_t h = k.x * 0x9E3779B97F4A7C15ULL;
+    h ^= (k.y + 0x632BE59BD9B4E019ULL + (h << 6) + (h >> 2)) * 0xBF58476D1CE4E5B9ULL;
+    h ^= (k.z + 0x94D049BB133111EBULL + (h << 6) + (h >> 2)) * 0x94D049BB133111EBULL;
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+
+std::uint64_t bits(double v) {
+  if (v == 0) v = 0;  // -0 and +0 are the same position
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+std::uint64_t edge_key(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+[[noreturn]] void fail(const TriangleMesh& mesh, const std::string& message) {
+  throw world::InputError(mesh.source.empty() ? mesh.name : mesh.source, 0, 0, "", message);
+}
+
+}  // namespace
+
+std::size_t weld_vertices(TriangleMesh& mesh) {
+  std::unordered_map<VertexKey, int, VertexKeyHash> index;
+  index.reserve(mesh.vertices.size());
+  std::vector<int> remap(mesh.vertices.size());
+  std::vector<Vec3> kept;
+  kept.reserve(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    const auto [it, inserted] =
+        index.try_emplace(VertexKey{bits(v.x()), bits(v.y()), bits(v.z())}, static_cast<int>(kept.size()));
+    if (inserted) kept.push_back(v);
+    remap[i] = it->second;
+  }
+  const std::size_t merged = mesh.vertices.size() - kept.size();
+  for (auto& t : mesh.triangles) {
+    for (int& k : t) {
+      if (k >= 0 && static_cast<std::size_t>(k) < remap.size()) k = remap[static_cast<std::size_t>(k)];
+    }
+  }
+  mesh.vertices = std::move(kept);
+  return merged;
+}
+
+std::size_t drop_degenerate_triangles(TriangleMesh& mesh) {
+  const std::size_t before = mesh.triangles.size();
+  std::erase_if(mesh.triangles, [&](const std::array<int, 3>& t) {
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) return true;
+    const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3& c = mesh.vertices[static_cast<std::size_t>(t[2])];
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    return !((b - a).cross(c - a).norm() > kDegenerateRatio * longest);
+  });
+  return before - mesh.triangles.size();
+}
+
+bool is_closed(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return false;
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) edges.push_back(edge_key(t[k], t[(k + 1) % 3]));
+  }
+  std::sort(edges.begin(), edges.end());
+  // A directed edge used twice means two triangles disagree on orientation or a third triangle
+  // shares the edge; every directed edge needs its reverse exactly once.
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
+  for (const std::uint64_t e : edges) {
+    const std::uint64_t reverse = (e << 32) | (e >> 32);
+    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return false;
+  }
+  return true;
+}
+
+double signed_volume(const TriangleMesh& mesh) {
+  if (mesh.vertices.empty()) return 0;
+  // Tetrahedra from a point near the mesh keep the sum well conditioned far from the origin.
+  const Vec3 o = mesh.vertices.front();
+  double six_v = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 a = mesh.vertices[static_cast<std::size_t>(t[0])] - o;
+    const Vec3 b = mesh.vertices[static_cast<std::size_t>(t[1])] - o;
+    const Vec3 c = mesh.vertices[static_cast<std::size_t>(t[2])] - o;
+    six_v += a.dot(b.cross(c));
+  }
+  return six_v / 6;
+}
+
+void classify(TriangleMesh& mesh) {
+  mesh.closed = is_closed(mesh);
+  if (!mesh.closed) return;
+  const double volume = signed_volume(mesh);
+  // A sheet welded to its own back (each triangle twice, once per side) passes the edge test
+  // but encloses nothing: it has no inside.
+  Vec3 lo = mesh.vertices.front(), hi = lo;
+  for (const Vec3& v : mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double extent = (hi - lo).norm();
+  if (!(std::abs(volume) > 1e-12 * extent * extent * extent)) {
+    mesh.closed = false;
+    return;
+  }
+  if (volume < 0) {
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  }
+}
+
+void validate(const TriangleMesh& mesh, const MeshLimits& limits) {
+  if (mesh.triangles.empty()) fail(mesh, "the mesh has no triangles; expected at least one");
+  if (mesh.triangles.size() > limits.max_triangles) {
+    fail(mesh, fmt::format("the mesh has {} triangles; expected at most {}", mesh.triangles.size(),
+                           limits.max_triangles));
+  }
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      const Vec3& v = mesh.vertices[i];
+      fail(mesh, fmt::format("vertex {} is ({}, {}, {}); expected finite coordinates", i, v.x(),
+                             v.y(), v.z()));
+    }
+  }
+  const auto n = static_cast<long long>(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (const int k : mesh.triangles[i]) {
+      if (k < 0 || k >= n) {
+        fail(mesh, fmt::format("triangle {} refers to vertex {}; expected an index below {}", i, k, n));
+      }
+    }
+  }
+}
+
+void prepare(TriangleMesh& mesh, const MeshLimits& limits) {
+  validate(mesh, limits);
+  weld_vertices(mesh);
+  const std::size_t total = mesh.triangles.size();
+  const std::size_t dropped = drop_degenerate_triangles(mesh);
+  if (mesh.triangles.empty()) {
+    fail(mesh, fmt::format("all {} triangles have zero area; expected at least one with an area",
+                           total));
+  }
+  // Unreferenced vertices are harmless: the query and Bullet see only triangles.
+  (void)dropped;
+  classify(mesh);
+}
+
+}  // namespace snookie::mesh

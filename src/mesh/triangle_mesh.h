@@ -1,0 +1,55 @@
+// A triangle mesh as plain data, in double precision: what the mesh loader produces and what the
+// nearest-surface query and the collision adapter read. No third-party types.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "math/rotation.h"
+
+namespace snookie::mesh {
+
+struct TriangleMesh {
+  std::string name;                          // for messages (the obstacle's or the file's)
+  std::string source;                        // the file it was loaded from; empty when made in code
+  std::vector<math::Vec3> vertices;          // [m]
+  std::vector<std::array<int, 3>> triangles; // vertex indices, counter-clockwise seen from outside
+  // Every edge is shared by exactly two triangles that traverse it in opposite directions, so
+  // the mesh bounds a volume and a point can be inside it.
+  bool closed = false;
+};
+
+struct MeshLimits {
+  // Guard against files that would exhaust memory or make queries crawl.
+  std::size_t max_triangles = 5'000'000;
+};
+
+// Merges vertices with identical coordinates and renumbers the triangles; returns how many
+// vertices were merged away. STL and meshes with per-face normals repeat every corner.
+std::size_t weld_vertices(TriangleMesh& mesh);
+
+// Drops triangles with a repeated vertex or zero area (collinear corners, relative to the
+// longest edge); returns how many were dropped.
+std::size_t drop_degenerate_triangles(TriangleMesh& mesh);
+
+// Whether every edge is shared by exactly two consistently oriented triangles.
+bool is_closed(const TriangleMesh& mesh);
+
+// Sets `closed` and, for a closed mesh whose triangles face inwards (negative enclosed volume),
+// reverses them all so that they face outwards.
+void classify(TriangleMesh& mesh);
+
+// Volume enclosed by a closed mesh [m³]; negative when its triangles face inwards.
+double signed_volume(const TriangleMesh& mesh);
+
+// Throws world::InputError naming `source` unless the mesh has at least one triangle, finite
+// vertices, indices in range and no more triangles than the limit allows.
+void validate(const TriangleMesh& mesh, const MeshLimits& limits = {});
+
+// Welds, drops degenerate triangles, validates and classifies: what every loaded mesh goes
+// through. Throws world::InputError when no triangle with an area is left.
+void prepare(TriangleMesh& mesh, const MeshLimits& limits = {});
+
+}  // namespace snookie::mesh

@@ -1,0 +1,245 @@
+// Loading meshes in each format written here, placing them, and the corpus of malformed mesh
+// files in tests/data/malformed_meshes (each listed in its `expected.txt` with the fragment its
+// error must contain).
+#include "mesh/mesh_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh_writer.h"
+#include "mesh/shapes.h"
+#include "world/input_error.h"
+
+namespace snookie::mesh {
+namespace {
+
+namespace fs = std::filesystem;
+using math::Vec3;
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("snookie_mesh_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write_bytes(const fs::path& file, const std::string& bytes) {
+  std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const auto n = (std::uint32_t(std::uint8_t(in[i])) << 16) | (std::uint32_t(std::uint8_t(in[i + 1])) << 8) |
+                   std::uint8_t(in[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += k[(n >> s) & 63];
+  }
+  if (i < in.size()) {
+    std::uint32_t n = std::uint32_t(std::uint8_t(in[i])) << 16;
+    if (i + 1 < in.size()) n |= std::uint32_t(std::uint8_t(in[i + 1])) << 8;
+    out += k[(n >> 18) & 63];
+    out += k[(n >> 12) & 63];
+    out += i + 1 < in.size() ? k[(n >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+// A glTF 2.0 buffer of the mesh: float positions, then 16-bit indices.
+std::string gltf_buffer(const TriangleMesh& m) {
+  std::string b;
+  for (const Vec3& v : m.vertices) {
+    for (int i = 0; i < 3; ++i) {
+      const auto f = static_cast<float>(v[i]);
+      b.append(reinterpret_cast<const char*>(&f), 4);
+    }
+  }
+  for (const auto& t : m.triangles) {
+    for (int k : t) {
+      const auto s = static_cast<std::uint16_t>(k);
+      b.append(reinterpret_cast<const char*>(&s), 2);
+    }
+  }
+  return b;
+}
+
+// The JSON of a glTF with one node, moved by `translation`, holding the mesh.
+std::string gltf_json(const TriangleMesh& m, const std::string& buffer_uri, const Vec3& lo,
+                      const Vec3& hi, const Vec3& translation) {
+  const std::size_t vbytes = 12 * m.vertices.size(), ibytes = 6 * m.triangles.size();
+  std::ostringstream j;
+  j << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+    << R"("nodes":[{"mesh":0,"translation":[)" << translation.x() << "," << translation.y() << ","
+    << translation.z() << "]}],"
+    << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+    << R"("buffers":[{"byteLength":)" << vbytes + ibytes << buffer_uri << "}],"
+    << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":)" << vbytes
+    << R"(},{"buffer":0,"byteOffset":)" << vbytes << R"(,"byteLength":)" << ibytes << "}],"
+    << R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" << m.vertices.size()
+    << R"(,"type":"VEC3","min":[)" << lo.x() << "," << lo.y() << "," << lo.z() << R"(],"max":[)"
+    << hi.x() << "," << hi.y() << "," << hi.z() << "]},"
+    << R"({"bufferView":1,"componentType":5123,"count":)" << 3 * m.triangles.size()
+    << R"(,"type":"SCALAR"}]})";
+  return j.str();
+}
+
+void write_gltf(const TriangleMesh& m, const fs::path& file, const Vec3& translation) {
+  const Vec3 lo = Vec3::Constant(-0.5), hi = Vec3::Constant(0.5);
+  write_bytes(file, gltf_json(m, R"(,"uri":"data:application/octet-stream;base64,)" +
+                                     base64(gltf_buffer(m)) + "\"",
+                              lo, hi, translation));
+}
+
+void write_glb(const TriangleMesh& m, const fs::path& file, const Vec3& translation) {
+  std::string json = gltf_json(m, "", Vec3::Constant(-0.5), Vec3::Constant(0.5), translation);
+  while (json.size() % 4) json += ' ';
+  std::string bin = gltf_buffer(m);
+  while (bin.size() % 4) bin += '\0';
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const auto total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
+  write_bytes(file, "glTF" + u32(2) + u32(total) + u32(static_cast<std::uint32_t>(json.size())) +
+                        u32(0x4E4F534A) + json + u32(static_cast<std::uint32_t>(bin.size())) +
+                        u32(0x004E4942) + bin);
+}
+
+// The unit cube, placed: the loaded vertices must be exactly the placed corners.
+void expect_placed_cube(const TriangleMesh& got, const MeshPlacement& p, const Vec3& offset) {
+  EXPECT_EQ(got.vertices.size(), 8U);
+  EXPECT_EQ(got.triangles.size(), 12U);
+  EXPECT_TRUE(got.closed);
+  const Vec3 s = p.unit * p.scale;
+  EXPECT_NEAR(signed_volume(got), s.prod(), 1e-12 * s.prod());
+  const TriangleMesh cube = box_mesh(Vec3::Constant(0.5));
+  for (const Vec3& c : cube.vertices) {
+    const Vec3 want = p.position + p.rotation * s.cwiseProduct(c + offset);
+    double best = 1e9;
+    for (const Vec3& v : got.vertices) best = std::min(best, (v - want).norm());
+    EXPECT_LT(best, 1e-12) << want.transpose();
+  }
+}
+
+TEST(MeshLoader, EachFormatLoadsTheCube) {
+  TempDir dir;
+  const TriangleMesh cube = box_mesh(Vec3::Constant(0.5));
+  MeshPlacement p;
+  p.unit = 0.01;
+  p.scale = Vec3(1, 2, 3);
+  p.rotation = math::quat_from_rpy(0.1, 0.2, 0.3);
+  p.position = Vec3(5, -1, 2);
+  struct Case {
+    const char* file;
+    void (*write)(const TriangleMesh&, const fs::path&);
+  };
+  const Case cases[] = {
+      {"cube.obj", [](const TriangleMesh& m, const fs::path& f) { write_obj(m, f); }},
+      {"cube_ascii.stl", [](const TriangleMesh& m, const fs::path& f) { write_stl(m, f, false); }},
+      {"cube_binary.stl", [](const TriangleMesh& m, const fs::path& f) { write_stl(m, f, true); }},
+      {"cube.ply", [](const TriangleMesh& m, const fs::path& f) { write_ply(m, f); }},
+      {"cube.off", [](const TriangleMesh& m, const fs::path& f) { write_off(m, f); }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const fs::path file = dir.path() / c.file;
+    c.write(cube, file);
+    const TriangleMesh got = load_mesh(file, p);
+    EXPECT_EQ(got.source, file.string());
+    expect_placed_cube(got, p, Vec3::Zero());
+  }
+  // glTF and GLB, with a node translation that the loader applies before the placement.
+  const Vec3 t(0, 0, 1);
+  write_gltf(cube, dir.path() / "cube.gltf", t);
+  write_glb(cube, dir.path() / "cube.glb", t);
+  for (const char* f : {"cube.gltf", "cube.glb"}) {
+    SCOPED_TRACE(f);
+    expect_placed_cube(load_mesh(dir.path() / f, p), p, t);
+  }
+}
+
+TEST(MeshLoader, PolygonsAreTriangulated) {
+  TempDir dir;
+  // The cube as six quads.
+  write_bytes(dir.path() / "quads.obj",
+              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const TriangleMesh m = load_mesh(dir.path() / "quads.obj");
+  EXPECT_EQ(m.triangles.size(), 12U);
+  EXPECT_TRUE(m.closed);
+  EXPECT_NEAR(signed_volume(m), 1, 1e-12);
+}
+
+TEST(MeshLoader, UnitNames) {
+  EXPECT_EQ(unit_length("m"), 1.0);
+  EXPECT_EQ(unit_length("cm"), 0.01);
+  EXPECT_EQ(unit_length("mm"), 0.001);
+  EXPECT_FALSE(unit_length("inch").has_value());
+}
+
+// The malformed mesh corpus: `expected.txt` lists `file<TAB>fragment` lines.
+struct MalformedMesh {
+  std::string file, fragment;
+};
+void PrintTo(const MalformedMesh& m, std::ostream* os) { *os << m.file; }
+
+std::vector<MalformedMesh> malformed_meshes() {
+  std::vector<MalformedMesh> out;
+  std::ifstream in(fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed_meshes" / "expected.txt");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    if (tab == std::string::npos) continue;
+    out.push_back({line.substr(0, tab), line.substr(tab + 1)});
+  }
+  return out;
+}
+
+class MalformedMeshFile : public testing::TestWithParam<MalformedMesh> {};
+
+TEST_P(MalformedMeshFile, FailsNamingTheFile) {
+  const fs::path file = fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed_meshes" / GetParam().file;
+  MeshLimits limits;
+  limits.max_triangles = 1000;  // the corpus holds one file over this
+  try {
+    (void)load_mesh(file, {}, limits);
+    FAIL() << file << " loaded without an error";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0U) << e.what();
+    EXPECT_NE(std::string(e.what()).find(GetParam().fragment), std::string::npos) << e.what();
+  }
+}
+
+std::string mesh_test_name(const testing::TestParamInfo<MalformedMesh>& info) {
+  std::string name = info.param.file;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, MalformedMeshFile, testing::ValuesIn(malformed_meshes()),
+                         mesh_test_name);
+
+TEST(MalformedMeshCorpus, HasAtLeastTenFiles) { EXPECT_GE(malformed_meshes().size(), 10U); }
+
+}  // namespace
+}  // namespace snookie::mesh

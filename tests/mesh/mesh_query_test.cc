@@ -1,0 +1,195 @@
+// The nearest-surface query on meshes against closed forms (a sphere, the box primitive) and
+// against trying every triangle.
+#include "mesh/mesh_query.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "mesh/shapes.h"
+#include "world/nearest_surface.h"
+
+namespace snookie::mesh {
+namespace {
+
+using math::Vec3;
+
+std::shared_ptr<const TriangleMesh> shared(TriangleMesh m) {
+  return std::make_shared<const TriangleMesh>(std::move(m));
+}
+
+Vec3 uniform_in_box(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi) {
+  std::uniform_real_distribution<double> u(0, 1);
+  return {lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
+          lo.z() + u(rng) * (hi.z() - lo.z())};
+}
+
+// A lumpy closed mesh: an icosphere whose vertices move radially by a smooth function, so that
+// it has concave and convex regions, edges and vertices of every kind.
+TriangleMesh lumpy(int subdivisions) {
+  TriangleMesh m = icosphere(1.0, subdivisions);
+  for (Vec3& v : m.vertices) {
+    v *= 1 + 0.25 * std::sin(3 * v.x()) * std::cos(4 * v.y()) + 0.15 * std::sin(5 * v.z());
+  }
+  return m;
+}
+
+TEST(ClosestPointOnTriangle, EachRegionGivesItsFeature) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  const TrianglePoint face = closest_point_on_triangle({0.2, 0.3, 0.7}, a, b, c);
+  EXPECT_EQ(face.feature, Feature::kFace);
+  EXPECT_NEAR((face.point - Vec3(0.2, 0.3, 0)).norm(), 0, 1e-15);
+  const TrianglePoint edge = closest_point_on_triangle({0.5, -2, 1}, a, b, c);
+  EXPECT_EQ(edge.feature, Feature::kEdge);
+  EXPECT_EQ(edge.index, 0);
+  EXPECT_NEAR((edge.point - Vec3(0.5, 0, 0)).norm(), 0, 1e-15);
+  const TrianglePoint hyp = closest_point_on_triangle({1, 1, -1}, a, b, c);
+  EXPECT_EQ(hyp.feature, Feature::kEdge);
+  EXPECT_EQ(hyp.index, 1);
+  EXPECT_NEAR((hyp.point - Vec3(0.5, 0.5, 0)).norm(), 0, 1e-15);
+  const TrianglePoint side = closest_point_on_triangle({-1, 0.25, 0}, a, b, c);
+  EXPECT_EQ(side.feature, Feature::kEdge);
+  EXPECT_EQ(side.index, 2);
+  const TrianglePoint vc = closest_point_on_triangle({-1, 3, 0}, a, b, c);
+  EXPECT_EQ(vc.feature, Feature::kVertex);
+  EXPECT_EQ(vc.index, 2);
+  EXPECT_EQ(closest_point_on_triangle({-1, -1, 5}, a, b, c).index, 0);
+  EXPECT_EQ(closest_point_on_triangle({3, -1, 5}, a, b, c).index, 1);
+}
+
+TEST(MeshQuery, IcosphereMatchesTheSphereWithinItsTessellationError) {
+  const double R = 0.8;
+  const auto mesh = shared(icosphere(R, 4));
+  const MeshQuery q(mesh);
+  // The polyhedron lies between the sphere and the sphere shrunk by the largest gap between a
+  // face's plane and the sphere; its normals turn from the radial by at most the angle a face
+  // spans seen from the centre.
+  double gap = 0, spread = 0;
+  for (const auto& t : mesh->triangles) {
+    const Vec3 &a = mesh->vertices[static_cast<std::size_t>(t[0])],
+               &b = mesh->vertices[static_cast<std::size_t>(t[1])],
+               &c = mesh->vertices[static_cast<std::size_t>(t[2])];
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    gap = std::max(gap, R - n.dot(a));
+    for (const Vec3* v : {&a, &b, &c}) spread = std::max(spread, std::acos(std::min(1.0, n.dot(v->normalized()))));
+  }
+  ASSERT_GT(gap, 0);
+  ASSERT_LT(gap, 0.01 * R);
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p = uniform_in_box(rng, Vec3::Constant(-2), Vec3::Constant(2));
+    const double r = p.norm();
+    if (std::abs(r - R) < 2 * gap || r < 0.2) continue;  // the sign flips within the gap
+    const NearestPoint s = q.nearest(p);
+    const double exact = r - R;
+    EXPECT_LE(s.distance, exact + gap + 1e-12) << p.transpose();
+    EXPECT_GE(s.distance, exact - 1e-12) << p.transpose();
+    EXPECT_EQ(s.distance < 0, r < R);
+    // Outside the normal points along the radius to within the face spread; inside, from a
+    // point r below the surface, a face's normal seen from there turns by up to
+    // spread·R/r more.
+    const double allowed = spread * (r > R ? 1.0 : 1.0 + R / r);
+    EXPECT_GE(s.normal.dot(p / r), std::cos(allowed) - 1e-12) << p.transpose();
+    EXPECT_NEAR(s.point.norm(), R, gap + 1e-12);
+  }
+}
+
+TEST(MeshQuery, CubeMeshEqualsTheBoxPrimitive) {
+  const Vec3 h(0.3, 0.5, 0.8);
+  TriangleMesh m = box_mesh(h);
+  world::Box box;
+  box.center = Vec3(1, -2, 0.5);
+  box.rotation = math::quat_from_rpy(0.3, -0.7, 2.1);
+  box.half_extents = h;
+  const math::Mat3 R = box.rotation.toRotationMatrix();
+  for (Vec3& v : m.vertices) v = box.center + R * v;
+  const MeshQuery q(shared(std::move(m)));
+  std::mt19937_64 rng(11);
+  int inside = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const Vec3 local = uniform_in_box(rng, -2.5 * h, 2.5 * h);
+    const Vec3 p = box.center + R * local;
+    const world::SurfacePoint want = world::nearest_surface(box, p);
+    const NearestPoint got = q.nearest(p);
+    EXPECT_NEAR(got.distance, want.distance, 1e-12) << local.transpose();
+    // Inside, two faces can be nearly equally near: the point and normal are then either's.
+    const Vec3 depth = h - local.cwiseAbs();
+    Vec3 sorted = depth;
+    std::sort(sorted.data(), sorted.data() + 3);
+    const bool unique = want.distance > 0 || sorted[1] - sorted[0] > 1e-9;
+    inside += want.distance < 0;
+    if (!unique) continue;
+    EXPECT_NEAR((got.point - want.point).norm(), 0, 1e-12) << local.transpose();
+    EXPECT_NEAR((got.normal - want.normal).norm(), 0, 1e-12) << local.transpose();
+  }
+  EXPECT_GT(inside, 100);
+}
+
+TEST(MeshQuery, EqualsBruteForceAtTenThousandPointsInsideAndOutside) {
+  const TriangleMesh m = lumpy(3);  // 1280 triangles
+  TriangleMesh prepared = m;
+  classify(prepared);
+  ASSERT_TRUE(prepared.closed);
+  const auto mesh = shared(prepared);
+  const MeshQuery q(mesh);
+  std::mt19937_64 rng(3);
+  int inside = 0, outside = 0;
+  int previous = -1;
+  for (int i = 0; i < 10000; ++i) {
+    const Vec3 p = uniform_in_box(rng, Vec3::Constant(-1.6), Vec3::Constant(1.6));
+    const NearestPoint ref = nearest_brute_force(*mesh, p);
+    const NearestPoint got = q.nearest(p);
+    ASSERT_NEAR(got.distance, ref.distance, 1e-12) << p.transpose();
+    EXPECT_NEAR((got.point - ref.point).norm(), 0, 1e-12) << p.transpose();
+    EXPECT_NEAR((got.normal - ref.normal).norm(), 0, 1e-9) << p.transpose();
+    // Warm-started from the previous answer (a far-off triangle, here) gives the same.
+    const NearestPoint warm = q.nearest(p, previous);
+    EXPECT_EQ(warm.distance, got.distance);
+    previous = got.triangle;
+    (ref.distance < 0 ? inside : outside)++;
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
+TEST(MeshQuery, OpenMeshGivesTheUnsignedDistanceAndFacesThePoint) {
+  // The lumpy sphere with its top cap cut away: open, so no inside.
+  TriangleMesh m = lumpy(3);
+  std::erase_if(m.triangles, [&](const std::array<int, 3>& t) {
+    return m.vertices[static_cast<std::size_t>(t[0])].z() > 0.5;
+  });
+  classify(m);
+  ASSERT_FALSE(m.closed);
+  const auto mesh = shared(m);
+  const MeshQuery q(mesh);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p = uniform_in_box(rng, Vec3::Constant(-1.6), Vec3::Constant(1.6));
+    const NearestPoint ref = nearest_brute_force(*mesh, p);
+    const NearestPoint got = q.nearest(p);
+    ASSERT_NEAR(got.distance, ref.distance, 1e-12);
+    EXPECT_GE(got.distance, 0);
+    EXPECT_NEAR((p - got.point).norm(), got.distance, 1e-12);
+    if (got.distance > 1e-9) {
+      EXPECT_NEAR((got.normal - (p - got.point) / got.distance).norm(), 0, 1e-12);
+    }
+  }
+}
+
+TEST(MeshQuery, BoundingSphereHoldsEveryVertex) {
+  const TriangleMesh m = lumpy(2);
+  const MeshQuery q(shared(m));
+  for (const Vec3& v : m.vertices) EXPECT_LE((v - q.bounding_center()).norm(), q.bounding_radius() + 1e-15);
+  EXPECT_GT(q.node_count(), 1U);
+}
+
+TEST(WindingNumber, IsOneInsideAndZeroOutside) {
+  const TriangleMesh m = icosphere(1, 2);
+  EXPECT_NEAR(winding_number(m, {0.1, 0.2, -0.3}), 1, 1e-9);
+  EXPECT_NEAR(winding_number(m, {1.5, 0.2, -0.3}), 0, 1e-9);
+}
+
+}  // namespace
+}  // namespace snookie::mesh

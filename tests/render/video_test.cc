@@ -1,0 +1,93 @@
+#include "render/video.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace snookie::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string capture(const std::string& cmd) {
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
+  if (!p) return out;
+  std::array<char, 256> buf{};
+  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  return out;
+}
+
+class VideoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("snookie-video-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(VideoTest, HasTheRequestedSizeAndFrameCount) {
+  const fs::path file = dir_ / "moving.mp4";
+  VideoOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.fps = 25;
+  o.preset = "ultrafast";
+  {
+    VideoEncoder v(file, o);
+    for (int k = 0; k < 37; ++k) {
+      Image img(o.width, o.height, {20, 40, 60, 255});
+      for (int y = 100; y < 140; ++y) {
+        for (int x = 0; x < 20; ++x) img.at((x + 8 * k) % o.width, y) = {255, 255, 0, 255};
+      }
+      v.add(img);
+    }
+    EXPECT_FALSE(fs::exists(file)) << "the video appears only when finished";
+    v.finish();
+    EXPECT_EQ(v.frames(), 37);
+  }
+  ASSERT_TRUE(fs::is_regular_file(file));
+  const std::string probe = capture(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of default=noprint_wrappers=1 '" +
+      file.string() + "'");
+  EXPECT_NE(probe.find("width=320"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("height=240"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("nb_read_frames=37"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;
+}
+
+TEST_F(VideoTest, AnAbandonedVideoLeavesNothing) {
+  const fs::path file = dir_ / "abandoned.mp4";
+  {
+    VideoOptions o;
+    o.width = 64;
+    o.height = 48;
+    VideoEncoder v(file, o);
+    v.add(Image(64, 48));
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(VideoTest, RejectsOddSizesAndWrongFrames) {
+  VideoOptions o;
+  o.width = 321;
+  o.height = 240;
+  EXPECT_THROW(VideoEncoder(dir_ / "odd.mp4", o), std::runtime_error);
+  o.width = 320;
+  VideoEncoder v(dir_ / "ok.mp4", o);
+  EXPECT_THROW(v.add(Image(100, 100)), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace snookie::render

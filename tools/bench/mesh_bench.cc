@@ -1,0 +1,157 @@
+// Nearest-surface queries on triangle meshes against the triangle count, the tree against
+// trying every triangle, and the load time of a million-triangle mesh.
+//
+// Targets: <= 2 µs per query at 100k triangles, >= 500x faster than brute force there; a
+// 1M-triangle binary STL loads (parse, weld, classify) in under 2 s.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "mesh/mesh_loader.h"
+#include "mesh/mesh_query.h"
+#include "mesh/mesh_writer.h"
+
+namespace {
+
+using snookie::math::Vec3;
+using snookie::mesh::TriangleMesh;
+
+// A closed lumpy sphere of radius about 1 m from `rings` x 2·rings quads: 4·rings·(rings - 1)
+// triangles (960, 9800, 99 224, 998 000 for rings 16, 50, 158, 500).
+TriangleMesh lumpy_sphere(int rings) {
+  TriangleMesh m;
+  const int seg = 2 * rings;
+  const double pi = std::numbers::pi;
+  auto radius = [](double th, double ph) { return 1 + 0.15 * std::sin(3 * th) * std::cos(5 * ph) + 0.05 * std::sin(11 * ph); };
+  m.vertices.emplace_back(0, 0, radius(0, 0));
+  for (int i = 1; i < rings; ++i) {
+    const double th = pi * i / rings;
+    for (int j = 0; j < seg; ++j) {
+      const double ph = 2 * pi * j / seg, r = radius(th, ph);
+      m.vertices.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+    }
+  }
+  m.vertices.emplace_back(0, 0, -radius(pi, 0));
+  auto at = [&](int i, int j) { return 1 + (i - 1) * seg + (j % seg); };
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  for (int j = 0; j < seg; ++j) {
+    m.triangles.push_back({0, at(1, j), at(1, j + 1)});
+    m.triangles.push_back({south, at(rings - 1, j + 1), at(rings - 1, j)});
+  }
+  for (int i = 1; i + 1 < rings; ++i) {
+    for (int j = 0; j < seg; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  snookie::mesh::prepare(m);
+  return m;
+}
+
+int rings_for(int64_t triangles) {
+  static const std::map<int64_t, int> rings = {{1000, 16}, {10000, 50}, {100000, 158}, {1000000, 500}};
+  return rings.at(triangles);
+}
+
+const snookie::mesh::MeshQuery& query_for(int64_t triangles) {
+  static std::map<int64_t, std::unique_ptr<snookie::mesh::MeshQuery>> cache;
+  auto& q = cache[triangles];
+  if (!q) {
+    q = std::make_unique<snookie::mesh::MeshQuery>(
+        std::make_shared<const TriangleMesh>(lumpy_sphere(rings_for(triangles))));
+  }
+  return *q;
+}
+
+// Points in the mesh's box grown by a third: about a third inside, the rest outside.
+std::vector<Vec3> query_points(std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  std::vector<Vec3> p(n);
+  for (Vec3& x : p) x = Vec3(u(rng), u(rng), u(rng));
+  return p;
+}
+
+void BM_MeshQueryTree(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  const std::vector<Vec3> points = query_points(4096);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q.nearest(points[i++ & 4095]));
+  }
+  state.counters["triangles"] = static_cast<double>(q.mesh().triangles.size());
+}
+BENCHMARK(BM_MeshQueryTree)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// A point moving along a path near the surface (as the nose does), warm-started from the last
+// answer.
+void BM_MeshQueryTreeMovingPoint(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  int hint = -1;
+  double t = 0;
+  for (auto _ : state) {
+    t += 1e-4;
+    const Vec3 p(1.4 * std::cos(t), 1.4 * std::sin(t), 0.3 * std::sin(3 * t));
+    const snookie::mesh::NearestPoint r = q.nearest(p, hint);
+    hint = r.triangle;
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_MeshQueryTreeMovingPoint)->Arg(1000)->Arg(100000)->Arg(1000000);
+
+// Every triangle's nearest point, the smallest distance kept: the cheapest brute force (no
+// sign).
+void BM_MeshQueryBruteForce(benchmark::State& state) {
+  const TriangleMesh& m = query_for(state.range(0)).mesh();
+  const std::vector<Vec3> points = query_points(4096);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Vec3& p = points[i++ & 4095];
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : m.triangles) {
+      const snookie::mesh::TrianglePoint tp = snookie::mesh::closest_point_on_triangle(
+          p, m.vertices[static_cast<std::size_t>(t[0])], m.vertices[static_cast<std::size_t>(t[1])],
+          m.vertices[static_cast<std::size_t>(t[2])]);
+      best = std::min(best, (p - tp.point).squaredNorm());
+    }
+    benchmark::DoNotOptimize(best);
+  }
+}
+BENCHMARK(BM_MeshQueryBruteForce)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+
+// Building the tree and pseudo-normals for a loaded mesh.
+void BM_MeshTreeBuild(benchmark::State& state) {
+  const auto mesh = std::make_shared<const TriangleMesh>(lumpy_sphere(rings_for(state.range(0))));
+  for (auto _ : state) {
+    snookie::mesh::MeshQuery q(mesh);
+    benchmark::DoNotOptimize(q.node_count());
+  }
+}
+BENCHMARK(BM_MeshTreeBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Loading a 1M-triangle binary STL: assimp's parse, welding the 3M corners, dropping
+// degenerate triangles and classifying closedness.
+void BM_LoadBinaryStl(benchmark::State& state) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("snookie_bench_" + std::to_string(state.range(0)) + ".stl");
+  snookie::mesh::write_stl(lumpy_sphere(rings_for(state.range(0))), file, /*binary=*/true);
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const TriangleMesh m = snookie::mesh::load_mesh(file);
+    n = m.triangles.size();
+    benchmark::DoNotOptimize(m.closed);
+  }
+  state.counters["triangles"] = static_cast<double>(n);
+  std::filesystem::remove(file);
+}
+BENCHMARK(BM_LoadBinaryStl)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
