@@ -88,7 +88,8 @@ TEST(Simulation, WithoutAvoidanceTheWallIsHitWhenPredicted) {
   ASSERT_TRUE(out.first_contact.has_value());
   EXPECT_EQ(out.first_contact->obstacle, "wall");
   EXPECT_TRUE(out.events.empty());
-  const Wall& wall = std::get<Wall>(w.obstacles()[0].shape);
+  const std::vector<Obstacle> obstacles = w.obstacles();  // a copy: keep it alive
+  const Wall& wall = std::get<Wall>(obstacles[0].shape);
   const VehicleInfo v = w.vehicle();
   const Vec3 p0 = w.start().position;  // heading 0: body x is world x
   const double gap = (p0[0] + v.nose_center[0] - wall.point[0]) * wall.normal[0] +

@@ -110,7 +110,8 @@ TEST(World, MeshesAreLoadedFromTheirFile) {
   w.add_mesh("crate", Mesh{cube.string(), {2, 0, -2}, {0, 0, 0.25}, {0.5, 0.5, 2}, "m"});
   std::filesystem::remove(cube);
   ASSERT_EQ(w.obstacles().size(), 1u);
-  const Mesh& m = std::get<Mesh>(w.obstacles()[0].shape);
+  const std::vector<Obstacle> obstacles = w.obstacles();  // a copy: keep it alive
+  const Mesh& m = std::get<Mesh>(obstacles[0].shape);
   EXPECT_EQ(m.file, cube.string());
   EXPECT_EQ(m.position, (Vec3{2, 0, -2}));
   EXPECT_EQ(m.scale, (Vec3{0.5, 0.5, 2}));
