@@ -86,13 +86,14 @@ Camera side_camera(const Bounds& b_in, double aspect, double margin) {
   return c;
 }
 
-Camera perspective_camera(const Bounds& b, double aspect) {
+Camera perspective_camera(const Bounds& b, double aspect, double azimuth_deg, double elevation_deg) {
   Camera c;
   c.target = b.centre();
   const double radius = std::max(0.5, b.size().norm() / 2);
   const double fov = math::deg_to_rad(c.fov_y_deg) * std::min(1.0, aspect);
   const double dist = radius / std::sin(fov / 2) * 1.05;
-  const math::Vec3 dir = math::Vec3(-0.55, -0.65, 0.52).normalized();
+  const double az = math::deg_to_rad(azimuth_deg), el = math::deg_to_rad(elevation_deg);
+  const math::Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   c.eye = c.target + dist * dir;
   c.far_clip = dist + 4 * radius + 10;
   return c;

@@ -38,8 +38,11 @@ struct Bounds {
 // side (x right, z up).
 Camera top_camera(const Bounds& b, double aspect, double margin = 0.15);
 Camera side_camera(const Bounds& b, double aspect, double margin = 0.15);
-// A perspective view from behind-left and above that holds `b`.
-Camera perspective_camera(const Bounds& b, double aspect);
+// A perspective view that holds `b`, looking at its centre from the direction given by azimuth
+// (from +x towards +y) and elevation (above the horizontal) [deg]; the default is from
+// behind-left and above.
+Camera perspective_camera(const Bounds& b, double aspect, double azimuth_deg = -130,
+                          double elevation_deg = 31);
 // Follows the vehicle: behind and above it, looking at `target` along `heading` [rad].
 Camera follow_camera(const math::Vec3& target, double heading, double distance = 2.5);
 

@@ -7,6 +7,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -168,8 +169,23 @@ class OsmesaBackend final : public Backend {
       const float fog = scene.fog && !camera.orthographic ? 0.035f : 0.f;
       glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), fog);
       upload(scene.triangles.data(), scene.triangles.size() * sizeof(SceneVertex), sizeof(SceneVertex),
-             offsetof(SceneVertex, color), true);
+             offsetof(SceneVertex, color), true, vbo_);
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size()));
+    }
+    if (!scene.indices.empty()) {
+      glUseProgram(mesh_program_);
+      set_matrix(mesh_program_, "view", view);
+      set_matrix(mesh_program_, "projection", proj);
+      glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
+      glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), scene.fog && !camera.orthographic ? 0.035f : 0.f);
+      glBindVertexArray(indexed_vao_);
+      upload(scene.indexed_vertices.data(), scene.indexed_vertices.size() * sizeof(SceneVertex), sizeof(SceneVertex),
+             offsetof(SceneVertex, color), true, indexed_vbo_);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(std::uint32_t)),
+                   scene.indices.data(), GL_STREAM_DRAW);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(scene.indices.size()), GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(vao_);
     }
     if (!scene.lines.empty()) {
       if (scene.lines_on_top) glDisable(GL_DEPTH_TEST);
@@ -179,7 +195,7 @@ class OsmesaBackend final : public Backend {
       glUniform2f(glGetUniformLocation(line_program_, "viewport"), o.width / 2.f, o.height / 2.f);
       glUniform1f(glGetUniformLocation(line_program_, "width"), scene.line_width_px / 2);
       upload(scene.lines.data(), scene.lines.size() * sizeof(LineVertex), sizeof(LineVertex),
-             offsetof(LineVertex, color), false);
+             offsetof(LineVertex, color), false, vbo_);
       glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(scene.lines.size()));
     }
 
@@ -224,6 +240,9 @@ class OsmesaBackend final : public Backend {
                             compile(GL_FRAGMENT_SHADER, kLineFragment)});
       glGenVertexArrays(1, &vao_);
       glGenBuffers(1, &vbo_);
+      glGenVertexArrays(1, &indexed_vao_);
+      glGenBuffers(1, &indexed_vbo_);
+      glGenBuffers(1, &ebo_);
       glGetIntegerv(GL_MAX_SAMPLES, &max_samples_);
       max_samples_ = std::max(1, max_samples_);
     }
@@ -279,8 +298,8 @@ class OsmesaBackend final : public Backend {
     width_ = height_ = samples_ = 0;
   }
 
-  void upload(const void* data, size_t bytes, size_t stride, size_t color_offset, bool normals) {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  void upload(const void* data, size_t bytes, size_t stride, size_t color_offset, bool normals, GLuint vbo) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
     const auto s = static_cast<GLsizei>(stride);
     glEnableVertexAttribArray(0);
@@ -298,6 +317,7 @@ class OsmesaBackend final : public Backend {
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> default_buffer_;
   GLuint mesh_program_ = 0, line_program_ = 0, vao_ = 0, vbo_ = 0;
+  GLuint indexed_vao_ = 0, indexed_vbo_ = 0, ebo_ = 0;
   GLuint ms_fbo_ = 0, ms_color_ = 0, ms_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_color_ = 0, resolve_depth_ = 0;
   int width_ = 0, height_ = 0, samples_ = 0, max_samples_ = 1;

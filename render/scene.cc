@@ -40,15 +40,19 @@ void add_triangle(Scene& s, const Vec3& a, const Vec3& b, const Vec3& c, Rgba co
 
 void add_sphere(Scene& s, const Vec3& centre, double radius, Rgba color, int rings) {
   const int segs = 2 * rings;
-  auto dir = [&](int i, int j) {
-    const double th = M_PI * i / rings, ph = 2 * M_PI * j / segs;
-    return Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-  };
+  const auto base = static_cast<std::uint32_t>(s.indexed_vertices.size());
+  for (int i = 0; i <= rings; ++i) {
+    for (int j = 0; j <= segs; ++j) {
+      const double th = M_PI * i / rings, ph = 2 * M_PI * j / segs;
+      const Vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      s.indexed_vertices.push_back(vertex(centre + radius * n, n, color));
+    }
+  }
+  auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(i * (segs + 1) + j); };
   for (int i = 0; i < rings; ++i) {
     for (int j = 0; j < segs; ++j) {
-      const Vec3 a = dir(i, j), b = dir(i + 1, j), c = dir(i + 1, j + 1), d = dir(i, j + 1);
-      if (i > 0) add_smooth(s, centre + radius * a, a, centre + radius * b, b, centre + radius * d, d, color);
-      if (i < rings - 1) add_smooth(s, centre + radius * b, b, centre + radius * c, c, centre + radius * d, d, color);
+      if (i > 0) s.indices.insert(s.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
+      if (i < rings - 1) s.indices.insert(s.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
     }
   }
 }
@@ -194,11 +198,14 @@ void add_mesh(Scene& s, const mesh::TriangleMesh& m, Rgba color) {
     const Vec3 n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
     for (int k : t) normals[static_cast<size_t>(k)] += n;
   }
-  for (Vec3& n : normals) n = n.norm() > 0 ? n.normalized() : Vec3::UnitZ();
-  s.triangles.reserve(s.triangles.size() + 3 * m.triangles.size());
+  const auto base = static_cast<std::uint32_t>(s.indexed_vertices.size());
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    const Vec3 n = normals[i].norm() > 0 ? Vec3(normals[i].normalized()) : Vec3(Vec3::UnitZ());
+    s.indexed_vertices.push_back(vertex(m.vertices[i], n, color));
+  }
+  s.indices.reserve(s.indices.size() + 3 * m.triangles.size());
   for (const auto& t : m.triangles) {
-    const auto a = static_cast<size_t>(t[0]), b = static_cast<size_t>(t[1]), c = static_cast<size_t>(t[2]);
-    add_smooth(s, m.vertices[a], normals[a], m.vertices[b], normals[b], m.vertices[c], normals[c], color);
+    for (int k : t) s.indices.push_back(base + static_cast<std::uint32_t>(k));
   }
 }
 

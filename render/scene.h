@@ -2,6 +2,7 @@
 // (z up). Built from a Model and a recorded run by scene_builder; drawn by a Backend.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "image.h"
@@ -23,13 +24,16 @@ struct LineVertex {
 
 struct Scene {
   std::vector<SceneVertex> triangles;  // three vertices per triangle, counter-clockwise outside
+  // Meshes and spheres share their vertices: fewer vertex-shader runs for big meshes.
+  std::vector<SceneVertex> indexed_vertices;
+  std::vector<std::uint32_t> indices;  // three per triangle into indexed_vertices
   std::vector<LineVertex> lines;       // two vertices per segment
   float line_width_px = 3;             // width of every line [px]
   Rgba background{18, 52, 74, 255};    // water
   bool fog = true;                     // tint with distance to the water colour (perspective)
   bool lines_on_top = false;           // lines ignore depth (orthographic maps of the path)
 
-  size_t triangle_count() const { return triangles.size() / 3; }
+  size_t triangle_count() const { return triangles.size() / 3 + indices.size() / 3; }
 };
 
 // Tessellated primitives appended to a scene.

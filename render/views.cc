@@ -26,7 +26,7 @@ Image render_views(Backend& backend, const RunRecord& run, const ImageOptions& o
   const int wp = o.width * 2 / 3 / 2 * 2, wo = o.width - wp, ho = o.height / 2;
   Image out(o.width, o.height, {0, 0, 0, 255});
 
-  const Image persp = backend.draw(scene, perspective_camera(b, static_cast<double>(wp) / o.height),
+  const Image persp = backend.draw(scene, perspective_camera(b, static_cast<double>(wp) / o.height, o.azimuth_deg, o.elevation_deg),
                                    {wp, o.height, o.samples});
   out.blit(persp, 0, 0);
   Scene flat = scene;

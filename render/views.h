@@ -12,6 +12,7 @@ struct ImageOptions {
   int width = 1600, height = 900;  // [px]
   int samples = 4;
   SceneOptions scene;
+  double azimuth_deg = -130, elevation_deg = 31;  // of the perspective view (perspective_camera)
 };
 
 // Perspective (left two thirds), top and side (right, stacked), at the end of the run.

@@ -13,8 +13,10 @@ Vec3 at(const SceneVertex& v) { return {v.position[0], v.position[1], v.position
 
 double area(const Scene& s) {
   double a = 0;
-  for (size_t i = 0; i + 2 < s.triangles.size(); i += 3) {
-    a += 0.5 * (at(s.triangles[i + 1]) - at(s.triangles[i])).cross(at(s.triangles[i + 2]) - at(s.triangles[i])).norm();
+  auto tri = [&a](const Vec3& p, const Vec3& q, const Vec3& r) { a += 0.5 * (q - p).cross(r - p).norm(); };
+  for (size_t i = 0; i + 2 < s.triangles.size(); i += 3) tri(at(s.triangles[i]), at(s.triangles[i + 1]), at(s.triangles[i + 2]));
+  for (size_t i = 0; i + 2 < s.indices.size(); i += 3) {
+    tri(at(s.indexed_vertices[s.indices[i]]), at(s.indexed_vertices[s.indices[i + 1]]), at(s.indexed_vertices[s.indices[i + 2]]));
   }
   return a;
 }

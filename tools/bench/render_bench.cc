@@ -64,7 +64,7 @@ void BM_Mesh100kFrame(benchmark::State& state) {
   cam.eye = {3, -2, 1.5};
   frames_per_second(state, scene, cam);
 }
-BENCHMARK(BM_Mesh100kFrame)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Mesh100kFrame)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Render and encode a 60 s run at 30 fps (1801 frames, 1280×720, 4× MSAA, veryfast x264).
 void BM_Video60s(benchmark::State& state) {

@@ -51,6 +51,7 @@ struct RenderOptions {
   int width = 1280, height = 720, samples = 4;
   double fps = 30, speedup = 1;
   std::string camera = "follow", color = "phase";
+  double azimuth = -130, elevation = 31;  // perspective view direction [deg]
   bool quiet = false;
 };
 void add_render_options(CLI::App& app, RenderOptions& o);

@@ -30,7 +30,8 @@ void render_video(render::Backend& backend, const RunRecord& run, const RenderOp
   so.coloring = o.color == "speed" ? render::PathColoring::kSpeed : render::PathColoring::kPhase;
   const render::Scene fixed = render::build_static_scene(run);
   const render::Bounds bounds = render::run_bounds(run);
-  const render::Camera overview = render::perspective_camera(bounds, static_cast<double>(o.width) / o.height);
+  const render::Camera overview =
+      render::perspective_camera(bounds, static_cast<double>(o.width) / o.height, o.azimuth, o.elevation);
   const double duration = run.time(run.samples() - 1) - run.time(0);
   const long frames = static_cast<long>(std::floor(duration * o.fps / o.speedup + 1e-9)) + 1;
   render::Progress progress("video", frames, !o.quiet);
@@ -112,6 +113,12 @@ void add_render_options(CLI::App& app, RenderOptions& o) {
   app.add_option("--camera", o.camera, "Video camera: follow the vehicle, or fixed")
       ->check(CLI::IsMember({"follow", "fixed"}))
       ->capture_default_str();
+  app.add_option("--azimuth", o.azimuth, "Perspective view (image, fixed video camera): direction from +x towards +y [deg]")
+      ->check(CLI::Range(-360.0, 360.0))
+      ->capture_default_str();
+  app.add_option("--elevation", o.elevation, "Perspective view: angle above the horizontal [deg]")
+      ->check(CLI::Range(-89.0, 89.0))
+      ->capture_default_str();
   app.add_option("--color", o.color, "Path colour: by controller phase or by speed")
       ->check(CLI::IsMember({"phase", "speed"}))
       ->capture_default_str();
@@ -142,7 +149,9 @@ int render_command(const RenderOptions& o) {
     render::SceneOptions so;
     so.coloring = opt.color == "speed" ? render::PathColoring::kSpeed : render::PathColoring::kPhase;
     if (!opt.image.empty()) {
-      render::write_png(render::render_views(*backend, run, {opt.width, opt.height, opt.samples, so}), opt.image);
+      render::write_png(render::render_views(*backend, run,
+                                             {opt.width, opt.height, opt.samples, so, opt.azimuth, opt.elevation}),
+                        opt.image);
       spdlog::info("wrote {}", opt.image);
     }
     if (!opt.path_plot.empty()) {
