@@ -160,24 +160,22 @@ class OsmesaBackend final : public Backend {
     const Eigen::Matrix4d view = camera.view();
     const Eigen::Matrix4d proj = camera.projection(static_cast<double>(o.width) / o.height);
 
-    glBindVertexArray(vao_);
-    if (!scene.triangles.empty()) {
-      glUseProgram(mesh_program_);
-      set_matrix(mesh_program_, "view", view);
-      set_matrix(mesh_program_, "projection", proj);
-      glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
-      const float fog = scene.fog && !camera.orthographic ? 0.035f : 0.f;
-      glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), fog);
-      upload(scene.triangles.data(), scene.triangles.size() * sizeof(SceneVertex), sizeof(SceneVertex),
-             offsetof(SceneVertex, color), true, vbo_);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size()));
-    }
-    if (!scene.indices.empty()) {
+    auto use_mesh_program = [&] {
       glUseProgram(mesh_program_);
       set_matrix(mesh_program_, "view", view);
       set_matrix(mesh_program_, "projection", proj);
       glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
       glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), scene.fog && !camera.orthographic ? 0.035f : 0.f);
+    };
+    glBindVertexArray(vao_);
+    if (!scene.triangles.empty()) {
+      use_mesh_program();
+      upload(scene.triangles.data(), scene.triangles.size() * sizeof(SceneVertex), sizeof(SceneVertex),
+             offsetof(SceneVertex, color), true, vbo_);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size()));
+    }
+    if (!scene.indices.empty()) {
+      use_mesh_program();
       glBindVertexArray(indexed_vao_);
       upload(scene.indexed_vertices.data(), scene.indexed_vertices.size() * sizeof(SceneVertex), sizeof(SceneVertex),
              offsetof(SceneVertex, color), true, indexed_vbo_);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <variant>
 
+#include "control/wall_avoidance.h"
 #include "mesh/mesh_query.h"
 #include "world/nearest_surface.h"
 
@@ -57,11 +58,8 @@ Rgba phase_color(int phase) {
 }
 
 const char* phase_label(int phase) {
-  switch (phase) {
-    case 1: return "reverse";
-    case 2: return "turn";
-    default: return "cruise";
-  }
+  // trajectory.csv stores control::Phase as its number.
+  return control::phase_name(static_cast<control::Phase>(std::clamp(phase, 0, 2)));
 }
 
 Rgba speed_color(double f) {

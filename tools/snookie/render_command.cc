@@ -19,6 +19,12 @@ namespace {
 using render::Image;
 using render::RunRecord;
 
+// Frames at every multiple of the frame interval, from the first sample to the last.
+long frame_count(const RunRecord& run, const RenderOptions& o) {
+  const double duration = run.time(run.samples() - 1) - run.time(0);
+  return static_cast<long>(std::floor(duration * o.fps / o.speedup + 1e-9)) + 1;
+}
+
 void render_video(render::Backend& backend, const RunRecord& run, const RenderOptions& o,
                   const std::filesystem::path& file) {
   render::VideoOptions vo;
@@ -32,8 +38,7 @@ void render_video(render::Backend& backend, const RunRecord& run, const RenderOp
   const render::Bounds bounds = render::run_bounds(run);
   const render::Camera overview =
       render::perspective_camera(bounds, static_cast<double>(o.width) / o.height, o.azimuth, o.elevation);
-  const double duration = run.time(run.samples() - 1) - run.time(0);
-  const long frames = static_cast<long>(std::floor(duration * o.fps / o.speedup + 1e-9)) + 1;
+  const long frames = frame_count(run, o);
   render::Progress progress("video", frames, !o.quiet);
   for (long k = 0; k < frames; ++k) {
     const size_t i = run.index_at(run.time(0) + static_cast<double>(k) * o.speedup / o.fps);
@@ -58,8 +63,7 @@ void render_dashboard_video(const RunRecord& run, const RenderOptions& o, const 
   vo.fps = o.fps;
   render::VideoEncoder video(file, vo);
   const render::DashboardAnimator animator(run, {o.width, o.height});
-  const double duration = run.time(run.samples() - 1) - run.time(0);
-  const long frames = static_cast<long>(std::floor(duration * o.fps / o.speedup + 1e-9)) + 1;
+  const long frames = frame_count(run, o);
   render::Progress progress("dashboard video", frames, !o.quiet);
   for (long k = 0; k < frames; ++k) {
     video.add(animator.frame(run.time(0) + static_cast<double>(k) * o.speedup / o.fps));
