@@ -39,6 +39,7 @@ add_library(snookie_core STATIC
   world/input_error.cc
   world/nearest_surface.cc
   world/obstacles.cc
+  world/overrides.cc
   world/start_clearance.cc
   world/vehicle_file.cc
   world/world_file.cc

@@ -41,6 +41,7 @@ add_executable(snookie_tests
   tools/cli_test.cc
   world/malformed_test.cc
   world/nearest_surface_test.cc
+  world/overrides_test.cc
   world/start_clearance_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc

@@ -49,6 +49,11 @@ struct Outcome {
   // world has no obstacle or no controller runs (open-loop schedule).
   double min_clearance = 0;
   std::vector<AvoidanceEvent> events;
+  // Where the full reverse after the first detection brought the vehicle to rest (centre of
+  // gravity), and the path length of the centre of gravity from the start to the detection and
+  // from the detection to that stop [m].
+  std::optional<Vec3> stop_point;
+  double path_to_detection = 0, path_detection_to_stop = 0;
   std::string diverged_reason;    // with Result::kDiverged
   double time = 0;                // simulated [s]
   double distance_travelled = 0;  // path length of the centre of gravity [m]

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "snookie/controller.h"
@@ -20,6 +21,24 @@ struct State {
   double roll = 0, pitch = 0, yaw = 0;  // of the orientation [rad], as Imu
   Vec3 velocity{};              // body frame [m/s]
   Vec3 angular_velocity{};      // body frame [rad/s]
+};
+
+// One recorded row of the trajectory (the rows of trajectory.csv), at the record interval.
+struct Sample {
+  double time = 0;              // [s]
+  Vec3 position{};              // centre of gravity, world frame [m]
+  Quat orientation{1, 0, 0, 0}; // body to world
+  double roll = 0, pitch = 0, yaw = 0;  // [rad]
+  Vec3 velocity{};              // body frame [m/s]
+  Vec3 angular_velocity{};      // body frame [rad/s]
+  std::vector<double> thrust;   // per thruster [N]
+  // Per sensor, in voltage order: flow speed along the preferred direction v_s [m/s],
+  // thermistor temperature [K], voltage U [V], distance to the nearest obstacle's tangent
+  // plane [m] (infinity when none is in range), and the high-pass filtered voltage [V] (empty
+  // without a mission).
+  std::vector<double> sensor_speed, sensor_temperature, sensor_voltage, sensor_plane_distance;
+  std::vector<double> sensor_filtered;
+  Phase phase = Phase::kCruise;
 };
 
 enum class SensorIntegrator {
@@ -48,6 +67,7 @@ struct SimulationOptions {
   std::optional<double> dt;             // physics step [s], at most 0.1
   std::optional<bool> stop_on_contact;  // end the run at the first hull contact
   std::optional<SensorIntegrator> sensor_integrator;
+  std::optional<double> record_interval;  // trajectory sampling [s]; 0 records every step
   VehicleOverrides vehicle;
   MissionOverrides mission;
   // In place of the autopilot (and of an open-loop schedule), at the control rate. Set points
@@ -88,6 +108,17 @@ class Simulation {
 
   // The outcome so far (final once done()).
   const Outcome& outcome() const;
+
+  // The recorded trajectory so far: the start state, then a row every record interval.
+  std::vector<Sample> trajectory() const;
+  // The world this run flies, with the options applied (its resolved_yaml() is the run's).
+  const World& world() const;
+
+  // Writes the run folder of docs/world-format.md into `folder` (created when missing; these
+  // files replaced): trajectory.csv, world.resolved.yaml and summary.json. `wall_seconds`, the
+  // time the run took, goes into the summary. Throws std::runtime_error when a file cannot be
+  // written.
+  void write_run_folder(const std::string& folder, double wall_seconds = 0) const;
 
  private:
   friend struct Access;

@@ -11,5 +11,10 @@ using Vec3 = std::array<double, 3>;
 
 // A unit quaternion (w, x, y, z): the rotation from body to world axes.
 using Quat = std::array<double, 4>;
+// Row-major matrices: m[row][column].
+using Mat3 = std::array<std::array<double, 3>, 3>;
+using Mat6 = std::array<std::array<double, 6>, 6>;
+// A wrench (Fx, Fy, Fz, Mx, My, Mz) [N, N m].
+using Wrench = std::array<double, 6>;
 
 }  // namespace snookie

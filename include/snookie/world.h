@@ -62,16 +62,43 @@ struct Start {
   Vec3 angular_velocity{};  // body frame [rad/s]
 };
 
-// What a test needs to know about the vehicle to predict its motion.
+// Lamb's added-mass coefficients of the prolate spheroid with semi-axes b = L/2 and a (§V-B).
+struct LambCoefficients {
+  double eccentricity = 0, alpha0 = 0, beta0 = 0;
+  double k1 = 0;        // surge: m11 = k1 ρV
+  double k2 = 0;        // sway, heave: m22 = m33 = k2 ρV
+  double k_prime = 0;   // pitch, yaw: m55 = m66 = k' ρV (a² + b²)/5
+};
+
+// What a test needs to know about the vehicle to predict its motion (paper §II, §V). Mass
+// matrices are about the centre of gravity G in body axes, ordered (u, v, w, p, q, r).
 struct VehicleInfo {
   std::string name;
   double radius = 0;        // hull and nose radius a [m]
   double length = 0;        // overall length L [m]
   double mass = 0;          // [kg]
+  double volume = 0;        // displaced volume of the hull [m³]
   Vec3 nose_center{};       // centre of the nose sphere from the centre of gravity, body [m]
+  Vec3 buoyancy_center{};   // centre of buoyancy from the centre of gravity, body [m]
+  Mat3 inertia{};           // rigid-body inertia about G [kg m²]
+  Mat6 added_mass{};        // M_A (Lamb's coefficients of the spheroid L/2, a) [kg, kg m, kg m²]
+  Mat6 virtual_mass{};      // μ = M_RB + M_A, eq (14)
+  LambCoefficients lamb;
+  double c_forward = 0, c_side = 0;    // drag coefficients c_fd, c_sd, eqs (15)-(16) [-]
+  double area_forward = 0, area_side = 0;  // their reference areas [m²]
   std::vector<std::string> thrusters;     // in command order
   std::vector<double> max_thrust;         // per thruster [N]
+  std::vector<Wrench> thruster_wrench;    // per thruster: its wrench about G at 1 N [-, m]
   std::vector<std::string> sensors;       // in voltage order
+};
+
+// A value set over a world file's: `key` is a key path as error messages print it ("mission.speed",
+// "obstacles[1].radius", "vehicle.overrides.mass_kg", "sensors.integrator"), `value` is YAML
+// ("0.2", "[1, 0, 0]", "paper"). It goes through the checks a value in the file gets; its
+// errors name it as the file: "<override mission.speed=abc>: key 'mission.speed': ...".
+struct Override {
+  std::string key;
+  std::string value;
 };
 
 // The autopilot's set points (paper §V-D).
@@ -101,12 +128,14 @@ class World {
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  // A world file and the vehicle file it names. Throws Error (file, line, column, key).
-  static World load(const std::string& file);
+  // A world file and the vehicle file it names, with `overrides` set over the file's values in
+  // order. Throws Error (file, line, column, key).
+  static World load(const std::string& file, const std::vector<Override>& overrides = {});
   // The same from YAML text; `name` stands for the file in messages, `base_dir` resolves the
   // relative paths in it.
   static World parse(const std::string& yaml, const std::string& name = "<string>",
-                     const std::string& base_dir = ".");
+                     const std::string& base_dir = ".",
+                     const std::vector<Override>& overrides = {});
 
   // Adds an obstacle; names are unique. Throws Error for a duplicate name, a degenerate shape,
   // or a mesh file that cannot be read (meshes go through the world-file loader).
@@ -134,6 +163,10 @@ class World {
   double duration() const;  // [s]
   double dt() const;        // physics step [s]
   std::string file() const;  // the world file; empty when built in code
+  std::string vehicle_file() const;  // empty for the built-in or an inline vehicle
+  // The world as a world file with every value resolved and the vehicle inline; loading it
+  // gives the same world.
+  std::string resolved_yaml() const;
 
  private:
   friend struct Access;

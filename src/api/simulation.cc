@@ -4,17 +4,22 @@
 #include <string>
 #include <utility>
 
+#include <filesystem>
+
 #include "api/access.h"
 #include "api/convert.h"
+#include "io/run_files.h"
 #include "sim/stages.h"
 #include "sim/step.h"
 #include "snookie/error.h"
 #include "world/start_clearance.h"
+#include "world/world_file.h"
 
 namespace snookie {
 
 struct Simulation::Impl {
-  model::Model model;  // before data: data's Bullet world refers to it
+  World world;          // the world with the options applied
+  model::Model& model;  // world's; before data: data's Bullet world refers to it
   sim::Data data;
   long total_steps = 0;
   std::shared_ptr<Controller> controller;
@@ -22,6 +27,7 @@ struct Simulation::Impl {
   Outcome outcome;
   long outcome_step = -1;  // step_count at which `outcome` was last filled
 
+  Impl() : model(Access::model(world)) {}
   void call(double t, const control::ImuReading& imu, const Eigen::VectorXd& voltage,
             Eigen::VectorXd& commands);
 };
@@ -61,6 +67,11 @@ model::Model apply(const World& world, const SimulationOptions& o) {
   }
   if (m.sim.duration / m.sim.dt > 1e9) bad_option("duration", "expected at most 1e9 steps of dt");
   if (o.stop_on_contact) m.sim.stop_on_contact = *o.stop_on_contact;
+  if (o.record_interval) {
+    const double r = *o.record_interval;
+    if (!(r >= 0) || !std::isfinite(r)) bad_option("record_interval", "expected a finite number >= 0 [s]");
+    m.sim.record_interval = r;
+  }
   if (o.sensor_integrator) {
     m.sensors.integrator = *o.sensor_integrator == SensorIntegrator::kPaper
                                ? model::SensorSettings::Integrator::kPaper
@@ -205,14 +216,22 @@ std::vector<double> Simulation::thrust() const {
   return {f.data(), f.data() + f.size()};
 }
 
-Phase Simulation::phase() const {
-  switch (impl_->data.phase) {
+namespace {
+
+Phase to_public(control::Phase p) {
+  switch (p) {
     case control::Phase::kCruise: return Phase::kCruise;
     case control::Phase::kReverse: return Phase::kReverse;
     case control::Phase::kTurn: return Phase::kTurn;
   }
   return Phase::kCruise;
 }
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+Phase Simulation::phase() const { return to_public(impl_->data.phase); }
 
 SetPoints Simulation::set_points() const {
   const control::SetPoints& sp = impl_->data.set_points;
@@ -244,20 +263,57 @@ const Outcome& Simulation::outcome() const {
   o.min_clearance = d.min_clearance;
   o.events.clear();
   for (const sim::AvoidanceEvent& e : d.events) {
-    const Phase p = e.phase == control::Phase::kReverse ? Phase::kReverse
-                    : e.phase == control::Phase::kTurn  ? Phase::kTurn
-                                                        : Phase::kCruise;
-    o.events.push_back(AvoidanceEvent{e.time, p, api::to_public(e.p_WB),
+    o.events.push_back(AvoidanceEvent{e.time, to_public(e.phase), api::to_public(e.p_WB),
                                       api::to_public(e.estimated_direction),
                                       api::to_public(e.true_direction), e.angle_error,
                                       e.desired_bearing});
   }
+  o.stop_point.reset();
+  if (d.stop_point) o.stop_point = api::to_public(*d.stop_point);
+  o.path_to_detection = d.path_at_detection;
+  o.path_detection_to_stop = d.path_to_stop;
   o.diverged_reason = d.diverged_reason;
   o.time = d.t;
   o.distance_travelled = d.distance_travelled;
   o.max_speed = d.max_speed;
   s.outcome_step = d.step_count;
   return o;
+}
+
+std::vector<Sample> Simulation::trajectory() const {
+  std::vector<Sample> out;
+  out.reserve(impl_->data.trajectory.size());
+  for (const sim::Sample& r : impl_->data.trajectory) {
+    Sample x;
+    x.time = r.t;
+    x.position = api::to_public(r.p_WB);
+    x.orientation = api::to_public(r.q_WB);
+    x.roll = r.rpy.x();
+    x.pitch = r.rpy.y();
+    x.yaw = r.rpy.z();
+    x.velocity = api::to_public(r.v_B);
+    x.angular_velocity = api::to_public(r.w_B);
+    x.thrust = to_vector(r.thrust);
+    x.sensor_speed = to_vector(r.sensor_speed);
+    x.sensor_temperature = to_vector(r.sensor_temperature);
+    x.sensor_voltage = to_vector(r.sensor_voltage);
+    x.sensor_plane_distance = to_vector(r.sensor_plane_distance);
+    x.sensor_filtered = to_vector(r.sensor_filtered);
+    x.phase = to_public(r.phase);
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+const World& Simulation::world() const { return impl_->world; }
+
+void Simulation::write_run_folder(const std::string& folder, double wall_seconds) const {
+  const Impl& s = *impl_;
+  const std::filesystem::path dir(folder);
+  std::filesystem::create_directories(dir);
+  io::write_trajectory_csv(dir / "trajectory.csv", s.model, s.data);
+  io::write_text(dir / "world.resolved.yaml", world::resolved_world_yaml(s.model));
+  io::write_text(dir / "summary.json", io::run_summary(s.model, s.data, wall_seconds).dump(2) + "\n");
 }
 
 const model::Model& Access::model(const Simulation& s) { return s.impl_->model; }

@@ -166,19 +166,34 @@ World& World::operator=(const World& o) {
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
-World World::load(const std::string& file) {
+namespace {
+
+std::vector<world::Override> internal_overrides(const std::vector<Override>& overrides) {
+  std::vector<world::Override> out;
+  for (const Override& o : overrides) out.push_back({o.key, o.value});
+  return out;
+}
+
+}  // namespace
+
+World World::load(const std::string& file, const std::vector<Override>& overrides) {
   World w;
   try {
-    w.impl_->model = world::load_world(file);
+    w.impl_->model = world::load_world(file, internal_overrides(overrides));
   } catch (const world::InputError& e) {
     throw api::to_public(e);
   }
   return w;
 }
 
-World World::parse(const std::string& yaml, const std::string& name, const std::string& base_dir) {
+World World::parse(const std::string& yaml, const std::string& name, const std::string& base_dir,
+                   const std::vector<Override>& overrides) {
   World w;
-  w.impl_->model = load_text(yaml, name, base_dir);
+  try {
+    w.impl_->model = world::load_world_string(yaml, name, base_dir, internal_overrides(overrides));
+  } catch (const world::InputError& e) {
+    throw api::to_public(e);
+  }
   return w;
 }
 
@@ -270,10 +285,30 @@ VehicleInfo World::vehicle() const {
   info.radius = v.params.radius;
   info.length = v.params.length;
   info.mass = v.mass;
+  info.volume = v.volume;
   info.nose_center = api::to_public(v.r_GN);
-  for (const model::Thruster& t : v.params.thrusters) {
-    info.thrusters.push_back(t.name);
-    info.max_thrust.push_back(t.max_force);
+  info.buoyancy_center = api::to_public(v.r_GB);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) info.inertia[i][j] = v.inertia(i, j);
+  }
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      info.added_mass[i][j] = v.added_mass(i, j);
+      info.virtual_mass[i][j] = v.mu(i, j);
+    }
+  }
+  info.lamb = LambCoefficients{v.lamb.eccentricity, v.lamb.alpha0, v.lamb.beta0,
+                               v.lamb.k1, v.lamb.k2, v.lamb.k_prime};
+  info.c_forward = v.drag.c_forward;
+  info.c_side = v.drag.c_side;
+  info.area_forward = v.drag.area_forward;
+  info.area_side = v.drag.area_side;
+  for (size_t k = 0; k < v.params.thrusters.size(); ++k) {
+    info.thrusters.push_back(v.params.thrusters[k].name);
+    info.max_thrust.push_back(v.params.thrusters[k].max_force);
+    Wrench w{};
+    for (int i = 0; i < 6; ++i) w[static_cast<size_t>(i)] = v.thruster_matrix(i, static_cast<Eigen::Index>(k));
+    info.thruster_wrench.push_back(w);
   }
   for (const model::Sensor& s : v.sensors) info.sensors.push_back(s.name);
   return info;
@@ -289,6 +324,8 @@ MissionInfo World::mission() const {
 double World::duration() const { return impl_->model.sim.duration; }
 double World::dt() const { return impl_->model.sim.dt; }
 std::string World::file() const { return impl_->model.world_file.string(); }
+std::string World::vehicle_file() const { return impl_->model.vehicle_file.string(); }
+std::string World::resolved_yaml() const { return world::resolved_world_yaml(impl_->model); }
 
 model::Model& Access::model(World& w) { return w.impl_->model; }
 const model::Model& Access::model(const World& w) { return w.impl_->model; }

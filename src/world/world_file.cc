@@ -394,16 +394,27 @@ model::VehicleParams load_vehicle(const fs::path& vehicle_file) {
   return p;
 }
 
-model::Model load_world(const fs::path& world_file) {
-  const YAML::Node root = load_yaml_file(world_file.string());
-  model::Model m = read_world(root, world_file.string(), world_file.parent_path());
-  m.world_file = world_file;
-  return m;
+model::Model load_world(const fs::path& world_file, const std::vector<Override>& overrides) {
+  YAML::Node root = load_yaml_file(world_file.string());
+  try {
+    apply_overrides(root, overrides);
+    model::Model m = read_world(root, world_file.string(), world_file.parent_path());
+    m.world_file = world_file;
+    return m;
+  } catch (const InputError& e) {
+    throw relocate(e, overrides);
+  }
 }
 
 model::Model load_world_string(const std::string& yaml, const std::string& name,
-                               const fs::path& base_dir) {
-  return read_world(load_yaml_string(yaml, name), name, base_dir);
+                               const fs::path& base_dir, const std::vector<Override>& overrides) {
+  YAML::Node root = load_yaml_string(yaml, name);
+  try {
+    apply_overrides(root, overrides);
+    return read_world(root, name, base_dir);
+  } catch (const InputError& e) {
+    throw relocate(e, overrides);
+  }
 }
 
 }  // namespace snookie::world

@@ -3,19 +3,24 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "model/model.h"
 #include "world/input_error.h"
+#include "world/overrides.h"
 
 namespace snookie::world {
 
 // Loads a world file and the vehicle file it names (relative paths are relative to the world
-// file's folder). Throws InputError naming file, line, column and key for any bad input.
-model::Model load_world(const std::filesystem::path& world_file);
+// file's folder), with `overrides` set over the file's values first. Throws InputError naming
+// file, line, column and key for any bad input (an overridden value's error names the override).
+model::Model load_world(const std::filesystem::path& world_file,
+                        const std::vector<Override>& overrides = {});
 
 // The same from YAML text; `name` stands for the file in messages, `base_dir` resolves paths.
 model::Model load_world_string(const std::string& yaml, const std::string& name,
-                               const std::filesystem::path& base_dir);
+                               const std::filesystem::path& base_dir,
+                               const std::vector<Override>& overrides = {});
 
 // Loads a vehicle file on its own.
 model::VehicleParams load_vehicle(const std::filesystem::path& vehicle_file);

@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "sim/step.h"
 #include "world/world_file.h"
@@ -137,6 +141,87 @@ TEST(Simulation, SetPointsSetBetweenStepsAreFlown) {
   EXPECT_GT(s.state().yaw, 0.5);
   EXPECT_NEAR(-s.state().position[2], 2.0, 0.01);
   EXPECT_NEAR(s.state().velocity[0], 0.1, 0.005);
+}
+
+}  // namespace
+}  // namespace snookie
+
+namespace snookie {
+namespace {
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+TEST(Simulation, TrajectoryHoldsARowPerRecordInterval) {
+  SimulationOptions o;
+  o.duration = 2;
+  o.record_interval = 0.1;
+  Simulation s(World::load(world_file("fig9_wall45")), o);
+  s.run();
+  const std::vector<Sample> rows = s.trajectory();
+  ASSERT_EQ(rows.size(), 21u);
+  const Start start = s.world().start();
+  EXPECT_EQ(rows.front().time, 0);
+  EXPECT_EQ(rows.front().position, start.position);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(rows[k].time, 0.1 * static_cast<double>(k), 1e-9);
+    EXPECT_EQ(rows[k].sensor_voltage.size(), 8u);
+    EXPECT_EQ(rows[k].thrust.size(), 6u);
+  }
+  // The last row is the final state; cruising at 0.1 m/s it is about 0.2 m ahead.
+  EXPECT_EQ(rows.back().position, s.state().position);
+  EXPECT_EQ(rows.back().sensor_voltage, s.sensor_voltages());
+  EXPECT_EQ(rows.back().sensor_filtered.size(), 8u);  // the wall-avoidance filter runs
+  EXPECT_NEAR(rows.back().position[0], 0.2, 0.01);
+}
+
+TEST(Simulation, WritesTheRunFolderItsTrajectoryAndWorld) {
+  const std::string dir = ::testing::TempDir() + "/snookie_api_run_folder";
+  std::filesystem::remove_all(dir);
+  SimulationOptions o;
+  o.duration = 1;
+  Simulation s(World::load(world_file("fig9_wall45"), {{"mission.speed", "0.15"}}), o);
+  s.run();
+  s.write_run_folder(dir, 0.5);
+  std::ifstream csv(dir + "/trajectory.csv");
+  size_t lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, s.trajectory().size() + 1);  // a header row
+  std::ifstream summary(dir + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"outcome\": \"ok\""), std::string::npos) << text;
+  // The resolved world is the run's: the override and the duration option in it.
+  const World again = World::load(dir + "/world.resolved.yaml");
+  EXPECT_DOUBLE_EQ(again.mission().set_points.speed, 0.15);
+  EXPECT_DOUBLE_EQ(again.duration(), 1);
+  std::filesystem::remove_all(dir);
+}
+
+// The full stop after the detection: where the reverse brought the forward speed to zero, seen
+// in the trajectory recorded at every step, and the path lengths to it.
+TEST(Simulation, Fig9StopPointIsWhereTheForwardSpeedReachedZero) {
+  SimulationOptions o;
+  o.record_interval = 0;
+  Simulation s(World::load(world_file("fig9_wall45")), o);
+  const Outcome& out = s.run();
+  ASSERT_TRUE(out.stop_point.has_value());
+  ASSERT_FALSE(out.events.empty());
+  const std::vector<Sample> rows = s.trajectory();
+  size_t at = rows.size();
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].position == *out.stop_point) at = k;
+  }
+  ASSERT_LT(at, rows.size()) << "no recorded row at the stop point";
+  EXPECT_LE(rows[at].velocity[0], 0);
+  EXPECT_GT(rows[at].time, out.events[0].time);
+  // A controller tick (10 ms) earlier the vehicle still moved forward.
+  ASSERT_GE(at, 10u);
+  EXPECT_GT(rows[at - 10].velocity[0], 0);
+  // Cruise and reverse run along nearly straight lines.
+  const Vec3 start = s.world().start().position;
+  EXPECT_NEAR(out.path_to_detection, distance(start, out.events[0].position), 2e-3);
+  EXPECT_NEAR(out.path_detection_to_stop, distance(out.events[0].position, *out.stop_point), 2e-3);
 }
 
 }  // namespace

@@ -151,3 +151,65 @@ TEST(World, Fig9BuiltInCodeRunsAsTheWorldFile) {
 
 }  // namespace
 }  // namespace snookie
+
+namespace snookie {
+namespace {
+
+// §V-B: Lamb's k-factors of the prolate spheroid b = L/2, a, computed here from their closed
+// forms; the added mass in surge and sway is k ρ (4/3)π a² b, and μ = M_RB + M_A.
+TEST(World, VehicleInfoCarriesTheMassPropertiesOfLamb) {
+  const VehicleInfo v = World().vehicle();
+  const double a = 0.125, b = 0.74 / 2, rho = 1000;
+  const double e = std::sqrt(1 - a * a / (b * b));
+  const double ln = std::log((1 + e) / (1 - e));
+  const double alpha0 = 2 * (1 - e * e) / (e * e * e) * (ln / 2 - e);
+  const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * ln;
+  EXPECT_NEAR(v.lamb.eccentricity, e, 1e-15);
+  EXPECT_NEAR(v.lamb.k1, alpha0 / (2 - alpha0), 1e-12);
+  EXPECT_NEAR(v.lamb.k2, beta0 / (2 - beta0), 1e-12);
+  const double displaced = rho * 4.0 / 3.0 * kPi * a * a * b;
+  EXPECT_NEAR(v.added_mass[0][0], v.lamb.k1 * displaced, 1e-9);
+  EXPECT_NEAR(v.added_mass[1][1], v.lamb.k2 * displaced, 1e-9);
+  EXPECT_NEAR(v.volume * rho, v.mass, 1e-9);  // neutral buoyancy
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(v.virtual_mass[i][j], v.virtual_mass[j][i], 1e-12) << i << j;
+      const double rigid = v.virtual_mass[i][j] - v.added_mass[i][j];
+      if (i < 3 && j < 3) {
+        EXPECT_NEAR(rigid, i == j ? v.mass : 0.0, 1e-9) << i << j;
+      }
+      if (i >= 3 && j >= 3) {
+        EXPECT_NEAR(rigid, v.inertia[i - 3][j - 3], 1e-12) << i << j;
+      }
+    }
+  }
+  // Each thruster's wrench at 1 N: a unit force.
+  ASSERT_EQ(v.thruster_wrench.size(), 6u);
+  for (const Wrench& w : v.thruster_wrench) {
+    EXPECT_NEAR(std::hypot(w[0], w[1], w[2]), 1.0, 1e-12);
+  }
+  EXPECT_GT(v.c_forward, 0);
+  EXPECT_NEAR(v.area_forward, kPi * a * a, 1e-12);
+  EXPECT_NEAR(v.area_side, kPi * a * a + 2 * a * (2 * b - 2 * a), 1e-12);
+}
+
+TEST(World, OverridesSetWorldFileValues) {
+  const World w = World::load(world_file("fig9_wall45"),
+                              {{"mission.speed", "0.2"}, {"obstacles[0].point", "[2, 0, 0]"}});
+  EXPECT_DOUBLE_EQ(w.mission().set_points.speed, 0.2);
+  EXPECT_EQ(std::get<Wall>(w.obstacles().at(0).shape).point, (Vec3{2, 0, 0}));
+  // The resolved world loads back to the same values.
+  const World again = World::parse(w.resolved_yaml(), "resolved.yaml", SNOOKIE_WORLDS_DIR);
+  EXPECT_DOUBLE_EQ(again.mission().set_points.speed, 0.2);
+  try {
+    World::load(world_file("fig9_wall45"), {{"mission.speed", "fast"}});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "<override mission.speed=fast>");
+    EXPECT_EQ(e.key(), "mission.speed");
+    EXPECT_NE(std::string(e.what()).find("expected a number"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace snookie

@@ -420,3 +420,38 @@ TEST_F(CliTest, RunWithRenderWritesPicturesAndAVideo) {
 }  // namespace
 }  // namespace snookie::cli
 #endif
+
+namespace snookie::cli {
+namespace {
+
+TEST_F(CliTest, SetOverridesWorldFileValues) {
+  const std::string world = quote((kWorlds / "fig9_wall45.yaml").string());
+  const Result info = snookie("info " + world + " --json --set vehicle.overrides.mass_kg=30");
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out).at("mass_kg"), 30.0);
+
+  const fs::path out = dir_ / "short";
+  const Result run = snookie("-q run " + world + " -o " + quote(out.string()) +
+                             " --set simulation.duration=0.5 --set mission.speed=0.2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(read(out / "world.resolved.yaml").find("speed: 0.2"), std::string::npos);
+  const nlohmann::json s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_NEAR(s.at("simulated_s").get<double>(), 0.5, 1e-9);
+}
+
+TEST_F(CliTest, BadOverridesExitTwoNamingTheOverride) {
+  const std::string world = quote((kWorlds / "fig9_wall45.yaml").string());
+  const fs::path out = dir_ / "bad";
+  const Result r = snookie("run " + world + " -o " + quote(out.string()) + " --set mission.speed=fast");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("<override mission.speed=fast>: key 'mission.speed': expected a number"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const Result no_eq = snookie("info " + world + " --set mission.speed");
+  EXPECT_EQ(no_eq.status, 2);
+  EXPECT_NE(no_eq.err.find("expected KEY=VALUE"), std::string::npos) << no_eq.err;
+}
+
+}  // namespace
+}  // namespace snookie::cli

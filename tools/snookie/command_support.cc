@@ -6,16 +6,27 @@
 #include <cmath>
 
 #include "commands.h"
-#include "io/run_files.h"
-#include "sim/step.h"
-#include "world/world_file.h"
+#include "snookie/error.h"
 
 namespace snookie::cli {
 
-std::optional<model::Model> load_world_or_report(const std::string& world_file) {
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<Override> out;
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw Error("--set " + s, 0, 0, "", "expected KEY=VALUE, e.g. --set mission.speed=0.2");
+    }
+    out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  return out;
+}
+
+std::optional<World> load_world_or_report(const std::string& world_file,
+                                          const std::vector<std::string>& sets) {
   try {
-    return world::load_world(world_file);
-  } catch (const world::InputError& e) {
+    return World::load(world_file, parse_overrides(sets));
+  } catch (const Error& e) {
     spdlog::error("{}", e.what());
     return std::nullopt;
   }
@@ -30,50 +41,31 @@ std::unique_ptr<io::OutputDir> stage_output_or_report(const std::filesystem::pat
   }
 }
 
-void log_progress(const sim::Data& s) {
-  spdlog::info("t = {:.0f} s  position ({:.3f}, {:.3f}, {:.3f}) m  speed {:.3f} m/s", s.t,
-               s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.v_B.norm());
-}
-
-nlohmann::json write_run_files(const model::Model& m, const sim::Data& d, double wall_seconds,
-                               const std::filesystem::path& folder) {
-  nlohmann::json summary = io::run_summary(m, d, wall_seconds);
-  io::write_trajectory_csv(folder / "trajectory.csv", m, d);
-  io::write_text(folder / "world.resolved.yaml", world::resolved_world_yaml(m));
-  io::write_text(folder / "summary.json", summary.dump(2) + "\n");
-  return summary;
-}
-
-FinishedRun simulate_into(const model::Model& m, const std::string& label,
-                          const std::filesystem::path& folder) {
-  spdlog::info("running {} for {} s at dt = {} s", label, m.sim.duration, m.sim.dt);
-  FinishedRun r{sim::make_data(m), {}, 0};
-  const long every = std::max(1L, std::lround(10.0 / m.sim.dt));  // log every 10 s
+double run_logged(Simulation& s, const std::string& label) {
+  spdlog::info("running {} for {} s at dt = {} s", label, s.duration(), s.dt());
   const auto t0 = std::chrono::steady_clock::now();
-  sim::run(m, r.data, [&](const sim::Data& s) {
-    if (s.step_count % every == 0) log_progress(s);
-  });
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.summary = write_run_files(m, r.data, r.wall_seconds, folder);
-  return r;
+  while (!s.done()) {
+    s.run_for(10);
+    if (s.done()) break;
+    const State st = s.state();
+    const double speed = std::hypot(st.velocity[0], st.velocity[1], st.velocity[2]);
+    spdlog::info("t = {:.0f} s  position ({:.3f}, {:.3f}, {:.3f}) m  speed {:.3f} m/s", st.time,
+                 st.position[0], st.position[1], st.position[2], speed);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int report_outcome(const model::Model& m, const FinishedRun& r, const std::filesystem::path& out) {
-  return report_outcome(m, r.data, r.wall_seconds, out);
-}
-
-int report_outcome(const model::Model& m, const sim::Data& d, double wall_seconds,
-                   const std::filesystem::path& out) {
-  if (d.first_contact) {
-    spdlog::warn("collision with '{}' at t = {:.3f} s",
-                 m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name,
-                 d.first_contact->time);
+int report_outcome(const Simulation& s, double wall_seconds, const std::filesystem::path& out) {
+  const Outcome& o = s.outcome();
+  if (o.first_contact) {
+    spdlog::warn("collision with '{}' at t = {:.3f} s", o.first_contact->obstacle,
+                 o.first_contact->time);
   }
   spdlog::info("outcome {}: {:.1f} s simulated in {:.3f} s ({:.0f}x real time); wrote {}",
-               sim::outcome_name(d.outcome), d.t, wall_seconds,
-               wall_seconds > 0 ? d.t / wall_seconds : 0.0, out.string());
-  if (d.outcome == sim::Outcome::kDiverged) {
-    spdlog::error("{}", d.diverged_reason);
+               result_name(o.result), o.time, wall_seconds,
+               wall_seconds > 0 ? o.time / wall_seconds : 0.0, out.string());
+  if (o.result == Result::kDiverged) {
+    spdlog::error("{}", o.diverged_reason);
     return kDiverged;
   }
   return 0;

@@ -1,48 +1,35 @@
-// What several subcommands do alike: load a world and stage an output folder, reporting
-// failures the same way (a located message on stderr; the caller exits with kUsageError).
+// What several subcommands do alike: load a world and stage an output folder, run a simulation
+// with progress logs, and report failures the same way (a located message on stderr; the
+// caller exits with kUsageError).
 #pragma once
 
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/output_dir.h"
-#include "model/model.h"
-#include "sim/data.h"
+#include "snookie/simulation.h"
+#include "snookie/world.h"
 
 namespace snookie::cli {
 
-// The model of a world file, or nullopt after logging its InputError.
-std::optional<model::Model> load_world_or_report(const std::string& world_file);
+// `--set KEY=VALUE` arguments as overrides; throws Error for one without '='.
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
+
+// The world of a world file with `--set` overrides, or nullopt after logging its Error.
+std::optional<World> load_world_or_report(const std::string& world_file,
+                                          const std::vector<std::string>& sets = {});
 
 // A staged output folder, or nullptr after logging why `out` may not be replaced.
 std::unique_ptr<io::OutputDir> stage_output_or_report(const std::filesystem::path& out);
 
-// A finished run and its summary.json content.
-struct FinishedRun {
-  sim::Data data;
-  nlohmann::json summary;
-  double wall_seconds = 0;
-};
-
-// Logs the time, position and speed of a run in progress.
-void log_progress(const sim::Data& d);
-
-// Writes trajectory.csv, world.resolved.yaml and summary.json of a finished run into `folder`;
-// returns the summary.
-nlohmann::json write_run_files(const model::Model& m, const sim::Data& d, double wall_seconds,
-                               const std::filesystem::path& folder);
-
-// Runs m to its end, logging progress, and writes its run files into `folder`.
-FinishedRun simulate_into(const model::Model& m, const std::string& label,
-                          const std::filesystem::path& folder);
+// Runs s to its end, logging the time, position and speed every 10 simulated seconds; returns
+// the wall-clock seconds it took.
+double run_logged(Simulation& s, const std::string& label);
 
 // Logs the outcome of a run written to `out`; the exit status (kDiverged when it diverged).
-int report_outcome(const model::Model& m, const sim::Data& d, double wall_seconds,
-                   const std::filesystem::path& out);
-int report_outcome(const model::Model& m, const FinishedRun& run, const std::filesystem::path& out);
+int report_outcome(const Simulation& s, double wall_seconds, const std::filesystem::path& out);
 
 }  // namespace snookie::cli

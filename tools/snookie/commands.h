@@ -13,11 +13,15 @@ inline constexpr int kUsageError = 2;
 // Exit status for a run whose simulation diverged.
 inline constexpr int kDiverged = 3;
 
+// `--set KEY=VALUE` (repeatable) into `sets`.
+void add_overrides_option(CLI::App& app, std::vector<std::string>& sets);
+
 struct RunOptions {
   std::string world;
   std::string out_dir;  // default: out/<world stem>
   std::string sensor_integrator;  // "", fast or paper: overrides the world's sensors.integrator
   bool render = false;            // images and a video into the run folder
+  std::vector<std::string> set;   // KEY=VALUE overrides of world-file values
 };
 void add_run_options(CLI::App& app, RunOptions& o);
 int run_command(const RunOptions& o);
@@ -25,6 +29,7 @@ int run_command(const RunOptions& o);
 struct InfoOptions {
   std::string world;
   bool json = false;
+  std::vector<std::string> set;
 };
 void add_info_options(CLI::App& app, InfoOptions& o);
 int info_command(const InfoOptions& o);
@@ -41,6 +46,7 @@ struct FigureOptions {
   std::string world;   // fig9's world file
   std::string out_dir;
   bool paper_integrator = false;
+  std::vector<std::string> set;  // fig9: KEY=VALUE overrides of the world
 };
 void add_figure_options(CLI::App& app, FigureOptions& o);
 int figure_command(const FigureOptions& o);

@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "command_support.h"
@@ -13,6 +15,8 @@
 #include "math/rotation.h"
 #include "sim/data.h"
 #include "sim/drag_rig.h"
+#include "snookie/error.h"
+#include "snookie/simulation.h"
 #ifdef SNOOKIE_HAVE_RENDER
 #include "render/dashboard.h"
 #include "render/run_record.h"
@@ -137,24 +141,36 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
 
 // Fig. 9: the closed-loop avoidance run; the run folder plus the figure's numbers.
 int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
-  std::optional<model::Model> loaded = load_world_or_report(o.world);
-  if (!loaded) return kUsageError;
-  model::Model& m = *loaded;
-  if (o.paper_integrator) m.sensors.integrator = model::SensorSettings::Integrator::kPaper;
-  const FinishedRun r = simulate_into(m, o.world, dir);
-  const sim::Data& d = r.data;
+  const std::optional<World> world = load_world_or_report(o.world, o.set);
+  if (!world) return kUsageError;
+  SimulationOptions options;
+  if (o.paper_integrator) options.sensor_integrator = SensorIntegrator::kPaper;
+  std::optional<Simulation> simulation;
+  try {
+    simulation.emplace(*world, options);
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+  Simulation& s = *simulation;
+  const double wall = run_logged(s, o.world);
+  s.write_run_folder(dir.string(), wall);
+  const Outcome& out = s.outcome();
+  const bool avoided = out.result == Result::kOk && !out.first_contact;
   nlohmann::json j = {{"figure", "fig9"},
                       {"world", o.world},
-                      {"avoided", d.outcome == sim::Outcome::kOk && !d.first_contact},
-                      {"outcome", sim::outcome_name(d.outcome)},
+                      {"avoided", avoided},
+                      {"outcome", result_name(out.result)},
                       {"paper_path_to_full_stop_m", 0.34}};
-  if (d.stop_point) {
+  const double path_to_stop = out.path_to_detection + out.path_detection_to_stop;
+  if (out.stop_point) {
     // The paper: "The robot starts at (0,0), detects the wall, comes to a full stop after 0.34 m".
-    j["path_from_start_to_full_stop_m"] = d.path_at_detection + d.path_to_stop;
-    j["path_from_detection_to_full_stop_m"] = d.path_to_stop;
-    j["stop_point_m"] = {d.stop_point->x(), d.stop_point->y(), d.stop_point->z()};
+    j["path_from_start_to_full_stop_m"] = path_to_stop;
+    j["path_from_detection_to_full_stop_m"] = out.path_detection_to_stop;
+    j["stop_point_m"] = *out.stop_point;
   }
-  j["min_clearance_m"] = r.summary["min_clearance_m"];
+  j["min_clearance_m"] = std::isfinite(out.min_clearance) ? nlohmann::json(out.min_clearance)
+                                                          : nlohmann::json(nullptr);
   io::write_text(dir / "fig9.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
   render::RunRecord run = render::load_run(dir);
@@ -162,9 +178,9 @@ int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
   render::write_png(render::path_plot(run), dir / "fig9.png");
 #endif
   spdlog::info("fig9: {}; path to the full stop {} m (the paper: 0.34 m)",
-               j["avoided"].get<bool>() ? "wall avoided" : "wall NOT avoided",
-               d.stop_point ? fmt::format("{:.3f}", d.path_at_detection + d.path_to_stop) : "-");
-  return report_outcome(m, r, o.out_dir.empty() ? "out/fig9" : o.out_dir);
+               avoided ? "wall avoided" : "wall NOT avoided",
+               out.stop_point ? fmt::format("{:.3f}", path_to_stop) : "-");
+  return report_outcome(s, wall, o.out_dir.empty() ? "out/fig9" : o.out_dir);
 }
 
 }  // namespace
@@ -178,6 +194,7 @@ void add_figure_options(CLI::App& app, FigureOptions& o) {
   app.add_option("-o,--out", o.out_dir, "Folder to write (default: out/<figure>)");
   app.add_flag("--paper-integrator", o.paper_integrator,
                "Integrate the thermistors with the paper's 0.01 ms Euler steps");
+  add_overrides_option(app, o.set);
 }
 
 int figure_command(const FigureOptions& o) {

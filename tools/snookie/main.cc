@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   snookie::cli::add_sensor_options(*sensor, sensor_opts);
 
   snookie::cli::FigureOptions figure_opts;
-  CLI::App* figure = app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8)");
+  CLI::App* figure = app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8, fig9)");
   snookie::cli::add_figure_options(*figure, figure_opts);
 
 #ifdef SNOOKIE_HAVE_RENDER
