@@ -8,5 +8,8 @@ mission:
   speed: 0.1
   depth: 2.0
   bearing_deg: 0
-  avoidance: {}
+  # The paper's double criterion cannot see an obstacle straight ahead: the symmetric sensor
+  # ring sees every voltage change alike, so the pairwise difference never passes 1 mV and
+  # the vehicle collides (docs/control.md; `criterion: both` shows it). The norm alone sees it.
+  avoidance: {criterion: norm}
 simulation: {duration: 15, dt: 0.001}

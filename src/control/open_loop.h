@@ -13,7 +13,8 @@ struct SchedulePiece {
   enum class Kind { kThrusters, kWrench } kind = Kind::kThrusters;
   Eigen::VectorXd forces;  // kThrusters: per-thruster force [N], in vehicle-file order
   // kWrench: requested body wrench (surge, sway, heave [N]; roll, pitch, yaw [N m]), mapped to
-  // the thrusters through the pseudo-inverse of the thruster matrix.
+  // the thrusters by the autopilot's mixer (control::mix: exact when feasible; when not, heave
+  // and attitude are kept and surge is scaled).
   math::Vec6 wrench = math::Vec6::Zero();
 };
 

@@ -13,14 +13,20 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
+const char* criterion_name(DetectionCriterion c) {
+  return c == DetectionCriterion::kNorm ? "norm" : "both";
+}
+
 double high_pass(double y_prev, double u, double u_prev, double h, double tau) {
   return std::exp(-h / tau) * y_prev + (u - u_prev);
 }
 
 bool wall_detected(const Eigen::VectorXd& filtered, const AvoidanceParams& p) {
   if (filtered.size() == 0) return false;
+  const bool norm = filtered.norm() > p.norm_threshold;
+  if (p.criterion == DetectionCriterion::kNorm) return norm;
   const double spread = filtered.maxCoeff() - filtered.minCoeff();  // largest pairwise difference
-  return spread > p.difference_threshold && filtered.norm() > p.norm_threshold;
+  return spread > p.difference_threshold && norm;
 }
 
 math::Vec3 population_vector(const Eigen::VectorXd& filtered, const std::vector<math::Vec3>& r) {

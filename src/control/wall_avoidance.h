@@ -10,9 +10,16 @@
 
 namespace snookie::control {
 
+// Which of §VI's two criteria a detection needs. kBoth is the paper's. With a sensor ring
+// symmetric about the nose axis, an obstacle straight ahead changes every voltage alike and the
+// pairwise difference never rises (docs/control.md); kNorm, the norm alone, sees it.
+enum class DetectionCriterion { kBoth, kNorm };
+const char* criterion_name(DetectionCriterion c);  // "both", "norm"
+
 struct AvoidanceParams {
   bool enabled = false;
   double filter_tau = 2.0;          // high-pass time constant [s]
+  DetectionCriterion criterion = DetectionCriterion::kBoth;
   double difference_threshold = 1e-3;  // largest pairwise filtered difference must exceed [V]
   double norm_threshold = 1e-3;     // Euclidean norm of the filtered voltages must exceed [V]
   // Backward speed at which the reverse ends and the turn begins [m/s]. The paper says 0.5 m/s;
@@ -34,7 +41,7 @@ const char* phase_name(Phase p);
 //   y_k = exp(-h/τ) y_{k-1} + (u_k - u_{k-1})
 double high_pass(double y_prev, double u, double u_prev, double h, double tau);
 
-// §VI's double criterion on the filtered voltages Ū [V].
+// §VI's double criterion on the filtered voltages Ū [V] (or the norm alone, as p.criterion says).
 bool wall_detected(const Eigen::VectorXd& filtered, const AvoidanceParams& p);
 
 // The population vector D_est = Σ Ū_i r_i, r_i = sensor position relative to the nose centre.

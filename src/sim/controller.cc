@@ -3,7 +3,6 @@
 #include <limits>
 #include <vector>
 
-#include "control/allocation.h"
 #include "control/mixer.h"
 #include "hydro/drag.h"
 #include "world/nearest_surface.h"
@@ -164,7 +163,7 @@ void control(const model::Model& m, Data& d) {
   } else if (piece->kind == control::SchedulePiece::Kind::kThrusters) {
     d.thrust = piece->forces.cwiseMax(-m.thrust_limits).cwiseMin(m.thrust_limits);
   } else {
-    control::allocate(m.mixer.pinv, piece->wrench, m.thrust_limits, d.thrust);
+    control::mix(m.mixer, piece->wrench, d.thrust);  // as the autopilot: attitude and heave first
   }
 }
 

@@ -178,6 +178,15 @@ void read_mission(MapReader m, model::Mission& mission) {
     a.enabled = true;
     r.read("enabled", a.enabled, false);
     r.read("filter_tau", a.filter_tau, Range::kPositive, false);
+    std::string criterion = control::criterion_name(a.criterion);
+    r.read("criterion", criterion, false);
+    if (criterion == "both") {
+      a.criterion = control::DetectionCriterion::kBoth;
+    } else if (criterion == "norm") {
+      a.criterion = control::DetectionCriterion::kNorm;
+    } else {
+      r.fail("criterion", "expected both (the paper's: difference and norm) or norm; got '" + criterion + "'");
+    }
     double diff_mv = 1e3 * a.difference_threshold, norm_mv = 1e3 * a.norm_threshold;
     r.read("difference_threshold_mv", diff_mv, Range::kNonNegative, false);
     r.read("norm_threshold_mv", norm_mv, Range::kNonNegative, false);

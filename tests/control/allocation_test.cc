@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace snookie::control {
@@ -30,7 +29,6 @@ Eigen::VectorXd svd_solve(const Eigen::MatrixXd& t, const math::Vec6& wrench) {
       .solve(Eigen::VectorXd(wrench));
 }
 
-const Eigen::VectorXd kLimits = Eigen::VectorXd::Constant(6, 7.0);  // ±7 N (§II)
 
 // Forces are O(1 N) from an O(1) matrix: 1e-12 N is rounding.
 constexpr double kTol = 1e-12;
@@ -47,7 +45,7 @@ TEST(Allocation, FeasibleWrenchIsReproducedWithTheMinimumNormForces) {
   const Eigen::MatrixXd pinv = allocation_matrix(t);
   math::Vec6 wrench;
   wrench << 4.0, 0, 2.0, 0.3, 0.2, -0.25;  // surge, sway, heave [N]; roll, pitch, yaw [N m]
-  const Eigen::VectorXd f = allocate(pinv, wrench, kLimits);
+  const Eigen::VectorXd f = pinv * wrench;
   ASSERT_EQ(f.size(), 6);
   ASSERT_LT(f.cwiseAbs().maxCoeff(), 7.0) << "the test wrench must not saturate";
   EXPECT_NEAR((t * f - wrench).norm(), 0, kTol);
@@ -79,7 +77,7 @@ TEST(Allocation, MinimumNormForRandomFeasibleWrenches) {
     Eigen::VectorXd any(6);
     for (int i = 0; i < 6; ++i) any(i) = std::sin(1.3 * trial + 2.1 * i) + seed(i);
     const math::Vec6 wrench = t * any;
-    const Eigen::VectorXd f = allocate(pinv, wrench, kLimits);
+    const Eigen::VectorXd f = pinv * wrench;
     EXPECT_NEAR((t * f - wrench).norm(), 0, kTol) << trial;
     EXPECT_NEAR((f - svd_solve(t, wrench)).norm(), 0, kTol) << trial;
     EXPECT_LE(f.norm(), any.norm() + kTol) << "minimum norm";
@@ -91,31 +89,11 @@ TEST(Allocation, SwayRequestIsDroppedInTheLeastSquaresSense) {
   const Eigen::MatrixXd t = snookie_thruster_matrix();
   math::Vec6 wrench;
   wrench << 1.0, 3.0, -0.5, 0.1, 0, 0.05;
-  const Eigen::VectorXd f = allocate(allocation_matrix(t), wrench, kLimits);
+  const Eigen::VectorXd f = allocation_matrix(t) * wrench;
   math::Vec6 without_sway = wrench;
   without_sway(1) = 0;
   EXPECT_NEAR((t * f - without_sway).norm(), 0, kTol);
   EXPECT_NEAR((f - svd_solve(t, wrench)).norm(), 0, kTol);
-}
-
-TEST(Allocation, ClipsEachForceToItsLimit) {
-  const Eigen::MatrixXd t = snookie_thruster_matrix();
-  const Eigen::MatrixXd pinv = allocation_matrix(t);
-  Eigen::VectorXd limits(6);
-  limits << 7, 7, 5, 7, 2, 3;
-  math::Vec6 wrench;
-  wrench << 40.0, 0, -9.0, 0.4, 1.0, -2.0;  // beyond what ±7 N can give
-  const Eigen::VectorXd raw = svd_solve(t, wrench);
-  const Eigen::VectorXd f = allocate(pinv, wrench, limits);
-  int clipped = 0;
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_LE(std::abs(f(i)), limits(i)) << i;
-    EXPECT_NEAR(f(i), std::clamp(raw(i), -limits(i), limits(i)), kTol) << i;
-    clipped += std::abs(raw(i)) > limits(i);
-  }
-  EXPECT_GE(clipped, 3) << "the test wrench must saturate several thrusters";
-  // A zero wrench needs no thrust.
-  EXPECT_EQ(allocate(pinv, math::Vec6::Zero(), limits), Eigen::VectorXd::Zero(6));
 }
 
 }  // namespace

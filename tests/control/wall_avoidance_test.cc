@@ -49,6 +49,18 @@ TEST(WallDetected, NeedsBothCriteria) {
   EXPECT_FALSE(wall_detected(Eigen::VectorXd(), p));
 }
 
+TEST(WallDetected, TheNormCriterionAloneSeesASymmetricChange) {
+  AvoidanceParams p;
+  p.criterion = DetectionCriterion::kNorm;
+  Eigen::VectorXd u(8);
+  u.setConstant(0.9e-3);  // norm 2.5 mV, no difference: an obstacle straight ahead
+  EXPECT_TRUE(wall_detected(u, p));
+  u.setConstant(0.3e-3);  // norm 0.85 mV
+  EXPECT_FALSE(wall_detected(u, p));
+  EXPECT_FALSE(wall_detected(Eigen::VectorXd(), p));
+  EXPECT_STREQ(criterion_name(p.criterion), "norm");
+}
+
 TEST(PopulationVector, WeightsSensorPositionsByFilteredVoltage) {
   const std::vector<math::Vec3> r{{0, 1, 0}, {0, -1, 0}, {1, 0, 0}};
   Eigen::VectorXd u(3);

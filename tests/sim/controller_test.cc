@@ -45,6 +45,33 @@ TEST(WallAvoidance, Fig9WallsAreAvoided) {
   }
 }
 
+// A wall and a cylinder straight ahead: the paper's double criterion never fires (every sensor
+// of the symmetric ring sees the same change, so the pairwise difference stays below 1 mV) and
+// the hull hits; the norm criterion the two worlds use detects them, and the vehicle turns
+// round (the population vector points along the nose axis, the mirrored velocity back).
+TEST(WallAvoidance, ObstaclesStraightAheadNeedTheNormCriterion) {
+  for (const char* name : {"fig9_wall00", "fig9_cylinder"}) {
+    model::Model m = fig9(name);
+    ASSERT_EQ(m.mission.avoidance.criterion, control::DetectionCriterion::kNorm) << name;
+    Data d = make_data(m);
+    run(m, d);
+    EXPECT_EQ(d.outcome, Outcome::kOk) << name;
+    EXPECT_GT(d.min_clearance, 0.1) << name;
+    ASSERT_GE(d.events.size(), 3u) << name;
+    EXPECT_EQ(d.events[0].phase, control::Phase::kReverse) << name;
+    // Turned away: the desired bearing's angle to the obstacle's outward normal at the nearest
+    // point (-x for both) is below 90°.
+    const double b = d.events[0].desired_bearing;
+    EXPECT_GT(-std::cos(b), 0.9) << name;
+
+    m.mission.avoidance.criterion = control::DetectionCriterion::kBoth;
+    Data paper = make_data(m);
+    run(m, paper);
+    EXPECT_EQ(paper.outcome, Outcome::kCollision) << name;
+    EXPECT_TRUE(paper.events.empty()) << name;
+  }
+}
+
 // With avoidance off the autopilot holds 0.1 m/s straight on, and the nose sphere (radius a,
 // centre 0.245 m ahead of G) meets the 45° wall through (1, 0) when its centre is a from the
 // plane: x_N = 1 - a·√2, so at t = (1 - a√2 - 0.245)/0.1 s.
@@ -82,6 +109,30 @@ TEST(WallAvoidance, FastAndPaperSensorsAgreeOverTheClosedLoopRun) {
   ASSERT_EQ(df.events.size(), dp.events.size());
   for (size_t i = 0; i < df.events.size(); ++i) EXPECT_EQ(df.events[i].time, dp.events[i].time);
   std::printf("fast vs paper over the closed-loop fig9 run: max |dU| = %.3g uV\n", worst * 1e6);
+}
+
+// An open-loop wrench beyond what the thrusters give goes through the autopilot's mixer: heave
+// and yaw are delivered exactly, surge gets what is left (a thruster at its limit), where the
+// clipped pseudo-inverse would lose heave and yaw as well.
+TEST(OpenLoop, AnInfeasibleWrenchKeepsHeaveAndAttitudeAndScalesSurge) {
+  const model::Model m = world::load_world_string(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2]}
+schedule:
+  - {t: 0, surge: 40, heave: 3, yaw: 0.2}
+simulation: {duration: 1, dt: 0.001}
+)", "open_loop.yaml", SNOOKIE_WORLDS_DIR);
+  Data d = make_data(m);
+  step(m, d);
+  const math::Vec6 w = m.vehicle.thruster_matrix * d.thrust;
+  EXPECT_NEAR(w(2), 3.0, 1e-12);   // heave [N]
+  EXPECT_NEAR(w(5), 0.2, 1e-12);   // yaw [N m]
+  EXPECT_NEAR(w(3), 0.0, 1e-12);   // roll
+  EXPECT_NEAR(w(4), 0.0, 1e-12);   // pitch
+  EXPECT_LT(w(0), 40.0);
+  EXPECT_GT(w(0), 20.0);           // four forward thrusters of 7 N, less the yaw's share
+  EXPECT_NEAR(d.thrust.cwiseAbs().maxCoeff(), 7.0, 1e-12);
+  EXPECT_LE(d.thrust.cwiseAbs().maxCoeff(), 7.0);
 }
 
 }  // namespace
