@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(snookie_tests
   api/controller_test.cc
   api/error_test.cc
+  api/sensor_test.cc
   api/simulation_test.cc
   api/world_test.cc
   control/allocation_test.cc

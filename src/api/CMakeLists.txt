@@ -12,6 +12,7 @@ add_library(snookie_api STATIC
   controller.cc
   error.cc
   outcome.cc
+  sensor.cc
   simulation.cc
   world.cc
   "${CMAKE_CURRENT_BINARY_DIR}/default_vehicle.cc"

@@ -455,3 +455,43 @@ TEST_F(CliTest, BadOverridesExitTwoNamingTheOverride) {
 
 }  // namespace
 }  // namespace snookie::cli
+
+namespace snookie::cli {
+namespace {
+
+TEST_F(CliTest, SensorPrintsTheCharacteristicAndRejectsBadConstants) {
+  const Result r = snookie("sensor --json --param R0=1790 --param current=0.018");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("params").at("R0"), 1790.0);
+  // Still water: I²R = A (T - T∞).
+  const double T = j.at("still_water").at("temperature_c").get<double>() + 273.15;
+  const double R = 1790 * std::exp(-3090 * (1 / 293.15 - 1 / T));
+  EXPECT_NEAR(0.018 * 0.018 * R, 1.03e-3 * (T - 293.15), 1e-9);
+  EXPECT_EQ(j.at("table").size(), 12u);
+
+  const Result bad = snookie("sensor --param A=-1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("key 'A'"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out, "");
+  EXPECT_EQ(snookie("sensor --param colour=1").status, 2);
+}
+
+TEST_F(CliTest, FigureFig7WritesItsTraceAndSummary) {
+  const fs::path out = dir_ / "fig7";
+  const Result r = snookie("-q figure fig7 -o " + quote(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read(out / "fig7.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t_s,U_V,vs_m_s");
+  // 10 s at 1 ms: 10001 rows and the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10002);
+  const nlohmann::json j = nlohmann::json::parse(read(out / "fig7.json"));
+  EXPECT_EQ(j.at("setup").at("sensor_gap_m"), 0.015);
+  EXPECT_GT(j.at("sensor").at("peak_change_v").get<double>(), 0.01);  // tens of millivolts
+#ifdef SNOOKIE_HAVE_RENDER
+  EXPECT_TRUE(fs::is_regular_file(out / "fig7.png"));
+#endif
+}
+
+}  // namespace
+}  // namespace snookie::cli

@@ -1,4 +1,4 @@
-// `snookie figure fig7|fig8`: the paper's drag-rig figures (Figs. 6-8).
+// `snookie figure fig7|fig8|fig9`: the paper's drag-rig figures (Figs. 6-8) and the avoidance run (Fig. 9).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -9,13 +9,10 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "flow/flow_model.h"
 #include "io/output_dir.h"
 #include "io/run_files.h"
-#include "math/rotation.h"
-#include "sim/data.h"
-#include "sim/drag_rig.h"
 #include "snookie/error.h"
+#include "snookie/sensor.h"
 #include "snookie/simulation.h"
 #ifdef SNOOKIE_HAVE_RENDER
 #include "render/dashboard.h"
@@ -27,17 +24,11 @@ namespace {
 
 // A sensor on the sphere's equator (polar 90° from the direction of motion), its preferred
 // direction along the meridian, backwards. Azimuth 0 faces the cylinder (+y).
-model::SensorSpec equator_sensor(const std::string& name, double azimuth_deg,
-                                 const sensors::ThermistorParams& p) {
-  model::SensorSpec s;
-  s.name = name;
-  s.polar = math::deg_to_rad(90);
-  s.azimuth = math::deg_to_rad(azimuth_deg);
-  s.thermistor = p;
-  return s;
+RigSensor equator_sensor(const std::string& name, double azimuth_deg, const Thermistor& p) {
+  return RigSensor{name, M_PI / 2, azimuth_deg * M_PI / 180, p};
 }
 
-nlohmann::json summary_json(const sim::TraceSummary& s) {
+nlohmann::json summary_json(const TraceSummary& s) {
   return {{"baseline_v", s.baseline}, {"peak_change_v", s.peak_change}, {"peak_time_s", s.peak_time}};
 }
 
@@ -59,19 +50,19 @@ std::string csv(const std::vector<double>& t, const std::vector<std::string>& na
 int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   // Fig. 6/7: sphere 15 cm, 10 cm/s, cylinder 9 cm, sensor-cylinder gap 1.5 cm,
   // R0 = 1790 Ω, I = 18 mA.
-  sim::DragRig rig;
+  DragRig rig;
   rig.sphere_radius = 0.075;
   rig.cylinder_radius = 0.045;
   rig.speed = 0.1;
-  rig.cylinder_offset = sim::offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
+  rig.cylinder_offset = cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
   rig.paper_integrator = o.paper_integrator;
-  sensors::ThermistorParams p;
+  Thermistor p;
   p.R0 = 1790;
   p.current = 0.018;
   rig.sensors = {equator_sensor("sensor", 0, p)};
-  const sim::DragRigTrace tr = sim::run_drag_rig(rig, flow::MirrorSphereFlow());
-  io::write_text(dir / "fig7.csv", csv(tr.t, {"U_V", "vs_m_s"}, {&tr.voltage[0], &tr.speed[0]}));
-  const sim::TraceSummary s = sim::summarize(tr.t, tr.voltage[0]);
+  const DragRigTrace tr = run_drag_rig(rig);
+  io::write_text(dir / "fig7.csv", csv(tr.time, {"U_V", "vs_m_s"}, {&tr.voltage[0], &tr.speed[0]}));
+  const TraceSummary s = summarize(tr.time, tr.voltage[0]);
   nlohmann::json j = {{"figure", "fig7"},
                       {"setup", {{"sphere_diameter_m", 0.15}, {"speed_m_s", 0.1},
                                  {"cylinder_diameter_m", 0.09}, {"sensor_gap_m", 0.015},
@@ -81,7 +72,7 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   io::write_text(dir / "fig7.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
   render::write_png(render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
-                                       "U [V]", tr.t, {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
+                                       "U [V]", tr.time, {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
                                        "closest approach"),
                     dir / "fig7.png");
 #endif
@@ -93,20 +84,20 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
 int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
   // Fig. 8: Snookie's nose (a sphere of 12.5 cm radius) passing the same cylinder; left and
   // right sensors; minimal sensor-surface gaps 1, 2, 4, 8 cm; Snookie's thermistors.
-  const sensors::ThermistorParams p;
+  const Thermistor p;
   std::vector<std::string> names;
-  std::vector<sim::DragRigTrace> traces;
+  std::vector<DragRigTrace> traces;
   nlohmann::json per_gap = nlohmann::json::object();
   for (int cm : {1, 2, 4, 8}) {
-    sim::DragRig rig;
+    DragRig rig;
     rig.sphere_radius = 0.125;
     rig.cylinder_radius = 0.045;
-    rig.cylinder_offset = sim::offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
+    rig.cylinder_offset = cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
     rig.paper_integrator = o.paper_integrator;
     rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
-    traces.push_back(sim::run_drag_rig(rig, flow::MirrorSphereFlow()));
-    const sim::TraceSummary l = sim::summarize(traces.back().t, traces.back().voltage[0]);
-    const sim::TraceSummary r = sim::summarize(traces.back().t, traces.back().voltage[1]);
+    traces.push_back(run_drag_rig(rig));
+    const TraceSummary l = summarize(traces.back().time, traces.back().voltage[0]);
+    const TraceSummary r = summarize(traces.back().time, traces.back().voltage[1]);
     per_gap[fmt::format("{}cm", cm)] = {{"left", summary_json(l)}, {"right", summary_json(r)}};
     names.push_back(fmt::format("U_left_{}cm_V", cm));
     names.push_back(fmt::format("U_right_{}cm_V", cm));
@@ -118,7 +109,7 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
     cols.push_back(&t.voltage[0]);
     cols.push_back(&t.voltage[1]);
   }
-  io::write_text(dir / "fig8.csv", csv(traces[0].t, names, cols));
+  io::write_text(dir / "fig8.csv", csv(traces[0].time, names, cols));
   nlohmann::json j = {{"figure", "fig8"},
                       {"setup", {{"sphere_radius_m", 0.125}, {"speed_m_s", 0.1},
                                  {"cylinder_diameter_m", 0.09},
@@ -132,7 +123,7 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
     plotted.push_back({fmt::format("{} sensor, gap {} cm", k % 2 ? "right" : "left", cm), cols[k],
                        render::series_color(k)});
   }
-  render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]", traces[0].t,
+  render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]", traces[0].time,
                                        plotted, "closest approach"),
                     dir / "fig8.png");
 #endif

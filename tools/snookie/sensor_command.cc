@@ -8,7 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "sensors/thermistor.h"
+#include "snookie/error.h"
+#include "snookie/sensor.h"
 
 namespace snookie::cli {
 namespace {
@@ -17,9 +18,9 @@ constexpr double kKelvin = 273.15;
 // The paper (§III) says I = 19 mA heats the bead to "about 70 °C" in still water.
 constexpr double kPaperStillWaterCelsius = 70;
 
-// Applies k=v pairs; returns false (after logging) for an unknown key or a bad number.
-bool apply_params(const std::vector<std::string>& pairs, sensors::ThermistorParams& p,
-                  double& t_inf) {
+// Applies k=v pairs; returns false (after logging) for an unknown key or a bad number. The
+// API checks the values.
+bool apply_params(const std::vector<std::string>& pairs, Thermistor& p, double& t_inf) {
   double t0_c = p.T0 - kKelvin, t_inf_c = t_inf - kKelvin;
   const std::map<std::string, double*> keys{
       {"A", &p.A},   {"B", &p.B},       {"n", &p.n},       {"C", &p.C},         {"beta", &p.beta},
@@ -44,11 +45,6 @@ bool apply_params(const std::vector<std::string>& pairs, sensors::ThermistorPara
   }
   p.T0 = t0_c + kKelvin;
   t_inf = t_inf_c + kKelvin;
-  if (!(p.A > 0 && p.B >= 0 && p.n > 0 && p.C > 0 && p.R0 > 0 && p.current > 0 && p.T0 > 0 &&
-        t_inf > 0)) {
-    spdlog::error("--param: A, n, C, R0, current must be positive, B >= 0, temperatures above 0 K");
-    return false;
-  }
   return true;
 }
 
@@ -62,28 +58,36 @@ void add_sensor_options(CLI::App& app, SensorOptions& o) {
 }
 
 int sensor_command(const SensorOptions& o) {
-  sensors::ThermistorParams p;
+  Thermistor p;
   double t_inf = 20 + kKelvin;
   if (!apply_params(o.params, p, t_inf)) return kUsageError;
   const double speeds[] = {0, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0};
   nlohmann::json rows = nlohmann::json::array();
-  for (double v : speeds) {
-    const double T = sensors::steady_temperature(p, v, t_inf);
-    nlohmann::json r;
-    r["speed_m_s"] = v;
-    r["temperature_c"] = T - kKelvin;
-    r["resistance_ohm"] = sensors::resistance(p, T);
-    r["voltage_v"] = sensors::voltage(p, T);
-    r["du_dv_v_per_m_s"] = v > 0 ? nlohmann::json(sensors::steady_sensitivity(p, v, t_inf)) : nullptr;
-    r["time_constant_s"] = sensors::time_constant(p, T, v, t_inf);
-    rows.push_back(r);
+  SteadyState still;
+  try {
+    for (double v : speeds) {
+      const SteadyState st = thermistor_steady_state(p, v, t_inf);
+      if (v == 0) still = st;
+      nlohmann::json r;
+      r["speed_m_s"] = v;
+      r["temperature_c"] = st.temperature - kKelvin;
+      r["resistance_ohm"] = st.resistance;
+      r["voltage_v"] = st.voltage;
+      r["du_dv_v_per_m_s"] = v > 0 ? nlohmann::json(st.sensitivity) : nullptr;
+      r["time_constant_s"] = st.time_constant;
+      rows.push_back(r);
+    }
+  } catch (const Error& e) {
+    const std::string key = e.key() == "water_temperature" ? "T_inf_c" : e.key() == "T0" ? "T0_c" : e.key();
+    spdlog::error("--param: key '{}': {}", key, e.message());
+    return kUsageError;
   }
-  const double T_still = sensors::steady_temperature(p, 0, t_inf);
+  const double T_still = still.temperature;
   nlohmann::json j;
   j["params"] = {{"A", p.A}, {"B", p.B}, {"n", p.n}, {"C", p.C}, {"beta", p.beta}, {"R0", p.R0},
                  {"T0_c", p.T0 - kKelvin}, {"current", p.current}, {"T_inf_c", t_inf - kKelvin}};
   j["still_water"] = {{"temperature_c", T_still - kKelvin},
-                      {"voltage_v", sensors::voltage(p, T_still)},
+                      {"voltage_v", still.voltage},
                       {"paper_claims_c", kPaperStillWaterCelsius}};
   j["table"] = rows;
   if (o.json) {
@@ -101,7 +105,7 @@ int sensor_command(const SensorOptions& o) {
   }
   fmt::print("\nstill water (v = 0): T = {:.2f} °C, U = {:.4f} V. The paper (§III) says about {:.0f} °C;\n"
              "its stated parameters give the value above (see docs/sensors.md).\n",
-             T_still - kKelvin, sensors::voltage(p, T_still), kPaperStillWaterCelsius);
+             T_still - kKelvin, still.voltage, kPaperStillWaterCelsius);
   return 0;
 }
 
