@@ -7,6 +7,7 @@
 
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
+#include "world/imu_keys.h"
 #include "world/start_clearance.h"
 #include "world/vehicle_file.h"
 #include "world/yaml_reader.h"
@@ -204,25 +205,17 @@ void read_mission(MapReader m, model::Mission& mission) {
   if (m.has("imu")) {
     // Per channel {bias, stddev}; angles in degrees, rates in degrees per second.
     MapReader r = m.map("imu");
-    control::ImuNoise& n = mission.imu_noise;
-    auto channel = [&r](const char* key, control::ImuChannelNoise& c, double to_si) {
-      if (!r.has(key)) return;
-      MapReader k = r.map(key);
-      double bias = c.bias / to_si, stddev = c.stddev / to_si;
+    for (const ImuChannelKey& key : kImuChannelKeys) {
+      if (!r.has(key.key)) continue;
+      control::ImuChannelNoise& c = mission.imu_noise.*key.channel;
+      MapReader k = r.map(key.key);
+      double bias = c.bias / key.to_si, stddev = c.stddev / key.to_si;
       k.read("bias", bias, Range::kAny, false);
       k.read("stddev", stddev, Range::kNonNegative, false);
-      c.bias = bias * to_si;
-      c.stddev = stddev * to_si;
+      c.bias = bias * key.to_si;
+      c.stddev = stddev * key.to_si;
       k.finish();
-    };
-    const double deg = math::deg_to_rad(1);
-    channel("depth", n.depth, 1);
-    channel("roll_deg", n.roll, deg);
-    channel("pitch_deg", n.pitch, deg);
-    channel("yaw_deg", n.yaw, deg);
-    channel("p_deg_s", n.p, deg);
-    channel("q_deg_s", n.q, deg);
-    channel("r_deg_s", n.r, deg);
+    }
     double seed = 0;
     r.read("seed", seed, Range::kNonNegative, false);
     if (seed != std::floor(seed) || seed > 9.0e15) r.fail("seed", "expected a whole number below 9e15");

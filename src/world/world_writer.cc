@@ -5,6 +5,7 @@
 #include <utility>
 #include <variant>
 
+#include "world/imu_keys.h"
 #include "world/world_file.h"
 
 namespace snookie::world {
@@ -168,20 +169,13 @@ std::string resolved_world_yaml(const model::Model& m) {
     e << YAML::Key << "cruise_speed" << YAML::Value << a.cruise_speed;
     e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay << YAML::EndMap;
     {
-      const control::ImuNoise& n = m.mission.imu_noise;
-      const double deg = math::rad_to_deg(1);
       e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
-      auto channel = [&e](const char* key, const control::ImuChannelNoise& c, double from_si) {
-        e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bias" << YAML::Value
-          << c.bias * from_si << YAML::Key << "stddev" << YAML::Value << c.stddev * from_si << YAML::EndMap;
-      };
-      channel("depth", n.depth, 1);
-      channel("roll_deg", n.roll, deg);
-      channel("pitch_deg", n.pitch, deg);
-      channel("yaw_deg", n.yaw, deg);
-      channel("p_deg_s", n.p, deg);
-      channel("q_deg_s", n.q, deg);
-      channel("r_deg_s", n.r, deg);
+      for (const ImuChannelKey& key : kImuChannelKeys) {
+        const control::ImuChannelNoise& c = m.mission.imu_noise.*key.channel;
+        e << YAML::Key << key.key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bias"
+          << YAML::Value << c.bias / key.to_si << YAML::Key << "stddev" << YAML::Value
+          << c.stddev / key.to_si << YAML::EndMap;
+      }
       e << YAML::Key << "seed" << YAML::Value << m.mission.imu_seed << YAML::EndMap;
     }
     if (!m.mission.changes.empty()) {
