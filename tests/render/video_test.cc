@@ -3,24 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
-#include <memory>
 #include <string>
+
+#include "tests/support/video_probe.h"
 
 namespace snookie::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string capture(const std::string& cmd) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen(cmd.c_str(), "r"), ::pclose);
-  if (!p) return out;
-  std::array<char, 256> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  return out;
-}
 
 class VideoTest : public ::testing::Test {
  protected:
@@ -56,10 +46,7 @@ TEST_F(VideoTest, HasTheRequestedSizeAndFrameCount) {
     EXPECT_EQ(v.frames(), 37);
   }
   ASSERT_TRUE(fs::is_regular_file(file));
-  const std::string probe = capture(
-      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of default=noprint_wrappers=1 '" +
-      file.string() + "'");
+  const std::string probe = testing_support::probe_video(file);
   EXPECT_NE(probe.find("width=320"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=240"), std::string::npos) << probe;
   EXPECT_NE(probe.find("nb_read_frames=37"), std::string::npos) << probe;

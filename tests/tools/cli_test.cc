@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/video_probe.h"
 #include "world/world_file.h"
 
 namespace snookie::cli {
@@ -331,18 +332,7 @@ std::pair<int, int> png_size(const fs::path& file) {
   return {be32(16), be32(20)};
 }
 
-std::string probe_video(const fs::path& file) {
-  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                          "stream=width,height,nb_read_frames -of default=noprint_wrappers=1 " +
-                          quote(file.string());
-  std::string out;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-  }
-  return out;
-}
+using testing_support::probe_video;
 
 TEST_F(CliTest, RenderWritesPlotsAndViewsOfTheRequestedSize) {
   const fs::path run = dir_ / "fig9";
