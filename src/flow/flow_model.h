@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "flow/dipole.h"
 #include "math/rotation.h"
 
 namespace snookie::flow {
@@ -31,6 +32,12 @@ class FlowModel {
   // Fluid velocity [m/s] in the world frame at r [m] (on or outside the nose sphere).
   virtual math::Vec3 velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
                               const math::Vec3& r) const = 0;
+  // velocity() at every row of r [m] into v [m/s], for the sensor stage's hot path; a model
+  // overrides it to share work across the points. The default asks velocity() row by row.
+  virtual void velocities(const Nose& nose, const std::vector<TangentPlane>& planes,
+                          const PointBatch& r, PointBatch& v) const {
+    for (int i = 0; i < kBatch; ++i) v.row(i) = velocity(nose, planes, r.row(i).transpose());
+  }
 };
 
 // The paper's model (eqs 6-7): the nose's dipole plus, per plane, the dipole of a mirror sphere
@@ -40,6 +47,9 @@ class MirrorSphereFlow final : public FlowModel {
   std::string name() const override { return "mirror"; }
   math::Vec3 velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
                       const math::Vec3& r) const override;
+  // The images are placed once for all the points; the sum is velocity()'s, term by term.
+  void velocities(const Nose& nose, const std::vector<TangentPlane>& planes, const PointBatch& r,
+                  PointBatch& v) const override;
 };
 
 // A flow model by world-file name ("mirror"); nullptr for an unknown name.

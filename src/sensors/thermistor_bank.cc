@@ -1,6 +1,7 @@
 #include "sensors/thermistor_bank.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace snookie::sensors {
@@ -9,8 +10,10 @@ namespace {
 int substeps(double dt) { return std::max(1, static_cast<int>(dt / kPaperSubstep + 0.5)); }
 
 // Sensors are processed in fixed-size blocks on the stack: vectorised, and no heap allocation
-// in the per-step path. A partial last block repeats its first sensor and discards the copies.
-constexpr int kBlock = 4;
+// in the per-step path. Eight (Snookie's count) keeps four independent SSE2 packets in flight
+// through the polynomials below, whose latency otherwise dominates. A partial last block repeats
+// its first sensor and discards the copies.
+constexpr int kBlock = 8;
 using Block = Eigen::Array<double, kBlock, 1>;
 
 template <typename Vector>
@@ -21,23 +24,37 @@ Block load(const Vector& a, Eigen::Index start, Eigen::Index count) {
   return b;
 }
 
-// ln(1 + x) and e^y - 1 as polynomials (Eigen's array versions call the scalar library per
-// element). Exact to rounding for |x| < 1e-2 and |y| < 0.1, where the caller uses them: the
-// Euler sub-step's J·h is about -5e-4 and N·ln(1 + J·h) about -0.03 for Snookie's sensors.
-constexpr double kLog1pRange = 1e-2, kExpm1Range = 0.1;
+// The N Euler sub-steps of a linear ODE with J h = x sum to ((1 + x)^N - 1)/x times h, i.e.
+// N h · F_N(x) with the binomial polynomial F_N(x) = Σ_{k<N} C(N, k+1)/N · x^k. Its terms are
+// bounded by (N x)^k/(k+1)!, so for |N x| < 0.1 the thirteen of k <= 12 give it to rounding
+// (the rest sum to < 2e-24). Cheaper and more direct than e^{N ln(1+x)} - 1: no log, no exp,
+// no division, no special case at x = 0. For Snookie's sensors x ≈ -5e-4 and N x ≈ -0.025.
+constexpr double kSumRange = 0.1;  // of |N x|
+constexpr int kSumTerms = 13;
+using SumCoefficients = std::array<double, kSumTerms>;
 
-Block log1p_small(const Block& x) {
-  return x * (1 - x * (0.5 - x * (1.0 / 3 - x * (0.25 - x * (0.2 - x * (1.0 / 6 - x * (1.0 / 7)))))));
+SumCoefficients euler_sum_coefficients(int n) {
+  SumCoefficients c{};
+  c[0] = 1;
+  for (int k = 1; k < kSumTerms; ++k) c[k] = c[k - 1] * (n - k) / (k + 1);  // 0 from k = N on
+  return c;
 }
 
-Block expm1_small(const Block& y) {
-  Block sum = Block::Constant(1.0 / 1307674368000.0);  // 1/15!
-  double inv_factorial = 1.0 / 1307674368000.0;
-  for (int k = 14; k >= 1; --k) {
-    inv_factorial *= (k + 1);  // 1/k!
-    sum = sum * y + inv_factorial;
-  }
-  return sum * y;
+Block euler_sum(const SumCoefficients& c, const Block& x) {  // F_N(x), as two shorter chains
+  const Block x2 = x.square();
+  const Block low = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * (c[5] + x * c[6])))));
+  const Block high = c[7] + x * (c[8] + x * (c[9] + x * (c[10] + x * (c[11] + x * c[12]))));
+  return low + (x * x2 * x2.square()) * high;  // low + x⁷ high
+}
+
+// e^z for the small exponent of eq (4)'s ratio R(T')/R(T) = exp(β (T' - T)/(T T')) over half a
+// physics step: exact to rounding for |z| < 1e-2 (z⁸/8! < 3e-21). z is orders of magnitude
+// smaller in cruise; beyond the range (a violent flow change) R is evaluated afresh.
+constexpr double kExpRange = 1e-2;
+
+Block exp_small(const Block& z) {  // Σ_{k<=7} z^k / k!
+  return 1 + z * (1 + z * (1.0 / 2 + z * (1.0 / 6 + z * (1.0 / 24 + z * (1.0 / 120 +
+         z * (1.0 / 720 + z * (1.0 / 5040)))))));
 }
 
 }  // namespace
@@ -74,6 +91,8 @@ void step_bank(const ThermistorBank& b, bool paper, const Eigen::VectorXd& speed
   const double h = dt / n_sub;
   const int pieces = (n_sub % 2 == 0) ? 2 : 1;  // step_fast: two halves of dt
   const int per_piece = n_sub / pieces;
+  const SumCoefficients sum_coefficients = euler_sum_coefficients(per_piece);
+  R.resize(T.size());
   for (Eigen::Index start = 0; start < T.size(); start += kBlock) {
     const Eigen::Index count = std::min<Eigen::Index>(kBlock, T.size() - start);
     const Block A = load(b.A, start, count), B = load(b.B, start, count);
@@ -83,31 +102,48 @@ void step_bank(const ThermistorBank& b, bool paper, const Eigen::VectorXd& speed
     const Block v = load(speed, start, count).abs();
     Block t = load(T, start, count);
     const Block g = A + B * (n * v.log()).exp();  // eq (1): A + B|v|ⁿ; 0ⁿ = exp(-inf) = 0
+    Block r;  // R(t) [Ω]
     bool fallback = false;
     if (paper) {  // §III: explicit Euler at 0.01 ms
       for (int i = 0; i < n_sub; ++i) {
         t += h * inv_C * (i2 * r_ref * (-beta / t).exp() - g * (t - T_inf));
       }
+      r = r_ref * (-beta / t).exp();
     } else {  // step_fast: N Euler sub-steps of the linearised ODE summed in closed form
+      r = r_ref * (-beta / t).exp();  // eq (4) at the step's start; carried from there on
+      Block inv_t = t.inverse();
       for (int k = 0; k < pieces && !fallback; ++k) {
-        const Block p_el = i2 * r_ref * (-beta / t).exp();              // eqs (3), (4)
-        const Block f0 = (p_el - g * (t - T_inf)) * inv_C;               // eq (2)
-        const Block jh = (p_el * beta / t.square() - g) * inv_C * h;     // ∂f/∂T · h
-        const Block y = per_piece * log1p_small(jh);
-        // Outside the polynomials' ranges (an unusual thermistor, or an unstable Euler step
-        // with no closed form) the scalar code takes over.
-        fallback = (jh.abs() >= kLog1pRange).any() || (y.abs() >= kExpm1Range).any();
-        const Block gain = (jh.abs() > 1e-15).select(expm1_small(y) / jh * h, per_piece * h);
-        t += f0 * gain;
+        const Block p_el = i2 * r;                                        // eq (3)
+        const Block f0 = (p_el - g * (t - T_inf)) * inv_C;                // eq (2)
+        const Block jh = (p_el * beta * inv_t.square() - g) * inv_C * h;  // ∂f/∂T · h
+        // Outside the polynomial's range (an unusual thermistor, or an unstable Euler step)
+        // the scalar code takes over.
+        fallback = ((per_piece * jh).abs() >= kSumRange).any();
+        const Block gain = (per_piece * h) * euler_sum(sum_coefficients, jh);
+        const Block t_next = t + f0 * gain;
+        const Block inv_next = t_next.inverse();
+        // eq (4) at the new temperature from the old one: R' = R exp(β (T' - T) / (T T')).
+        const Block z = beta * (t_next - t) * inv_t * inv_next;
+        if ((z.abs() < kExpRange).all()) {
+          r *= exp_small(z);
+        } else {
+          r = r_ref * (-beta / t_next).exp();
+        }
+        t = t_next;
+        inv_t = inv_next;
       }
     }
     for (Eigen::Index i = 0; i < count; ++i) {
       const auto s = static_cast<size_t>(start + i);
-      T[start + i] = fallback ? step_fast(b.params[s], T[start + i], speed[start + i], T_inf, dt)
-                              : t[i];
+      if (fallback) {
+        T[start + i] = step_fast(b.params[s], T[start + i], speed[start + i], T_inf, dt);
+        R[start + i] = b.r_ref[start + i] * std::exp(-b.beta[start + i] / T[start + i]);
+      } else {
+        T[start + i] = t[i];
+        R[start + i] = r[i];
+      }
     }
   }
-  resistances(b, T, R);
 }
 
 }  // namespace snookie::sensors

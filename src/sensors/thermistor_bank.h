@@ -28,7 +28,8 @@ struct ThermistorBank {
 void resistances(const ThermistorBank& bank, const Eigen::VectorXd& T, Eigen::VectorXd& R);
 
 // One physics step of dt for every sensor, speeds held constant: T [K] is updated in place and
-// R [Ω] set to R(T). `paper` selects step_paper's scheme, else step_fast's.
+// R [Ω] set to R(T). `paper` selects step_paper's scheme, else step_fast's; `fast` carries R
+// through the step by eq (4)'s ratio R(T')/R(T) rather than recomputing it (a few ulp apart).
 void step_bank(const ThermistorBank& bank, bool paper, const Eigen::VectorXd& speed, double T_inf,
                double dt, Eigen::VectorXd& T, Eigen::VectorXd& R);
 

@@ -14,16 +14,31 @@ namespace snookie::sim {
 namespace {
 
 // Hull clearance, sampled along the capsule's axis: the nearest-surface distance of five
-// points of the axis minus the radius (exact for walls, whose minimum is at an end).
-double hull_clearance(const model::Model& m, const Data& d) {
+// points of the axis minus the radius (exact for walls, whose minimum is at an end), lowered
+// from `bound` [m] (the run's minimum so far); returns min(bound, clearance).
+//
+// An obstacle inside a bounding sphere (c, ρ) is nowhere nearer to a point p than |p - c| - ρ
+// (for p inside the obstacle too: the signed distance is then -depth >= |p - c| - ρ), so one
+// whose sphere is farther from the axis than ρ + radius + bound cannot lower the minimum and
+// is not queried: the result is the same as querying every obstacle. The slack keeps rounding
+// in the bound from skipping an obstacle at exactly the minimum.
+double hull_clearance(const model::Model& m, const Data& d, double bound) {
+  constexpr double kSlack = 1e-6;  // [m]
   const model::Vehicle& v = m.vehicle;
   const double half = 0.5 * v.params.length - v.params.radius;
   const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
-  double best = std::numeric_limits<double>::infinity();
-  for (const world::Obstacle& o : m.obstacles) {
+  const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
+  double best = bound;
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (cull) {
+      const world::BoundingSphere& b = m.obstacle_bounds[i];  // infinite for a wall
+      const double s = std::clamp((b.center - centre).dot(axis), -half, half);
+      const double lower = (centre + s * axis - b.center).norm() - b.radius - v.params.radius;
+      if (lower > best + kSlack) continue;
+    }
     for (int k = -2; k <= 2; ++k) {
       const math::Vec3 p = centre + (0.5 * k * half) * axis;
-      best = std::min(best, world::nearest_surface(o.shape, p).distance - v.params.radius);
+      best = std::min(best, world::nearest_surface(m.obstacles[i].shape, p).distance - v.params.radius);
     }
   }
   return best;
@@ -123,7 +138,7 @@ void external_tick(const model::Model& m, Data& d) {
   d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
   d.external_controller(d.t, d.imu, d.sensor_voltage, d.commands);
   control::commands_to_forces(m.mixer, d.commands, d.thrust);
-  if (!m.obstacles.empty()) d.min_clearance = std::min(d.min_clearance, hull_clearance(m, d));
+  if (!m.obstacles.empty()) d.min_clearance = hull_clearance(m, d, d.min_clearance);
 }
 
 // The autopilot at its own rate; the thrust is held between its ticks.
@@ -149,7 +164,7 @@ void autopilot_tick(const model::Model& m, Data& d) {
   // gives surge what is left.
   if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
-  if (!m.obstacles.empty()) d.min_clearance = std::min(d.min_clearance, hull_clearance(m, d));
+  if (!m.obstacles.empty()) d.min_clearance = hull_clearance(m, d, d.min_clearance);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // Stages 1-3: obstacles near the nose, the flow at the sensors, the thermistors.
+#include <algorithm>
 #include <limits>
 
 #include "sensors/thermistor.h"
@@ -33,14 +34,39 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
   d.sensor_speed.resize(n);
   d.sensor_plane_distance.resize(n);
   const math::Mat3 R = d.q_WB.toRotationMatrix();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const model::Sensor& s = v.sensors[static_cast<size_t>(i)];
-    const math::Vec3 r_W = d.p_WN + R * s.position_N;
-    const math::Vec3 flow = m.sensors.flow->velocity(nose, d.nearby, r_W);
-    d.sensor_speed[i] = (flow - d.v_WN).dot(R * s.direction);  // eq (7)
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const flow::TangentPlane& p : d.nearby) nearest = std::min(nearest, p.normal.dot(r_W - p.point));
-    d.sensor_plane_distance[i] = nearest;
+  using Column = Eigen::Array<double, flow::kBatch, 1>;
+  // The sensors in batches of flow::kBatch, structure of arrays on the stack; a partial last
+  // batch repeats its first sensor and discards the copies.
+  for (Eigen::Index start = 0; start < n; start += flow::kBatch) {
+    const Eigen::Index count = std::min<Eigen::Index>(flow::kBatch, n - start);
+    flow::PointBatch p_N, s_N;  // body axes
+    for (int k = 0; k < flow::kBatch; ++k) {
+      const model::Sensor& s = v.sensors[static_cast<size_t>(start + (k < count ? k : 0))];
+      p_N.row(k) = s.position_N.transpose();
+      s_N.row(k) = s.direction.transpose();
+    }
+    // World positions r = N + R p and directions R s, a row of R at a time.
+    flow::PointBatch r_W, s_W, flow;
+    for (int i = 0; i < 3; ++i) {
+      r_W.col(i).array() = d.p_WN[i] + ((R(i, 0) * p_N.col(0).array() + R(i, 1) * p_N.col(1).array()) +
+                                        R(i, 2) * p_N.col(2).array());
+      s_W.col(i).array() = (R(i, 0) * s_N.col(0).array() + R(i, 1) * s_N.col(1).array()) +
+                           R(i, 2) * s_N.col(2).array();
+    }
+    m.sensors.flow->velocities(nose, d.nearby, r_W, flow);
+    // eq (7): the sensor reads the relative flow along s.
+    const Column speed = ((flow.col(0).array() - d.v_WN.x()) * s_W.col(0).array() +
+                          (flow.col(1).array() - d.v_WN.y()) * s_W.col(1).array()) +
+                         (flow.col(2).array() - d.v_WN.z()) * s_W.col(2).array();
+    Column nearest = Column::Constant(std::numeric_limits<double>::infinity());
+    for (const flow::TangentPlane& p : d.nearby) {
+      const Column dist = (p.normal.x() * (r_W.col(0).array() - p.point.x()) +
+                           p.normal.y() * (r_W.col(1).array() - p.point.y())) +
+                          p.normal.z() * (r_W.col(2).array() - p.point.z());
+      nearest = nearest.min(dist);
+    }
+    d.sensor_speed.segment(start, count) = speed.head(count).matrix();
+    d.sensor_plane_distance.segment(start, count) = nearest.head(count).matrix();
   }
 }
 

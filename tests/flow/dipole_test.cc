@@ -135,5 +135,29 @@ TEST(Dipole, DecaysAsTheInverseCube) {
   }
 }
 
+// The batch form the sensor stage uses: dipole_velocity at every row, added to what the rows
+// held, and zero at the centre. Same arithmetic in the same order, so rounding alone could
+// differ (a compiler contracting a multiply-add): 1e-15 of the field.
+TEST(Dipole, BatchIsTheScalarFormAtEveryRow) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> coord(-2, 2), reach(1, 8);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 c(coord(rng), coord(rng), coord(rng)), V = random_velocity(rng);
+    PointBatch r, v;
+    for (int i = 0; i < kBatch; ++i) {
+      r.row(i) = (c + reach(rng) * kA * random_unit(rng)).transpose();
+      v.row(i) = random_velocity(rng).transpose();  // the sum so far
+    }
+    r.row(trial % kBatch) = c.transpose();  // the centre itself
+    const PointBatch before = v;
+    add_dipole_velocities(r, c, V, kA, v);
+    for (int i = 0; i < kBatch; ++i) {
+      const Vec3 expected = before.row(i).transpose() + dipole_velocity(r.row(i).transpose() - c, V, kA);
+      EXPECT_NEAR((v.row(i).transpose() - expected).norm(), 0, 1e-15 * expected.norm()) << i;
+    }
+    EXPECT_EQ(v.row(trial % kBatch), before.row(trial % kBatch));
+  }
+}
+
 }  // namespace
 }  // namespace snookie::flow

@@ -172,5 +172,47 @@ TEST(MirrorImages, MirrorVelocityReflectsTheNormalComponent) {
   EXPECT_NEAR((v2 - expected2).norm(), 0, 1e-15);  // closed form; rounding only
 }
 
+// velocities(), the sensor stage's batch, is velocity() at every row for any number of planes:
+// the images are the same, placed once. Rounding only (1e-15 of |V|).
+TEST(MirrorImages, BatchIsVelocityAtEveryPoint) {
+  const MirrorSphereFlow flow;
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> gap(0.005, 0.5);
+  for (int i = 0; i < 100; ++i) {
+    const Scene s = random_scene(rng, gap(rng));
+    std::vector<TangentPlane> planes;
+    for (int k = 0; k < i % 4; ++k) {  // 0 to 3 planes
+      TangentPlane p;
+      p.obstacle = k;
+      p.normal = random_unit(rng);
+      p.point = s.nose.center - (kA + gap(rng)) * p.normal;
+      planes.push_back(p);
+    }
+    PointBatch r, v;
+    for (int k = 0; k < kBatch; ++k) r.row(k) = (s.nose.center + kA * random_unit(rng)).transpose();
+    flow.velocities(s.nose, planes, r, v);
+    for (int k = 0; k < kBatch; ++k) {
+      const Vec3 expected = flow.velocity(s.nose, planes, r.row(k).transpose());
+      EXPECT_NEAR((v.row(k).transpose() - expected).norm(), 0, 1e-15 * s.nose.velocity.norm())
+          << i << " row " << k;
+    }
+  }
+}
+
+// A flow model that only defines velocity() gets its batch from it, row by row.
+TEST(MirrorImages, DefaultBatchAsksVelocityAtEveryPoint) {
+  struct Uniform final : FlowModel {  // v = (1 + number of planes) · r: easy to check
+    std::string name() const override { return "uniform"; }
+    Vec3 velocity(const Nose&, const std::vector<TangentPlane>& planes, const Vec3& r) const override {
+      return (1.0 + static_cast<double>(planes.size())) * r;
+    }
+  };
+  const Uniform flow;
+  PointBatch r, v;
+  for (int k = 0; k < kBatch; ++k) r.row(k) << k, -k, 2 * k;
+  flow.velocities(Nose{}, {TangentPlane{}, TangentPlane{}}, r, v);
+  EXPECT_EQ(v, 3 * r);
+}
+
 }  // namespace
 }  // namespace snookie::flow

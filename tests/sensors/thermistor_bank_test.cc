@@ -23,11 +23,11 @@ std::vector<ThermistorParams> varied(int n, std::mt19937_64& rng) {
   return ps;
 }
 
-// Every bank size from 1 to 11 covers full and partial blocks of four.
+// Every bank size from 1 to 19 covers full and partial blocks of eight, and several blocks.
 TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> speed(-0.3, 0.3);
-  for (int n = 1; n <= 11; ++n) {
+  for (int n = 1; n <= 19; ++n) {
     const std::vector<ThermistorParams> ps = varied(n, rng);
     const ThermistorBank bank = ThermistorBank::from(ps);
     for (bool paper : {false, true}) {
@@ -47,10 +47,40 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
       }
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<size_t>(i);
-        // Same algebra; only rounding and the polynomial ln/exp (exact to ~1e-16) differ.
+        // Same Euler sums; only rounding and the polynomials (exact to ~1e-16) differ.
         EXPECT_NEAR(T[i], T_ref[k], 1e-9) << "n=" << n << " sensor " << i << " paper=" << paper;
-        EXPECT_NEAR(R[i], resistance(ps[k], T[i]), 1e-9 * R[i]);
+        // R carried through the step by eq (4)'s ratio rather than recomputed: a few ulp.
+        EXPECT_NEAR(R[i], resistance(ps[k], T[i]), 1e-14 * R[i]);
       }
+    }
+  }
+}
+
+// Step lengths other than 1 ms change the number N of Euler sub-steps per piece (1, 3, 2, 3,
+// 20, 100, and 25 for an odd count done in one piece) and with it the Euler sum's polynomial,
+// which has N terms up to N = 13. At 10 ms (N = 500, |N J h| ≈ 0.2) the sum leaves its range
+// and the scalar code runs.
+TEST(ThermistorBank, MatchesTheScalarKernelsForOtherStepLengths) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> speed(-0.3, 0.3);
+  const std::vector<ThermistorParams> ps = varied(8, rng);
+  const ThermistorBank bank = ThermistorBank::from(ps);
+  for (double dt : {1e-5, 3e-5, 4e-5, 6e-5, 4e-4, 2e-3, 2.5e-4, 1e-2}) {
+    Eigen::VectorXd T(8), R(8), v(8);
+    std::vector<double> T_ref(8);
+    for (int i = 0; i < 8; ++i) T[i] = T_ref[static_cast<size_t>(i)] = 330.0 + i;
+    for (int step = 0; step < 100; ++step) {
+      for (int i = 0; i < 8; ++i) v[i] = speed(rng);
+      step_bank(bank, false, v, kTInf, dt, T, R);
+      for (int i = 0; i < 8; ++i) {
+        const auto k = static_cast<size_t>(i);
+        T_ref[k] = step_fast(ps[k], T_ref[k], v[i], kTInf, dt);
+      }
+    }
+    for (int i = 0; i < 8; ++i) {
+      const auto k = static_cast<size_t>(i);
+      EXPECT_NEAR(T[i], T_ref[k], 1e-9) << "dt=" << dt << " sensor " << i;
+      EXPECT_NEAR(R[i], resistance(ps[k], T[i]), 1e-14 * R[i]) << "dt=" << dt;
     }
   }
 }

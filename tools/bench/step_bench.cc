@@ -121,6 +121,21 @@ void BM_Fig9ClosedLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
+// 10 s of the closed-loop rocks run (five triangle meshes and a floor): what the hull-clearance
+// query at each controller tick costs once obstacles are meshes; real_time_factor as above.
+void BM_RocksClosedLoop(benchmark::State& state) {
+  Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/rocks.yaml");
+  m.sim.duration = 10;
+  for (auto _ : state) {
+    snookie::sim::Data d = snookie::sim::make_data(m);
+    snookie::sim::run(m, d);
+    benchmark::DoNotOptimize(d.min_clearance);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RocksClosedLoop)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
