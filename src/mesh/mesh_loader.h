@@ -26,12 +26,16 @@ std::optional<double> unit_length(const std::string& units);
 // Loads every triangle of every mesh in the file's scene graph (node transforms applied;
 // polygons triangulated; points and lines ignored), places it, and runs mesh::prepare.
 // Throws world::InputError naming the file for a missing or unreadable file, a file assimp
-// cannot parse, a file without triangles, or a mesh that fails validation.
+// cannot parse, a file without triangles, or a mesh that fails validation. assimp runs in a
+// forked child process that streams the triangles back through a pipe, so that an importer
+// that aborts or faults on a malformed file (assimp 5.2 does, on some binary PLY) gives an
+// InputError naming the file and the signal rather than ending the program.
 TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},
                        const MeshLimits& limits = {});
 
 // The same from bytes in memory; `format_hint` is the file extension ("stl", "obj", ...),
-// `name` stands for the file in messages.
+// `name` stands for the file in messages. assimp runs in this process (the fuzz target needs
+// its crashes and coverage), so an importer crash here ends the program.
 TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
                                    const std::string& name, const MeshPlacement& placement = {},
                                    const MeshLimits& limits = {});

@@ -1,6 +1,7 @@
 // Nearest point on a triangle mesh, in double precision: a bounding-volume hierarchy of
-// axis-aligned boxes over the triangles, built once, walked nearer-child-first with the best
-// distance so far pruning boxes. For a closed mesh the distance is signed (negative inside),
+// axis-aligned boxes over the triangles (four children per node, float boxes rounded outwards,
+// split by the binned surface-area heuristic), built once, walked nearest-child-first with the
+// best distance so far pruning boxes; the triangle tests and the answer are in double. For a closed mesh the distance is signed (negative inside),
 // the sign taken from the angle-weighted pseudo-normal of the face, edge or vertex the nearest
 // point lies on (Bærentzen and Aanæs, "Signed distance computation using the angle weighted
 // pseudonormal", IEEE TVCG 11(3), 2005). Bullet's own mesh distances are unsigned, flip the
@@ -57,35 +58,46 @@ class MeshQuery {
 
   const TriangleMesh& mesh() const { return *mesh_; }
   const std::shared_ptr<const TriangleMesh>& mesh_ptr() const { return mesh_; }
-  const Aabb& bounds() const { return nodes_.front().box; }
+  const Aabb& bounds() const { return bounds_; }
   // A sphere around every vertex [m].
   const math::Vec3& bounding_center() const { return center_; }
   double bounding_radius() const { return radius_; }
   std::size_t node_count() const { return nodes_.size(); }
 
  private:
-  struct Node {
-    Aabb box;
-    int first = 0;  // leaf: first slot in tris_; inner: index of the right child (left is next)
-    int count = 0;  // triangles in a leaf; 0 for an inner node
+  // Four children per node, their boxes side by side so that one pass computes all four box
+  // distances. The boxes are in float, relative to center_ and rounded outwards, so they
+  // only ever underestimate a distance and prune safely; the triangle tests stay in double.
+  // A child code >= 0 is a node index, < 0 the triangle slot ~code; an unused slot has an
+  // empty box (lo = +inf, hi = -inf), which is infinitely far.
+  struct alignas(64) Node {
+    float lo[3][4];
+    float hi[3][4];
+    int child[4];
   };
   struct Tri {
     math::Vec3 a, b, c;
   };
-  int build(int first, int count, std::vector<math::Vec3>& centroids);
+  struct Box;
+  struct BuildItem;
+  struct Split;
+  int build(std::vector<BuildItem>& items, int first, int count, int depth, int level,
+            const Box& box, const Box& cbox);
   NearestPoint finish(const math::Vec3& p, int slot, const TrianglePoint& tp) const;
 
   std::shared_ptr<const TriangleMesh> mesh_;
-  std::vector<Node> nodes_;
-  std::vector<Tri> tris_;        // triangles in leaf order
+  std::vector<Node> nodes_;      // nodes_[0] is the root
+  std::vector<Tri> tris_;        // triangles in slot (tree) order
   std::vector<int> order_;       // slot -> triangle index
   std::vector<int> slot_of_;     // triangle index -> slot
   // Pseudo-normals, per triangle index: face, then edges 0..2; per vertex.
   std::vector<math::Vec3> face_normal_;
   std::vector<std::array<math::Vec3, 3>> edge_normal_;
   std::vector<math::Vec3> vertex_normal_;
+  Aabb bounds_;
   math::Vec3 center_ = math::Vec3::Zero();
   double radius_ = 0;
+  int depth_ = 0;  // levels of nodes below the root, for the traversal stack
 };
 
 // The reference: every triangle tried, the sign of a closed mesh from its winding number

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
 
 #include "world/input_error.h"
 
@@ -40,11 +39,6 @@ std::uint64_t bits(double v) {
   return b;
 }
 
-std::uint64_t edge_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
 [[noreturn]] void fail(const TriangleMesh& mesh, const std::string& message) {
   throw world::InputError(mesh.source.empty() ? mesh.name : mesh.source, 0, 0, "", message);
 }
@@ -52,19 +46,32 @@ std::uint64_t edge_key(int a, int b) {
 }  // namespace
 
 std::size_t weld_vertices(TriangleMesh& mesh) {
-  std::unordered_map<VertexKey, int, VertexKeyHash> index;
-  index.reserve(mesh.vertices.size());
-  std::vector<int> remap(mesh.vertices.size());
+  // An open-addressing table (linear probing, at most half full) of indices into `kept`:
+  // no node per vertex, which matters at the millions of corners of a large STL file.
+  const std::size_t n = mesh.vertices.size();
+  std::size_t size = 16;
+  while (size < 2 * n) size *= 2;
+  const std::size_t mask = size - 1;
+  std::vector<int> table(size, -1);
+  std::vector<VertexKey> kept_keys;
+  kept_keys.reserve(n);
+  std::vector<int> remap(n);
   std::vector<Vec3> kept;
-  kept.reserve(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+  kept.reserve(n);
+  const VertexKeyHash hash;
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3& v = mesh.vertices[i];
-    const auto [it, inserted] =
-        index.try_emplace(VertexKey{bits(v.x()), bits(v.y()), bits(v.z())}, static_cast<int>(kept.size()));
-    if (inserted) kept.push_back(v);
-    remap[i] = it->second;
+    const VertexKey key{bits(v.x()), bits(v.y()), bits(v.z())};
+    std::size_t h = hash(key) & mask;
+    while (table[h] >= 0 && !(kept_keys[static_cast<std::size_t>(table[h])] == key)) h = (h + 1) & mask;
+    if (table[h] < 0) {
+      table[h] = static_cast<int>(kept.size());
+      kept.push_back(v);
+      kept_keys.push_back(key);
+    }
+    remap[i] = table[h];
   }
-  const std::size_t merged = mesh.vertices.size() - kept.size();
+  const std::size_t merged = n - kept.size();
   for (auto& t : mesh.triangles) {
     for (int& k : t) {
       if (k >= 0 && static_cast<std::size_t>(k) < remap.size()) k = remap[static_cast<std::size_t>(k)];
@@ -89,18 +96,37 @@ std::size_t drop_degenerate_triangles(TriangleMesh& mesh) {
 
 bool is_closed(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return false;
-  std::vector<std::uint64_t> edges;
-  edges.reserve(3 * mesh.triangles.size());
+  // The directed edges leaving each vertex, as a compressed table (vertex -> far ends): the
+  // edges to look at for one edge are a vertex's handful, not a search of them all.
+  const std::size_t nv = mesh.vertices.size();
   for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) edges.push_back(edge_key(t[k], t[(k + 1) % 3]));
+    for (const int k : t) {
+      if (k < 0 || static_cast<std::size_t>(k) >= nv) return false;  // not a valid mesh at all
+    }
   }
-  std::sort(edges.begin(), edges.end());
+  std::vector<int> start(nv + 1, 0);
+  for (const auto& t : mesh.triangles) {
+    for (const int k : t) ++start[static_cast<std::size_t>(k) + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<int> end(3 * mesh.triangles.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const auto& t : mesh.triangles) {
+      for (std::size_t k = 0; k < 3; ++k) end[static_cast<std::size_t>(fill[static_cast<std::size_t>(t[k])]++)] = t[(k + 1) % 3];
+    }
+  }
+  auto count = [&](int from, int to) {
+    return std::count(end.begin() + start[static_cast<std::size_t>(from)],
+                      end.begin() + start[static_cast<std::size_t>(from) + 1], to);
+  };
   // A directed edge used twice means two triangles disagree on orientation or a third triangle
   // shares the edge; every directed edge needs its reverse exactly once.
-  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
-  for (const std::uint64_t e : edges) {
-    const std::uint64_t reverse = (e << 32) | (e >> 32);
-    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return false;
+  for (std::size_t v = 0; v < nv; ++v) {
+    for (int h = start[v]; h < start[v + 1]; ++h) {
+      const int to = end[static_cast<std::size_t>(h)];
+      if (count(static_cast<int>(v), to) != 1 || count(to, static_cast<int>(v)) != 1) return false;
+    }
   }
   return true;
 }

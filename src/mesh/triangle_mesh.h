@@ -34,7 +34,8 @@ std::size_t weld_vertices(TriangleMesh& mesh);
 // longest edge); returns how many were dropped.
 std::size_t drop_degenerate_triangles(TriangleMesh& mesh);
 
-// Whether every edge is shared by exactly two consistently oriented triangles.
+// Whether every edge is shared by exactly two consistently oriented triangles (false for a
+// triangle with a vertex index out of range).
 bool is_closed(const TriangleMesh& mesh);
 
 // Sets `closed` and, for a closed mesh whose triangles face inwards (negative enclosed volume),

@@ -24,11 +24,14 @@ using snookie::mesh::TriangleMesh;
 
 // A closed lumpy sphere of radius about 1 m from `rings` x 2·rings quads: 4·rings·(rings - 1)
 // triangles (960, 9800, 99 224, 998 000 for rings 16, 50, 158, 500).
+double lumpy_radius(double th, double ph) {
+  return 1 + 0.15 * std::sin(3 * th) * std::cos(5 * ph) + 0.05 * std::sin(11 * ph);
+}
 TriangleMesh lumpy_sphere(int rings) {
   TriangleMesh m;
   const int seg = 2 * rings;
   const double pi = std::numbers::pi;
-  auto radius = [](double th, double ph) { return 1 + 0.15 * std::sin(3 * th) * std::cos(5 * ph) + 0.05 * std::sin(11 * ph); };
+  const auto radius = lumpy_radius;
   m.vertices.emplace_back(0, 0, radius(0, 0));
   for (int i = 1; i < rings; ++i) {
     const double th = pi * i / rings;
@@ -69,7 +72,9 @@ const snookie::mesh::MeshQuery& query_for(int64_t triangles) {
   return *q;
 }
 
-// Points in the mesh's box grown by a third: about a third inside, the rest outside.
+// Points in the mesh's box grown by a third: about an eighth inside, the rest outside, most
+// of them 0.4 m or more from the surface. The hard case for the tree: far from a curved
+// surface (or deep inside it) the ball that must be searched holds many triangles.
 std::vector<Vec3> query_points(std::size_t n) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.6, 1.6);
@@ -88,6 +93,30 @@ void BM_MeshQueryTree(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(q.mesh().triangles.size());
 }
 BENCHMARK(BM_MeshQueryTree)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// Points within 0.2 m of the surface on either side, in random order and without a hint: a
+// vehicle near an obstacle, queried cold.
+std::vector<Vec3> near_surface_points(std::size_t n) {
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> u(-1, 1), offset(-0.2, 0.2), turn(0, 2 * std::numbers::pi);
+  std::vector<Vec3> p(n);
+  for (Vec3& x : p) {
+    const double cos_th = u(rng), th = std::acos(cos_th), ph = turn(rng);
+    const double r = lumpy_radius(th, ph) + offset(rng);
+    x = r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), cos_th);
+  }
+  return p;
+}
+
+void BM_MeshQueryTreeNearSurface(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  const std::vector<Vec3> points = near_surface_points(4096);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q.nearest(points[i++ & 4095]));
+  }
+}
+BENCHMARK(BM_MeshQueryTreeNearSurface)->Arg(1000)->Arg(100000)->Arg(1000000);
 
 // A point moving along a path near the surface (as the nose does), warm-started from the last
 // answer.
