@@ -29,8 +29,9 @@ class Backend {
 // The backend this build has: "osmesa" or "none".
 std::unique_ptr<Backend> make_backend();
 
-// Called once at the start of a program that renders: llvmpipe's multi-megabyte buffers would
-// otherwise be mapped and unmapped by glibc at every frame (3.5× slower).
+// Called once at the start of a program that renders, before the first draw: llvmpipe's
+// multi-megabyte buffers would otherwise be mapped and unmapped by glibc at every frame (3.5×
+// slower).
 void tune_allocator_for_rendering();
 
 }  // namespace snookie::render

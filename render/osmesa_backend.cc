@@ -1,13 +1,21 @@
 // The OSMesa backend: an offscreen OpenGL 3.3 core context (llvmpipe), a multisampled
 // framebuffer resolved with glBlitFramebuffer, and glReadPixels. The only file that includes GL.
+//
+// Where a frame's time goes on llvmpipe (docs/rendering.md has the figures): rasterizing
+// triangles into the 4x multisampled target, then the resolve. Hence: back faces of closed
+// surfaces are culled; geometry shared through Scene::base stays in GPU buffers; and the image
+// is rendered top row first with alpha kept at 1, so that reading it back is one copy.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <malloc.h>
+#include <stdlib.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -129,10 +137,126 @@ void set_matrix(GLuint program, const char* name, const Eigen::Matrix4d& m) {
   glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, f.data());
 }
 
+// Vertex attributes as the shaders number them.
+void set_attributes(bool triangles) {
+  const auto stride = static_cast<GLsizei>(triangles ? sizeof(SceneVertex) : sizeof(LineVertex));
+  const size_t color = triangles ? offsetof(SceneVertex, color) : offsetof(LineVertex, color);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(0));
+  if (triangles) {
+    glEnableVertexAttribArray(1);
+    const size_t normal = offsetof(SceneVertex, normal);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(normal));
+  }
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(color));
+}
+
+template <class T>
+void buffer_data(GLenum target, const std::vector<T>& a, const std::vector<T>& b, GLenum usage) {
+  const size_t na = a.size() * sizeof(T), nb = b.size() * sizeof(T);
+  glBufferData(target, static_cast<GLsizeiptr>(na + nb), nullptr, usage);
+  if (na) glBufferSubData(target, 0, static_cast<GLsizeiptr>(na), a.data());
+  if (nb) glBufferSubData(target, static_cast<GLintptr>(na), static_cast<GLsizeiptr>(nb), b.data());
+}
+
+// One scene's own geometry in GPU buffers: triangles closed then open, indexed vertices with
+// their indices closed then open, lines.
+class GpuGeometry {
+ public:
+  GpuGeometry() {
+    glGenVertexArrays(3, vao_);
+    glGenBuffers(4, buffer_);
+    glBindVertexArray(vao_[0]);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_[0]);
+    set_attributes(true);
+    glBindVertexArray(vao_[1]);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_[1]);
+    set_attributes(true);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer_[2]);  // recorded in the vertex array
+    glBindVertexArray(vao_[2]);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_[3]);
+    set_attributes(false);
+    glBindVertexArray(0);
+  }
+  ~GpuGeometry() {
+    glDeleteVertexArrays(3, vao_);
+    glDeleteBuffers(4, buffer_);
+  }
+  GpuGeometry(const GpuGeometry&) = delete;
+  GpuGeometry& operator=(const GpuGeometry&) = delete;
+
+  // GL_STREAM_DRAW for what changes every frame, GL_STATIC_DRAW for what stays.
+  void upload(const Scene& s, GLenum usage) {
+    closed_ = s.triangles.size();
+    open_ = s.open_triangles.size();
+    closed_indices_ = s.indices.size();
+    open_indices_ = s.open_indices.size();
+    lines_ = s.lines.size();
+    if (closed_ + open_) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer_[0]);
+      buffer_data(GL_ARRAY_BUFFER, s.triangles, s.open_triangles, usage);
+    }
+    if (closed_indices_ + open_indices_) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer_[1]);
+      buffer_data(GL_ARRAY_BUFFER, s.indexed_vertices, {}, usage);
+      glBindVertexArray(vao_[1]);
+      buffer_data(GL_ELEMENT_ARRAY_BUFFER, s.indices, s.open_indices, usage);
+      glBindVertexArray(0);
+    }
+    if (lines_) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffer_[3]);
+      buffer_data(GL_ARRAY_BUFFER, s.lines, {}, usage);
+    }
+  }
+
+  // With the mesh program in use: closed surfaces one-sided, open ones two-sided.
+  void draw_triangles() const {
+    if (closed_ + open_) {
+      glBindVertexArray(vao_[0]);
+      if (closed_) {
+        glEnable(GL_CULL_FACE);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(closed_));
+      }
+      if (open_) {
+        glDisable(GL_CULL_FACE);
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(closed_), static_cast<GLsizei>(open_));
+      }
+    }
+    if (closed_indices_ + open_indices_) {
+      glBindVertexArray(vao_[1]);
+      if (closed_indices_) {
+        glEnable(GL_CULL_FACE);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(closed_indices_), GL_UNSIGNED_INT, nullptr);
+      }
+      if (open_indices_) {
+        glDisable(GL_CULL_FACE);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(open_indices_), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(closed_indices_ * sizeof(std::uint32_t)));
+      }
+    }
+  }
+
+  // With the line program in use.
+  void draw_lines() const {
+    if (!lines_) return;
+    glBindVertexArray(vao_[2]);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_));
+  }
+
+ private:
+  GLuint vao_[3] = {}, buffer_[4] = {};
+  size_t closed_ = 0, open_ = 0, closed_indices_ = 0, open_indices_ = 0, lines_ = 0;
+};
+
 class OsmesaBackend final : public Backend {
  public:
   ~OsmesaBackend() override {
     if (context_) {
+      // The buffers and targets belong to this context: make it current to delete them.
+      OSMesaMakeCurrent(context_, default_buffer_.data(), GL_UNSIGNED_BYTE, 16, 16);
+      resident_.clear();
+      moving_.reset();
       release_targets();
       OSMesaDestroyContext(context_);
     }
@@ -144,8 +268,15 @@ class OsmesaBackend final : public Backend {
     if (o.width <= 0 || o.height <= 0 || o.width > 8192 || o.height > 8192) {
       throw std::runtime_error("view size must be 1..8192 pixels on each side");
     }
-    ensure_context(o.width, o.height);
+    ensure_context();
     ensure_targets(o.width, o.height, std::clamp(o.samples, 1, max_samples_));
+
+    // The layers: the shared bases (kept in GPU buffers), then this scene's own geometry.
+    std::vector<const GpuGeometry*> layers;
+    for (const Scene* s = &scene; s->base; s = s->base.get()) layers.push_back(&resident(s->base));
+    std::reverse(layers.begin(), layers.end());
+    moving_->upload(scene, GL_STREAM_DRAW);
+    layers.push_back(moving_.get());
 
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? ms_fbo_ : resolve_fbo_);
     glViewport(0, 0, o.width, o.height);
@@ -153,49 +284,29 @@ class OsmesaBackend final : public Backend {
     glClearColor(bg.r / 255.f, bg.g / 255.f, bg.b / 255.f, 1.f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Alpha stays at the clear value 1: the image needs no pass to make it opaque.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 
     const Eigen::Matrix4d view = camera.view();
     const Eigen::Matrix4d proj = camera.projection(static_cast<double>(o.width) / o.height);
 
-    auto use_mesh_program = [&] {
-      glUseProgram(mesh_program_);
-      set_matrix(mesh_program_, "view", view);
-      set_matrix(mesh_program_, "projection", proj);
-      glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
-      glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), scene.fog && !camera.orthographic ? 0.035f : 0.f);
-    };
-    glBindVertexArray(vao_);
-    if (!scene.triangles.empty()) {
-      use_mesh_program();
-      upload(scene.triangles.data(), scene.triangles.size() * sizeof(SceneVertex), sizeof(SceneVertex),
-             offsetof(SceneVertex, color), true, vbo_);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.triangles.size()));
-    }
-    if (!scene.indices.empty()) {
-      use_mesh_program();
-      glBindVertexArray(indexed_vao_);
-      upload(scene.indexed_vertices.data(), scene.indexed_vertices.size() * sizeof(SceneVertex), sizeof(SceneVertex),
-             offsetof(SceneVertex, color), true, indexed_vbo_);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(std::uint32_t)),
-                   scene.indices.data(), GL_STREAM_DRAW);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(scene.indices.size()), GL_UNSIGNED_INT, nullptr);
-      glBindVertexArray(vao_);
-    }
-    if (!scene.lines.empty()) {
-      if (scene.lines_on_top) glDisable(GL_DEPTH_TEST);
-      glUseProgram(line_program_);
-      set_matrix(line_program_, "view", view);
-      set_matrix(line_program_, "projection", proj);
-      glUniform2f(glGetUniformLocation(line_program_, "viewport"), o.width / 2.f, o.height / 2.f);
-      glUniform1f(glGetUniformLocation(line_program_, "width"), scene.line_width_px / 2);
-      upload(scene.lines.data(), scene.lines.size() * sizeof(LineVertex), sizeof(LineVertex),
-             offsetof(LineVertex, color), false, vbo_);
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(scene.lines.size()));
-    }
+    glUseProgram(mesh_program_);
+    set_matrix(mesh_program_, "view", view);
+    set_matrix(mesh_program_, "projection", proj);
+    glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
+    glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), scene.fog && !camera.orthographic ? 0.035f : 0.f);
+    for (const GpuGeometry* g : layers) g->draw_triangles();
+
+    glDisable(GL_CULL_FACE);
+    if (scene.lines_on_top) glDisable(GL_DEPTH_TEST);
+    glUseProgram(line_program_);
+    set_matrix(line_program_, "view", view);
+    set_matrix(line_program_, "projection", proj);
+    glUniform2f(glGetUniformLocation(line_program_, "viewport"), o.width / 2.f, o.height / 2.f);
+    glUniform1f(glGetUniformLocation(line_program_, "width"), scene.line_width_px / 2);
+    for (const GpuGeometry* g : layers) g->draw_lines();
+    glBindVertexArray(0);
 
     if (samples_ > 1) {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
@@ -209,15 +320,26 @@ class OsmesaBackend final : public Backend {
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
       throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
     }
-    image.flip_rows();
-    for (int y = 0; y < image.height(); ++y) {
-      for (int x = 0; x < image.width(); ++x) image.at(x, y).a = 255;
-    }
+    if (!top_row_first_) image.flip_rows();
     return image;
   }
 
  private:
-  void ensure_context(int width, int height) {
+  // The GPU copy of a shared base, uploaded when it is first drawn. The few most recent bases
+  // are kept (a video's static scene, an image's three views); holding the pointer keeps the
+  // scene alive, so its address cannot come back as another scene.
+  const GpuGeometry& resident(const std::shared_ptr<const Scene>& base) {
+    auto it = std::find_if(resident_.begin(), resident_.end(), [&](const Resident& r) { return r.scene == base; });
+    if (it == resident_.end()) {
+      if (resident_.size() >= kResidentScenes) resident_.erase(resident_.begin());
+      resident_.push_back({base, std::make_unique<GpuGeometry>()});
+      resident_.back().gpu->upload(*base, GL_STATIC_DRAW);
+      return *resident_.back().gpu;
+    }
+    return *it->gpu;
+  }
+
+  void ensure_context() {
     if (!context_) {
       const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
@@ -226,8 +348,6 @@ class OsmesaBackend final : public Backend {
       if (!context_) throw std::runtime_error("OSMesa cannot create an OpenGL 3.3 core context");
     }
     // The default framebuffer is only needed to make the context current: keep it small.
-    (void)width;
-    (void)height;
     if (default_buffer_.empty()) default_buffer_.assign(16 * 16 * 4, 0);
     if (!OSMesaMakeCurrent(context_, default_buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
@@ -236,13 +356,21 @@ class OsmesaBackend final : public Backend {
       mesh_program_ = link({compile(GL_VERTEX_SHADER, kMeshVertex), compile(GL_FRAGMENT_SHADER, kMeshFragment)});
       line_program_ = link({compile(GL_VERTEX_SHADER, kLineVertex), compile(GL_GEOMETRY_SHADER, kLineGeometry),
                             compile(GL_FRAGMENT_SHADER, kLineFragment)});
-      glGenVertexArrays(1, &vao_);
-      glGenBuffers(1, &vbo_);
-      glGenVertexArrays(1, &indexed_vao_);
-      glGenBuffers(1, &indexed_vbo_);
-      glGenBuffers(1, &ebo_);
+      moving_ = std::make_unique<GpuGeometry>();
       glGetIntegerv(GL_MAX_SAMPLES, &max_samples_);
       max_samples_ = std::max(1, max_samples_);
+      // GL puts row 0 at the bottom; with clip control (GL 4.5, which Mesa's core profile has)
+      // the first row rendered is the top one, as Image wants, and no flip is needed. Facing
+      // follows the flip, so counter-clockwise stays front.
+      GLint major = 0, minor = 0;
+      glGetIntegerv(GL_MAJOR_VERSION, &major);
+      glGetIntegerv(GL_MINOR_VERSION, &minor);
+      // libOSMesa does not export this entry point: look it up.
+      const auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
+      if (clip_control && (major > 4 || (major == 4 && minor >= 5))) {
+        clip_control(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+        top_row_first_ = glGetError() == GL_NO_ERROR;
+      }
     }
   }
 
@@ -296,26 +424,18 @@ class OsmesaBackend final : public Backend {
     width_ = height_ = samples_ = 0;
   }
 
-  void upload(const void* data, size_t bytes, size_t stride, size_t color_offset, bool normals, GLuint vbo) {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
-    const auto s = static_cast<GLsizei>(stride);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, s, reinterpret_cast<const void*>(0));
-    if (normals) {
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, s, reinterpret_cast<const void*>(offsetof(SceneVertex, normal)));
-    } else {
-      glDisableVertexAttribArray(1);
-    }
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, s, reinterpret_cast<const void*>(color_offset));
-  }
+  static constexpr size_t kResidentScenes = 4;
+  struct Resident {
+    std::shared_ptr<const Scene> scene;
+    std::unique_ptr<GpuGeometry> gpu;
+  };
 
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> default_buffer_;
-  GLuint mesh_program_ = 0, line_program_ = 0, vao_ = 0, vbo_ = 0;
-  GLuint indexed_vao_ = 0, indexed_vbo_ = 0, ebo_ = 0;
+  GLuint mesh_program_ = 0, line_program_ = 0;
+  std::unique_ptr<GpuGeometry> moving_;  // the drawn scene's own geometry, streamed each frame
+  std::vector<Resident> resident_;       // oldest first
+  bool top_row_first_ = false;
   GLuint ms_fbo_ = 0, ms_color_ = 0, ms_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_color_ = 0, resolve_depth_ = 0;
   int width_ = 0, height_ = 0, samples_ = 0, max_samples_ = 1;

@@ -16,11 +16,15 @@ SceneVertex vertex(const Vec3& p, const Vec3& n, Rgba c) {
           c};
 }
 
+// A triangle of a closed surface, counter-clockwise seen from outside.
 void add_smooth(Scene& s, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb,
                 const Vec3& c, const Vec3& nc, Rgba color) {
-  s.triangles.push_back(vertex(a, na, color));
-  s.triangles.push_back(vertex(b, nb, color));
-  s.triangles.push_back(vertex(c, nc, color));
+  s.triangles.insert(s.triangles.end(), {vertex(a, na, color), vertex(b, nb, color), vertex(c, nc, color)});
+}
+
+// A triangle of an open surface, seen from both sides.
+void add_open(Scene& s, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, Rgba color) {
+  s.open_triangles.insert(s.open_triangles.end(), {vertex(a, n, color), vertex(b, n, color), vertex(c, n, color)});
 }
 
 // Two unit vectors completing `axis` to a right-handed frame.
@@ -35,7 +39,17 @@ void basis(const Vec3& axis, Vec3& u, Vec3& v) {
 void add_triangle(Scene& s, const Vec3& a, const Vec3& b, const Vec3& c, Rgba color) {
   Vec3 n = (b - a).cross(c - a);
   n = n.norm() > 0 ? n.normalized() : Vec3::UnitZ();
-  add_smooth(s, a, n, b, n, c, n, color);
+  add_open(s, a, b, c, n, color);
+}
+
+Scene freeze(Scene s) {
+  Scene frozen;
+  frozen.line_width_px = s.line_width_px;
+  frozen.background = s.background;
+  frozen.fog = s.fog;
+  frozen.lines_on_top = s.lines_on_top;
+  frozen.base = std::make_shared<const Scene>(std::move(s));
+  return frozen;
 }
 
 void add_sphere(Scene& s, const Vec3& centre, double radius, Rgba color, int rings) {
@@ -120,8 +134,10 @@ void add_capsule(Scene& s, const Vec3& centre, const math::Quat& rotation, doubl
       Vec3 na, nb, nc, nd;
       const Vec3 a = point(ring, j, na), b = point(ring + 1, j, nb), c = point(ring + 1, j + 1, nc),
                  d = point(ring, j + 1, nd);
-      if (ring > 0) add_smooth(s, a, na, d, nd, b, nb, color);
-      if (ring < 2 * rings) add_smooth(s, b, nb, d, nd, c, nc, color);
+      // Rings run from the +axis pole to the -axis pole, j around the axis: (a, b, d) turns
+      // counter-clockwise seen from outside.
+      if (ring > 0) add_smooth(s, a, na, b, nb, d, nd, color);
+      if (ring < 2 * rings) add_smooth(s, b, nb, c, nc, d, nd, color);
     }
   }
 }
@@ -132,8 +148,8 @@ void add_plane_patch(Scene& s, const Vec3& point, const Vec3& normal_in, double 
   basis(n, u, v);
   u *= half_size;
   v *= half_size;
-  add_smooth(s, point - u - v, n, point + u - v, n, point + u + v, n, color);
-  add_smooth(s, point - u - v, n, point + u + v, n, point - u + v, n, color);
+  add_open(s, point - u - v, point + u - v, point + u + v, n, color);
+  add_open(s, point - u - v, point + u + v, point - u + v, n, color);
 }
 
 void add_plane_in_box(Scene& s, const Vec3& point, const Vec3& normal_in, const Vec3& lo, const Vec3& hi,
@@ -166,7 +182,7 @@ void add_plane_in_box(Scene& s, const Vec3& point, const Vec3& normal_in, const 
   // Filled, and outlined so that an edge-on view (a vertical wall from above) still shows it.
   const Rgba edge = mix(color, {0, 0, 0, 255}, 0.45);
   for (size_t i = 0; i < hits.size(); ++i) {
-    add_smooth(s, c, n, hits[i], n, hits[(i + 1) % hits.size()], n, color);
+    add_open(s, c, hits[i], hits[(i + 1) % hits.size()], n, color);
     add_line(s, hits[i], hits[(i + 1) % hits.size()], edge);
   }
 }
@@ -203,9 +219,10 @@ void add_mesh(Scene& s, const mesh::TriangleMesh& m, Rgba color) {
     const Vec3 n = normals[i].norm() > 0 ? Vec3(normals[i].normalized()) : Vec3(Vec3::UnitZ());
     s.indexed_vertices.push_back(vertex(m.vertices[i], n, color));
   }
-  s.indices.reserve(s.indices.size() + 3 * m.triangles.size());
+  std::vector<std::uint32_t>& indices = m.closed ? s.indices : s.open_indices;
+  indices.reserve(indices.size() + 3 * m.triangles.size());
   for (const auto& t : m.triangles) {
-    for (int k : t) s.indices.push_back(base + static_cast<std::uint32_t>(k));
+    for (int k : t) indices.push_back(base + static_cast<std::uint32_t>(k));
   }
 }
 

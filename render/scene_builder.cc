@@ -108,7 +108,8 @@ Scene build_static_scene(const RunRecord& run) {
   for (double y = y0; y <= y1 + 1e-9; y += step) add_line(s, {x0, y, z_floor}, {x1, y, z_floor}, kGrid);
 
   for (const world::Obstacle& ob : run.model.obstacles) add_obstacle(s, ob.shape, frame);
-  return s;
+  // Shared by every frame's copy: a backend uploads it once per video.
+  return freeze(std::move(s));
 }
 
 Scene build_scene(const RunRecord& run, size_t index, const SceneOptions& options) {

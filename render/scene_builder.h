@@ -20,7 +20,8 @@ struct SceneOptions {
 
 // Everything worth framing: the whole path and the finite obstacles near it.
 Bounds run_bounds(const RunRecord& run);
-// What does not move: the floor grid and the obstacles.
+// What does not move: the floor grid and the obstacles, frozen (see freeze) so that the frames
+// of a video and the views of an image, which copy it, share one upload.
 Scene build_static_scene(const RunRecord& run);
 // Adds what is seen at sample `index`: the path up to it, the hull and sensors, and markers of
 // the events before it.

@@ -146,5 +146,83 @@ TEST_F(OsmesaBackendTest, TopViewOfAStraightTrajectoryIsAStraightLineWhereProjec
   EXPECT_GT(checked, 300);
 }
 
+bool same_pixels(const Image& a, const Image& b) {
+  if (a.width() != b.width() || a.height() != b.height()) return false;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      if (!(a.at(x, y) == b.at(x, y))) return false;
+    }
+  }
+  return true;
+}
+
+TEST_F(OsmesaBackendTest, ClosedSurfacesHideTheirInsideAndOpenOnesShowBothSides) {
+  const ViewOptions o{320, 240, 4};
+  // From outside, a green sphere inside a red one does not show.
+  Camera outside;
+  outside.eye = {5, 0, 0};
+  Scene nested;
+  nested.fog = false;
+  add_sphere(nested, math::Vec3::Zero(), 1.0, {230, 20, 20, 255}, 32);
+  add_sphere(nested, math::Vec3::Zero(), 0.3, {20, 200, 20, 255}, 16);
+  const Image a = backend_->draw(nested, outside, o);
+  EXPECT_EQ(hue(a.at(160, 120)), Hue::kRed);
+  int green = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) green += hue(a.at(x, y)) == Hue::kGreen;
+  }
+  EXPECT_EQ(green, 0);
+  // From inside a closed sphere its back faces are culled: an open plane beyond it shows, also
+  // from its back (its normal points away from the camera), and the corners show the water.
+  Camera inside;
+  inside.eye = math::Vec3::Zero();
+  inside.target = math::Vec3::UnitX();
+  Scene room;
+  room.fog = false;
+  add_sphere(room, math::Vec3::Zero(), 3.0, {230, 20, 20, 255}, 32);
+  add_plane_patch(room, {2, 0, 0}, math::Vec3::UnitX(), 0.5, {20, 200, 20, 255});
+  const Image b = backend_->draw(room, inside, o);
+  EXPECT_EQ(hue(b.at(160, 120)), Hue::kGreen);
+  EXPECT_EQ(b.at(3, 3), room.background);
+  EXPECT_EQ(b.at(316, 236), room.background);
+}
+
+TEST_F(OsmesaBackendTest, AFrozenSceneWithMovingPartsDrawsLikeTheWholeScene) {
+  Camera cam;
+  cam.eye = {3, -2, 1.5};
+  const ViewOptions o{320, 240, 4};
+  auto fixed = [](double radius) {
+    Scene s;
+    add_sphere(s, math::Vec3::Zero(), radius, {200, 60, 40, 255}, 32);
+    add_plane_patch(s, {0, 0, -0.9}, math::Vec3::UnitZ(), 3, {40, 160, 60, 255});
+    add_line(s, {-2, 2, -0.85}, {2, 2, -0.85}, {255, 255, 0, 255});
+    return s;
+  };
+  auto add_moving = [](Scene& s) {
+    add_box(s, {0.5, -1.3, 0.2}, math::Quat::Identity(), math::Vec3::Constant(0.2), {40, 40, 220, 255});
+    add_line(s, {-2, -2, -0.85}, {-2, 2, -0.85}, {255, 0, 255, 255});
+  };
+  Scene whole = fixed(0.8), other_whole = fixed(0.5);
+  add_moving(whole);
+  add_moving(other_whole);
+  const Image want = backend_->draw(whole, cam, o), other_want = backend_->draw(other_whole, cam, o);
+  ASSERT_FALSE(same_pixels(want, other_want));
+
+  // Copies of frozen scenes, as a video makes them; a second frozen scene in between must not
+  // disturb the first one's kept geometry.
+  const Scene frozen = freeze(fixed(0.8)), other = freeze(fixed(0.5));
+  for (int pass = 0; pass < 2; ++pass) {
+    Scene frame = frozen, other_frame = other;
+    add_moving(frame);
+    add_moving(other_frame);
+    EXPECT_TRUE(same_pixels(backend_->draw(frame, cam, o), want)) << "pass " << pass;
+    EXPECT_TRUE(same_pixels(backend_->draw(other_frame, cam, o), other_want)) << "pass " << pass;
+  }
+  // Every pixel is opaque.
+  for (int y = 0; y < want.height(); ++y) {
+    for (int x = 0; x < want.width(); ++x) ASSERT_EQ(want.at(x, y).a, 255);
+  }
+}
+
 }  // namespace
 }  // namespace snookie::render

@@ -39,32 +39,56 @@ const render::RunRecord& fig9_run(double duration) {
   return runs.emplace(duration, std::move(r)).first->second;
 }
 
-void frames_per_second(benchmark::State& state, const render::Scene& scene, const render::Camera& cam) {
+// Frames of `scene` drawn as a video draws them: a copy of the frame's scene (whose static part
+// is shared through Scene::base) with `add_moving` applied, then drawn.
+template <class AddMoving>
+void frames_per_second(benchmark::State& state, const render::Scene& scene, const render::Camera& cam,
+                       AddMoving add_moving) {
   auto backend = render::make_backend();
   const render::ViewOptions o{1280, 720, static_cast<int>(state.range(0))};
-  for (auto _ : state) benchmark::DoNotOptimize(backend->draw(scene, cam, o));
+  for (auto _ : state) {
+    render::Scene frame = scene;
+    add_moving(frame);
+    benchmark::DoNotOptimize(backend->draw(frame, cam, o));
+  }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(scene.triangle_count());
 }
 
-// One video frame of the Fig. 9 run: the scene at mid-run through the follow camera.
+// One video frame of the Fig. 9 run: the scene at mid-run through the follow camera, built as
+// `snookie render --video` builds it (the static scene, then the moment).
 void BM_Fig9Frame(benchmark::State& state) {
   const render::RunRecord& run = fig9_run(15);
   const size_t i = run.samples() / 2;
-  const render::Scene scene = render::build_scene(run, i);
-  frames_per_second(state, scene, render::follow_camera(run.position(i), 0));
+  frames_per_second(state, render::build_static_scene(run), render::follow_camera(run.position(i), 0),
+                    [&](render::Scene& s) { render::add_moment(s, run, i); });
 }
 BENCHMARK(BM_Fig9Frame)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A 100k-triangle object (a finely tessellated sphere) in front of the camera.
-void BM_Mesh100kFrame(benchmark::State& state) {
+render::Scene sphere_100k() {
   render::Scene scene;
   render::add_sphere(scene, {0, 0, 0}, 1.0, {180, 160, 140, 255}, 158);  // 4·158² ≈ 100k
+  return scene;
+}
+
+render::Camera sphere_camera() {
   render::Camera cam;
   cam.eye = {3, -2, 1.5};
-  frames_per_second(state, scene, cam);
+  return cam;
+}
+
+// The object as a video has it: static, so frozen and uploaded once.
+void BM_Mesh100kFrame(benchmark::State& state) {
+  frames_per_second(state, render::freeze(sphere_100k()), sphere_camera(), [](render::Scene&) {});
 }
 BENCHMARK(BM_Mesh100kFrame)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same object as moving geometry: uploaded again at every frame.
+void BM_Mesh100kFrameUploaded(benchmark::State& state) {
+  frames_per_second(state, sphere_100k(), sphere_camera(), [](render::Scene&) {});
+}
+BENCHMARK(BM_Mesh100kFrameUploaded)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Render and encode a 60 s run at 30 fps (1801 frames, 1280×720, 4× MSAA, veryfast x264).
 void BM_Video60s(benchmark::State& state) {
