@@ -36,10 +36,21 @@ void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
   btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
 }
 
+// One hull among static obstacles has a handful of overlapping pairs. Bullet's default pools
+// (4096 manifolds and collision algorithms) are cleared at construction, about a tenth of a
+// 15 s closed-loop run; past a pool's size Bullet allocates from the heap, so small pools only
+// cost speed if a world ever needs more.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+
 }  // namespace
 
 struct BulletWorld::Impl {
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
