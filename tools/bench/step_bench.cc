@@ -89,19 +89,27 @@ void BM_StepWithoutSensors(benchmark::State& state) {
 }
 BENCHMARK(BM_StepWithoutSensors);
 
+// Runs m from its start to its end in every iteration; real_time_factor = simulated / wall
+// seconds.
+void run_whole(benchmark::State& state, const Model& m) {
+  for (auto _ : state) {
+    snookie::sim::Data d = snookie::sim::make_data(m);
+    snookie::sim::run(m, d);
+    benchmark::DoNotOptimize(d.p_WB);
+    benchmark::DoNotOptimize(d.min_clearance);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // A 60 s open-loop run among the 10 obstacles; real_time_factor = simulated / wall seconds.
 void BM_Run60s(benchmark::State& state) {
   Model m = ten_obstacle_model();
   m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
                                         : snookie::model::SensorSettings::Integrator::kFast;
   m.sim.record_interval = 0.01;
-  for (auto _ : state) {
-    snookie::sim::Data d = snookie::sim::make_data(m);
-    snookie::sim::run(m, d);
-    benchmark::DoNotOptimize(d.p_WB);
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  m.sim.duration = 60;
+  run_whole(state, m);
 }
 BENCHMARK(BM_Run60s)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
@@ -111,13 +119,7 @@ void BM_Fig9ClosedLoop(benchmark::State& state) {
   Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml");
   m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
                                         : snookie::model::SensorSettings::Integrator::kFast;
-  for (auto _ : state) {
-    snookie::sim::Data d = snookie::sim::make_data(m);
-    snookie::sim::run(m, d);
-    benchmark::DoNotOptimize(d.p_WB);
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  run_whole(state, m);
 }
 BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
@@ -126,13 +128,7 @@ BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::
 void BM_RocksClosedLoop(benchmark::State& state) {
   Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/rocks.yaml");
   m.sim.duration = 10;
-  for (auto _ : state) {
-    snookie::sim::Data d = snookie::sim::make_data(m);
-    snookie::sim::run(m, d);
-    benchmark::DoNotOptimize(d.min_clearance);
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  run_whole(state, m);
 }
 BENCHMARK(BM_RocksClosedLoop)->Unit(benchmark::kMillisecond);
 
