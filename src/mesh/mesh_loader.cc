@@ -293,20 +293,6 @@ class Child {
   int fd_;
 };
 
-const char* signal_name(int sig) {
-  switch (sig) {
-    case SIGABRT: return "SIGABRT";
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGILL: return "SIGILL";
-    case SIGKILL: return "SIGKILL";
-    case SIGTERM: return "SIGTERM";
-    case SIGPIPE: return "SIGPIPE";
-    default: return "a signal";
-  }
-}
-
 // The file's vertices (in file coordinates, not yet placed) and triangles, read by assimp in a
 // child process.
 TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
@@ -376,9 +362,10 @@ TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
   if (done) return mesh;
   if (status >= 0 && WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
+    const char* abbrev = ::sigabbrev_np(sig);  // glibc: "ABRT" for SIGABRT
     fail(file, fmt::format("the mesh importer (assimp) crashed on the file, killed by signal {} "
-                           "({}); expected a file it can read",
-                           sig, signal_name(sig)));
+                           "(SIG{}); expected a file it can read",
+                           sig, abbrev ? abbrev : "?"));
   }
   if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) != 0) {
     fail(file, fmt::format("the mesh importer (assimp) failed on the file, exit status {}; "

@@ -32,6 +32,19 @@ std::optional<World> load_world_or_report(const std::string& world_file,
   }
 }
 
+std::optional<Simulation> simulation_or_report(const std::string& world_file,
+                                               const std::vector<std::string>& sets,
+                                               const SimulationOptions& options) {
+  const std::optional<World> world = load_world_or_report(world_file, sets);
+  if (!world) return std::nullopt;
+  try {
+    return Simulation(*world, options);
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return std::nullopt;
+  }
+}
+
 std::unique_ptr<io::OutputDir> stage_output_or_report(const std::filesystem::path& out) {
   try {
     return std::make_unique<io::OutputDir>(out);

@@ -22,6 +22,12 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& sets);
 std::optional<World> load_world_or_report(const std::string& world_file,
                                           const std::vector<std::string>& sets = {});
 
+// A Simulation of a world file with `--set` overrides and `options`, or nullopt after logging
+// the Error of the world or the options.
+std::optional<Simulation> simulation_or_report(const std::string& world_file,
+                                               const std::vector<std::string>& sets,
+                                               const SimulationOptions& options);
+
 // A staged output folder, or nullptr after logging why `out` may not be replaced.
 std::unique_ptr<io::OutputDir> stage_output_or_report(const std::filesystem::path& out);
 

@@ -132,17 +132,10 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
 
 // Fig. 9: the closed-loop avoidance run; the run folder plus the figure's numbers.
 int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
-  const std::optional<World> world = load_world_or_report(o.world, o.set);
-  if (!world) return kUsageError;
   SimulationOptions options;
   if (o.paper_integrator) options.sensor_integrator = SensorIntegrator::kPaper;
-  std::optional<Simulation> simulation;
-  try {
-    simulation.emplace(*world, options);
-  } catch (const Error& e) {
-    spdlog::error("{}", e.what());
-    return kUsageError;
-  }
+  std::optional<Simulation> simulation = simulation_or_report(o.world, o.set, options);
+  if (!simulation) return kUsageError;
   Simulation& s = *simulation;
   const double wall = run_logged(s, o.world);
   s.write_run_folder(dir.string(), wall);

@@ -7,7 +7,6 @@
 #include "command_support.h"
 #include "commands.h"
 #include "io/output_dir.h"
-#include "snookie/error.h"
 #include "snookie/simulation.h"
 
 namespace snookie::cli {
@@ -36,20 +35,13 @@ void add_run_options(CLI::App& app, RunOptions& o) {
 // A client of the public API: the Simulation runs, the tool logs and writes the run folder.
 int run_command(const RunOptions& o) {
   namespace fs = std::filesystem;
-  const std::optional<World> world = load_world_or_report(o.world, o.set);
-  if (!world) return kUsageError;
-  std::optional<Simulation> simulation;
-  try {
-    SimulationOptions options;
-    if (!o.sensor_integrator.empty()) {
-      options.sensor_integrator =
-          o.sensor_integrator == "paper" ? SensorIntegrator::kPaper : SensorIntegrator::kFast;
-    }
-    simulation.emplace(*world, options);
-  } catch (const Error& e) {
-    spdlog::error("{}", e.what());
-    return kUsageError;
+  SimulationOptions options;
+  if (!o.sensor_integrator.empty()) {
+    options.sensor_integrator =
+        o.sensor_integrator == "paper" ? SensorIntegrator::kPaper : SensorIntegrator::kFast;
   }
+  std::optional<Simulation> simulation = simulation_or_report(o.world, o.set, options);
+  if (!simulation) return kUsageError;
   Simulation& s = *simulation;
   const fs::path out = o.out_dir.empty() ? fs::path("out") / fs::path(o.world).stem() : fs::path(o.out_dir);
   const std::unique_ptr<io::OutputDir> staged = stage_output_or_report(out);
