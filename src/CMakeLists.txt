@@ -46,6 +46,8 @@ add_library(snookie_core STATIC
   world/world_writer.cc
   world/yaml_reader.cc
 )
+# Nearly every source parses Eigen (math/rotation.h); parsing it once saves minutes of CI.
+target_precompile_headers(snookie_core PRIVATE <Eigen/Dense> <Eigen/Geometry>)
 # Installed only as the implementation of snookie::snookie: its headers and flags stay in the tree.
 target_include_directories(snookie_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(snookie_core

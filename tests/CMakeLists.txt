@@ -46,8 +46,11 @@ add_executable(snookie_tests
   world/start_clearance_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc
+  support/svd.cc
 )
 target_link_libraries(snookie_tests PRIVATE snookie_api snookie_core GTest::gtest_main)
+# Nearly every test parses GoogleTest and Eigen; parsing them once saves minutes of CI.
+target_precompile_headers(snookie_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <Eigen/Geometry>)
 if(SNOOKIE_BUILD_RENDER)
   target_sources(snookie_tests PRIVATE
     render/camera_test.cc

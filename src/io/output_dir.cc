@@ -9,8 +9,12 @@ namespace snookie::io {
 namespace fs = std::filesystem;
 
 namespace {
+// Appended piecewise: gcc 12 at -O3 warns falsely on "literal" + std::string (GCC PR 105329).
 std::string staging_prefix(const fs::path& target) {
-  return "." + target.filename().string() + ".staging-";
+  std::string s = ".";
+  s += target.filename().string();
+  s += ".staging-";
+  return s;
 }
 }  // namespace
 

@@ -5,12 +5,13 @@ namespace {
 
 std::string format(const std::string& file, int line, int column, const std::string& key,
                    const std::string& message) {
+  // Appended piecewise: gcc 12 at -O3 warns falsely on "literal" + std::string (GCC PR 105329).
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  if (line > 0 && column > 0) s += ":" + std::to_string(column);
+  if (line > 0) (s += ':') += std::to_string(line);
+  if (line > 0 && column > 0) (s += ':') += std::to_string(column);
   s += ": ";
-  if (!key.empty()) s += "key '" + key + "': ";
-  return s + message;
+  if (!key.empty()) ((s += "key '") += key) += "': ";
+  return s += message;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "tests/support/svd.h"
+
 namespace snookie::control {
 namespace {
 
@@ -25,19 +27,15 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> snookie_thruster_matrix() {
 
 // Independent minimum-norm least-squares solution.
 Eigen::VectorXd svd_solve(const Eigen::MatrixXd& t, const math::Vec6& wrench) {
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(t, Eigen::ComputeThinU | Eigen::ComputeThinV)
-      .solve(Eigen::VectorXd(wrench));
+  return test::min_norm_solve(t, wrench);
 }
-
 
 // Forces are O(1 N) from an O(1) matrix: 1e-12 N is rounding.
 constexpr double kTol = 1e-12;
 
 TEST(Allocation, SnookieHasRankFiveWithoutSway) {
   const Eigen::MatrixXd t = snookie_thruster_matrix();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(t);
-  svd.setThreshold(1e-10);
-  EXPECT_EQ(svd.rank(), 5);  // §II: "direct control over 5 out of 6 degrees of freedom"
+  EXPECT_EQ(test::numerical_rank(t, 1e-10), 5);  // §II: "direct control over 5 out of 6 degrees of freedom"
 }
 
 TEST(Allocation, FeasibleWrenchIsReproducedWithTheMinimumNormForces) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tests/support/svd.h"
+
 namespace snookie::control {
 namespace {
 
@@ -39,8 +41,7 @@ Wrench wrench(double x, double z, double k, double m, double n) {
 
 // Independent minimum-norm solution (SVD, not the pseudo-inverse the mixer stores).
 Eigen::VectorXd svd_solve(const Eigen::MatrixXd& t, const Wrench& w) {
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(t, Eigen::ComputeThinU | Eigen::ComputeThinV)
-      .solve(Eigen::VectorXd(w));
+  return test::min_norm_solve(t, w);
 }
 
 void expect_within_limits(const Eigen::VectorXd& f, const Eigen::VectorXd& limits) {
