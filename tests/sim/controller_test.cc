@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "sim/step.h"
@@ -75,21 +76,59 @@ TEST(WallAvoidance, ObstaclesStraightAheadNeedTheNormCriterion) {
 }
 
 // With avoidance off the autopilot holds 0.1 m/s straight on, and the nose sphere (radius a,
-// centre 0.245 m ahead of G) meets the 45° wall through (1, 0) when its centre is a from the
-// plane: x_N = 1 - a·√2, so at t = (1 - a√2 - 0.245)/0.1 s.
+// centre 0.245 m ahead of G) meets a 45° wall through (x_w, 0) when its centre is a from the
+// plane: x_N = x_w - a·√2, so at t = (x_w - a√2 - 0.245)/0.1 s. The 45° wall passes through
+// (1, 0), the corridor's end wall through (1.3, 0).
 TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
-  model::Model m = fig9("fig9_wall45");
-  m.mission.avoidance.enabled = false;
+  const struct { const char* name; double x_wall; int obstacle; } cases[] = {
+      {"fig9_wall45", 1.0, 0}, {"fig9_corridor", 1.3, 2}};
+  for (const auto& c : cases) {
+    model::Model m = fig9(c.name);
+    m.mission.avoidance.enabled = false;
+    Data d = make_data(m);
+    run(m, d);
+    EXPECT_EQ(d.outcome, Outcome::kCollision) << c.name;
+    ASSERT_TRUE(d.first_contact.has_value()) << c.name;
+    EXPECT_EQ(d.first_contact->obstacle, c.obstacle) << c.name;
+    const double a = m.vehicle.params.radius;
+    const double x_nose = m.vehicle.r_GN.x();
+    const double predicted = (c.x_wall - a * std::sqrt(2.0) - x_nose) / 0.1;
+    // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
+    EXPECT_NEAR(d.first_contact->time, predicted, 0.01) << c.name;
+    EXPECT_TRUE(d.events.empty()) << c.name;
+  }
+}
+
+// The corridor (0.9 m wide, closed by a 45° wall 1.3 m ahead): the bend is detected, the
+// population vector points along the nose, so Snookie turns round (the bearing points away
+// from the end wall) and leaves the corridor the way it came (x < 0, where the side walls
+// begin) without touching a wall and without a second detection. With the paper's reverse
+// speed of 0.5 m/s the turn leaves a sideslip whose drifting voltages set off the re-armed
+// detector outside the corridor, and the second manoeuvre backs the hull into a wall.
+TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
+  model::Model m = fig9("fig9_corridor");
+  ASSERT_DOUBLE_EQ(m.mission.avoidance.reverse_speed, 0.05);
   Data d = make_data(m);
   run(m, d);
-  EXPECT_EQ(d.outcome, Outcome::kCollision);
-  ASSERT_TRUE(d.first_contact.has_value());
-  const double a = m.vehicle.params.radius;
-  const double x_nose = m.vehicle.r_GN.x();
-  const double predicted = (1 - a * std::sqrt(2.0) - x_nose) / 0.1;
-  // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
-  EXPECT_NEAR(d.first_contact->time, predicted, 0.01);
-  EXPECT_TRUE(d.events.empty());
+  EXPECT_EQ(d.outcome, Outcome::kOk);
+  EXPECT_FALSE(d.first_contact.has_value());
+  EXPECT_GT(d.min_clearance, 0.01);
+  ASSERT_EQ(d.events.size(), 3u);  // reverse, turn, cruise: one manoeuvre in 30 s
+  EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
+  EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
+  const auto& end_wall = std::get<world::Wall>(m.obstacles[2].shape);
+  const double b = d.events[0].desired_bearing;
+  EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(end_wall.normal), 0);
+  EXPECT_GT(std::abs(b), 0.9 * std::numbers::pi);  // nearly straight back
+  EXPECT_LT(d.p_WB.x(), 0);           // out of the corridor
+
+  m.mission.avoidance.reverse_speed = 0.5;
+  Data paper = make_data(m);
+  run(m, paper);
+  EXPECT_EQ(paper.outcome, Outcome::kCollision);
+  ASSERT_GE(paper.events.size(), 4u);
+  EXPECT_EQ(paper.events[3].phase, control::Phase::kReverse);
+  EXPECT_LT(paper.events[3].p_WB.x(), 0);  // the second detection fires outside the corridor
 }
 
 // Issue requirement for the thermistor integrators: `fast` agrees with the paper's 0.01 ms
