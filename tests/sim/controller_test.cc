@@ -75,26 +75,37 @@ TEST(WallAvoidance, ObstaclesStraightAheadNeedTheNormCriterion) {
   }
 }
 
-// With avoidance off the autopilot holds 0.1 m/s straight on, and the nose sphere (radius a,
-// centre 0.245 m ahead of G) meets a 45° wall through (x_w, 0) when its centre is a from the
-// plane: x_N = x_w - a·√2, so at t = (x_w - a√2 - 0.245)/0.1 s. The 45° wall passes through
-// (1, 0), the corridor's end wall through (1.3, 0).
+// With avoidance off the autopilot holds 0.1 m/s straight on along +x from G = (0, 0), and the
+// nose sphere (radius a, centre x_n = 0.245 m ahead of G) first touches the obstacle in its
+// path when its centre reaches x_c: for a wall through (x_w, 0) with normal n (n_z = 0)
+// x_c = x_w - a/|n_x|, for the vertical cylinder of radius R on the axis at (x_0, 0)
+// x_c = x_0 - R - a. Contact comes at t = (x_c - x_n)/0.1 s.
 TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
-  const struct { const char* name; double x_wall; int obstacle; } cases[] = {
-      {"fig9_wall45", 1.0, 0}, {"fig9_corridor", 1.3, 2}};
+  const struct { const char* name; size_t obstacle; } cases[] = {
+      {"fig9_wall00", 0}, {"fig9_wall30", 0}, {"fig9_wall45", 0}, {"fig9_wall60", 0},
+      {"fig9_cylinder", 0}, {"fig9_corridor", 2}};
   for (const auto& c : cases) {
     model::Model m = fig9(c.name);
     m.mission.avoidance.enabled = false;
+    const double a = m.vehicle.params.radius;
+    const double x_nose = m.vehicle.r_GN.x();
+    const world::Shape& shape = m.obstacles.at(c.obstacle).shape;
+    double x_contact = 0;
+    if (const auto* wall = std::get_if<world::Wall>(&shape)) {
+      ASSERT_EQ(wall->point.y(), 0) << c.name;
+      x_contact = wall->point.x() - a / std::abs(wall->normal.x());
+    } else {
+      const auto& cyl = std::get<world::Cylinder>(shape);
+      ASSERT_EQ(cyl.center.y(), 0) << c.name;
+      x_contact = cyl.center.x() - cyl.radius - a;
+    }
     Data d = make_data(m);
     run(m, d);
     EXPECT_EQ(d.outcome, Outcome::kCollision) << c.name;
     ASSERT_TRUE(d.first_contact.has_value()) << c.name;
-    EXPECT_EQ(d.first_contact->obstacle, c.obstacle) << c.name;
-    const double a = m.vehicle.params.radius;
-    const double x_nose = m.vehicle.r_GN.x();
-    const double predicted = (c.x_wall - a * std::sqrt(2.0) - x_nose) / 0.1;
+    EXPECT_EQ(d.first_contact->obstacle, static_cast<int>(c.obstacle)) << c.name;
     // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
-    EXPECT_NEAR(d.first_contact->time, predicted, 0.01) << c.name;
+    EXPECT_NEAR(d.first_contact->time, (x_contact - x_nose) / 0.1, 0.01) << c.name;
     EXPECT_TRUE(d.events.empty()) << c.name;
   }
 }
