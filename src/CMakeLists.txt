@@ -17,6 +17,8 @@ add_library(snookie_core STATIC
   hydro/restoring.cc
   io/output_dir.cc
   io/run_files.cc
+  mesh/binary_stl.cc
+  mesh/huge_pages.cc
   mesh/mesh_loader.cc
   mesh/mesh_query.cc
   mesh/mesh_writer.cc
@@ -52,4 +54,4 @@ target_precompile_headers(snookie_core PRIVATE <Eigen/Dense> <Eigen/Geometry>)
 target_include_directories(snookie_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(snookie_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt $<BUILD_INTERFACE:snookie_flags>
-  PRIVATE PkgConfig::BULLET yaml-cpp assimp::assimp)
+  PRIVATE PkgConfig::BULLET yaml-cpp assimp::assimp Threads::Threads)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "mesh/binary_stl.h"
 #include "world/input_error.h"
 
 namespace snookie::mesh {
@@ -392,6 +394,14 @@ std::string file_head(const fs::path& file) {
   return head;
 }
 
+// A file assimp would give its STL reader, which reads a binary STL exactly as read_binary_stl
+// does: by its extension.
+bool has_stl_extension(const fs::path& file) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".stl";
+}
+
 }  // namespace
 
 std::optional<double> unit_length(const std::string& units) {
@@ -409,6 +419,14 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
   if (!std::ifstream(file, std::ios::binary)) fail(name, "cannot open the mesh file for reading");
   if (fs::file_size(file, ec) == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
   refuse_known_hangs(file_head(file), name);
+  if (has_stl_extension(file)) {
+    if (std::optional<TriangleMesh> stl = read_binary_stl(file, limits)) {
+      TriangleMesh mesh = empty_mesh_for(name);
+      mesh.vertices = std::move(stl->vertices);
+      mesh.triangles = std::move(stl->triangles);
+      return finish_mesh(std::move(mesh), name, placement, limits);
+    }
+  }
   return finish_mesh(read_in_child(name, limits), name, placement, limits);
 }
 

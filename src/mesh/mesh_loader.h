@@ -29,7 +29,8 @@ std::optional<double> unit_length(const std::string& units);
 // cannot parse, a file without triangles, or a mesh that fails validation. assimp runs in a
 // forked child process that streams the triangles back through a pipe, so that an importer
 // that aborts or faults on a malformed file (assimp 5.2 does, on some binary PLY) gives an
-// InputError naming the file and the signal rather than ending the program.
+// InputError naming the file and the signal rather than ending the program. A binary STL file
+// (by its extension and size) is read directly instead, to the same mesh (mesh/binary_stl.h).
 TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},
                        const MeshLimits& limits = {});
 

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <numbers>
 #include <stdexcept>
+#include <system_error>
+
+#include "mesh/huge_pages.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -25,6 +29,8 @@ constexpr int kSahDepth = 64;
 // parent's triangles (it was the smaller part), any other was split at least twice, and past
 // kSahDepth splits the median halves every part; so at most 31 + (kSahDepth + 31 - 31) / 2.
 constexpr int kMaxLevels = 64;
+// Triangles from which the pseudo-normals, and half the tree, are worth threads of their own.
+constexpr std::size_t kParallelTriangles = 50'000;
 // Each visited node pushes at most four entries and pops one.
 constexpr int kStackSize = 3 * kMaxLevels + 8;
 
@@ -87,13 +93,13 @@ unsigned box_distances2(const Node& node, const Vec3& q, double bound, double* d
 #endif
 }
 
-// Both cache lines of a node or a triangle.
-void prefetch(const void* p) {
+// The cache lines from p on: both of a node or a triangle.
+void prefetch(const void* p, int lines = 2) {
 #if defined(__SSE2__)
-  _mm_prefetch(static_cast<const char*>(p), _MM_HINT_T0);
-  _mm_prefetch(static_cast<const char*>(p) + 64, _MM_HINT_T0);
+  for (int i = 0; i < lines; ++i) _mm_prefetch(static_cast<const char*>(p) + 64 * i, _MM_HINT_T0);
 #else
   (void)p;
+  (void)lines;
 #endif
 }
 
@@ -151,6 +157,13 @@ struct MeshQuery::BuildItem {
 struct MeshQuery::Split {
   int left = 0;
   Box box[2], cbox[2];
+};
+
+// A part of the items, items[first, first + count), with its box and box of centres; `depth`
+// counts the binary splits above it, for the median fallback.
+struct MeshQuery::Range {
+  int first, count, depth;
+  Box box, cbox;
 };
 
 namespace {
@@ -232,14 +245,34 @@ Split split_range(std::vector<Item>& items, int first, int count, const Box& cbo
 }  // namespace
 
 MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move(mesh)) {
+  // The pseudo-normals and the tree read the mesh and write disjoint members: a large mesh has
+  // its normals computed on a second thread while this one builds the tree (itself shared with
+  // a third below its root). Below that size a thread costs more than it saves.
+  std::future<void> normals;
+  if (mesh_->triangles.size() >= kParallelTriangles) {
+    try {
+      normals = std::async(std::launch::async, [this] { compute_normals(); });
+    } catch (const std::system_error&) {
+      // No thread to be had: one after the other.
+    }
+  }
+  if (!normals.valid()) compute_normals();
+  build_tree();
+  if (normals.valid()) normals.get();
+}
+
+void MeshQuery::compute_normals() {
   const TriangleMesh& m = *mesh_;
   const auto n = static_cast<int>(m.triangles.size());
   const std::size_t nv = m.vertices.size();
 
   // Pseudo-normals: the face normal; per edge the sum of the two faces' normals (both weighted
   // by the angle π); per vertex the sum of the faces' normals weighted by their angle there.
+  reserve_huge(face_normal_, m.triangles.size());
   face_normal_.resize(m.triangles.size());
+  reserve_huge(edge_normal_, m.triangles.size());
   edge_normal_.resize(m.triangles.size());
+  reserve_huge(vertex_normal_, nv);
   vertex_normal_.assign(nv, Vec3::Zero());
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
@@ -256,14 +289,22 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
   // The triangles around each edge, found through the edges leaving each vertex (a compressed
   // table, vertex -> its outgoing edges' far ends and triangles) rather than a hash map: an
   // edge {i, j} is every i -> j and every j -> i.
-  std::vector<int> out_start(nv + 1, 0);
+  std::vector<int> out_start;
+  reserve_huge(out_start, nv + 1);
+  out_start.assign(nv + 1, 0);
   for (const auto& tri : m.triangles) {
     for (const int v : tri) ++out_start[static_cast<std::size_t>(v) + 1];
   }
   for (std::size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
-  std::vector<int> out_end(3 * m.triangles.size()), out_tri(3 * m.triangles.size());
+  std::vector<int> out_end, out_tri;
+  reserve_huge(out_end, 3 * m.triangles.size());
+  reserve_huge(out_tri, 3 * m.triangles.size());
+  out_end.resize(3 * m.triangles.size());
+  out_tri.resize(3 * m.triangles.size());
   {
-    std::vector<int> fill(out_start.begin(), out_start.end() - 1);
+    std::vector<int> fill;
+    reserve_huge(fill, nv);
+    fill.assign(out_start.begin(), out_start.end() - 1);
     for (int t = 0; t < n; ++t) {
       const auto& tri = m.triangles[static_cast<std::size_t>(t)];
       for (std::size_t k = 0; k < 3; ++k) {
@@ -290,6 +331,11 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
           s.squaredNorm() > 1e-24 ? Vec3(s.normalized()) : face_normal_[static_cast<std::size_t>(t)];
     }
   }
+}
+
+void MeshQuery::build_tree() {
+  const TriangleMesh& m = *mesh_;
+  const auto n = static_cast<int>(m.triangles.size());
 
   // The bounds of every corner, and a sphere around them.
   for (const auto& tri : m.triangles) {
@@ -304,7 +350,9 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
   }
 
   // The tree, over the triangles' boxes relative to the centre.
-  std::vector<BuildItem> items(m.triangles.size());
+  std::vector<BuildItem> items;
+  reserve_huge(items, m.triangles.size());
+  items.resize(m.triangles.size());
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
     const Vec3 a = corner(m, tri, 0) - center_, b = corner(m, tri, 1) - center_, c = corner(m, tri, 2) - center_;
@@ -317,69 +365,119 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
     }
     it.triangle = t;
   }
-  nodes_.reserve(m.triangles.size() / 2 + 1);
-  Box box, cbox;
-  range_bounds(items, 0, n, box, cbox);
-  build(items, 0, n, 0, 0, box, cbox);
+  reserve_huge(nodes_, m.triangles.size() / 2 + 1);
+  Range whole{0, n, 0, {}, {}};
+  range_bounds(items, 0, n, whole.box, whole.cbox);
+  if (m.triangles.size() < kParallelTriangles) {
+    build(nodes_, depth_, items, whole, 0);
+  } else {
+    // The root's pieces cover disjoint ranges of the items: the later ones, about half the
+    // triangles, are built on a second thread into a node array of their own, appended after.
+    nodes_.emplace_back();
+    Range parts[4];
+    const int nr = split_node(items, whole, parts);
+    int split = nr, in_first = 0;
+    for (int i = 0; i < nr && 2 * (in_first + parts[i].count) <= n; ++i) in_first += parts[i].count, split = i + 1;
+    split = std::clamp(split, 1, nr);
+    int child[4] = {0, 0, 0, 0};
+    // Index 0 stays unused, so that a node of the second array never has the code 0.
+    std::vector<Node> later(1);
+    reserve_huge(later, static_cast<std::size_t>(n - in_first) / 2 + 2);
+    int later_levels = 0;
+    auto build_later = [&] {
+      for (int i = split; i < nr; ++i) {
+        child[i] = parts[i].count == 1 ? ~parts[i].first : build(later, later_levels, items, parts[i], 1);
+      }
+    };
+    std::future<void> second;
+    try {
+      second = std::async(std::launch::async, build_later);
+    } catch (const std::system_error&) {
+      build_later();
+    }
+    for (int i = 0; i < split; ++i) {
+      child[i] = parts[i].count == 1 ? ~parts[i].first : build(nodes_, depth_, items, parts[i], 1);
+    }
+    if (second.valid()) second.get();
+    const int offset = static_cast<int>(nodes_.size()) - 1;
+    for (int i = split; i < nr; ++i) {
+      if (child[i] >= 0) child[i] += offset;
+    }
+    for (auto it = later.begin() + 1; it != later.end(); ++it) {
+      for (int& c : it->child) {
+        if (c > 0) c += offset;
+      }
+      nodes_.push_back(*it);
+    }
+    depth_ = std::max(depth_, later_levels);
+    fill(nodes_[0], parts, nr, child);
+  }
 
-  order_.resize(m.triangles.size());
+  reserve_huge(tris_, m.triangles.size());
+  reserve_huge(slot_of_, m.triangles.size());
   tris_.resize(m.triangles.size());
   slot_of_.resize(m.triangles.size());
   for (int s = 0; s < n; ++s) {
     const int t = items[static_cast<std::size_t>(s)].triangle;
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-    order_[static_cast<std::size_t>(s)] = t;
-    tris_[static_cast<std::size_t>(s)] = {corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2)};
+    tris_[static_cast<std::size_t>(s)] = {corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2), t};
     slot_of_[static_cast<std::size_t>(t)] = s;
   }
 }
 
-// A node over items[first, first + count): two levels of binary splits give its (up to) four
-// children; a child of one triangle is that triangle's slot, a larger one a node built the
-// same way. `depth` counts binary splits above, for the median fallback.
-int MeshQuery::build(std::vector<BuildItem>& items, int first, int count, int depth, int level,
-                     const Box& box, const Box& cbox) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  depth_ = std::max(depth_, level);
-  if (depth_ > kMaxLevels) throw std::logic_error("MeshQuery: the tree is deeper than its stack");
-  struct Range {
-    int first, count, depth;
-    Box box, cbox;
-  };
-  // The node's range split, largest part first, until there are four parts or every part is
-  // one triangle: the tree is as shallow and its nodes as full as the splits allow.
-  Range ranges[4];
+// A node's part split, largest piece first, until there are four pieces or every piece is one
+// triangle: the tree is as shallow and its nodes as full as the splits allow. Returns how many
+// pieces, in memory order, so that a node's triangles are neighbours in tris_.
+int MeshQuery::split_node(std::vector<BuildItem>& items, const Range& whole, Range* parts) {
   int nr = 1;
-  ranges[0] = {first, count, depth, box, cbox};
+  parts[0] = whole;
   while (nr < 4) {
     int widest = -1;
     for (int i = 0; i < nr; ++i) {
-      if (ranges[i].count > 1 && (widest < 0 || ranges[i].count > ranges[widest].count)) widest = i;
+      if (parts[i].count > 1 && (widest < 0 || parts[i].count > parts[widest].count)) widest = i;
     }
     if (widest < 0) break;
-    const Range r = ranges[widest];
+    const Range r = parts[widest];
     const Split sp = split_range<BuildItem, Split, Box>(items, r.first, r.count, r.cbox, r.depth >= kSahDepth);
-    ranges[widest] = {r.first, sp.left, r.depth + 1, sp.box[0], sp.cbox[0]};
-    ranges[nr++] = {r.first + sp.left, r.count - sp.left, r.depth + 1, sp.box[1], sp.cbox[1]};
+    parts[widest] = {r.first, sp.left, r.depth + 1, sp.box[0], sp.cbox[0]};
+    parts[nr++] = {r.first + sp.left, r.count - sp.left, r.depth + 1, sp.box[1], sp.cbox[1]};
   }
-  // In memory order, so that a node's triangles are neighbours in tris_.
-  std::sort(ranges, ranges + nr, [](const Range& x, const Range& y) { return x.first < y.first; });
+  std::sort(parts, parts + nr, [](const Range& x, const Range& y) { return x.first < y.first; });
+  return nr;
+}
+
+// A node's children from its `count` pieces and their codes; an unused slot gets an empty box,
+// which is infinitely far, and the code 0.
+void MeshQuery::fill(Node& node, const Range* parts, int count, const int* child) {
+  for (int i = 0; i < 4; ++i) {
+    const Box b = i < count ? parts[i].box : Box{};
+    for (int k = 0; k < 3; ++k) node.lo[k][i] = b.lo[k], node.hi[k][i] = b.hi[k];
+    node.child[i] = i < count ? child[i] : 0;
+    node.leaf[i] = i < count && parts[i].count > 1 && parts[i].count <= 4 ? parts[i].first : -1;
+  }
+}
+
+// A node over `range`, appended to `nodes` before its descendants: its (up to) four pieces are
+// its children; a piece of one triangle is that triangle's slot, a larger one a node built the
+// same way. `levels` keeps the deepest level reached.
+int MeshQuery::build(std::vector<Node>& nodes, int& levels, std::vector<BuildItem>& items,
+                     const Range& range, int level) {
+  const int index = static_cast<int>(nodes.size());
+  nodes.emplace_back();
+  levels = std::max(levels, level);
+  if (levels > kMaxLevels) throw std::logic_error("MeshQuery: the tree is deeper than its stack");
+  Range parts[4];
+  const int nr = split_node(items, range, parts);
   int child[4] = {0, 0, 0, 0};
   for (int i = 0; i < nr; ++i) {
-    child[i] = ranges[i].count == 1 ? ~ranges[i].first : build(items, ranges[i].first, ranges[i].count, ranges[i].depth, level + 1, ranges[i].box, ranges[i].cbox);
+    child[i] = parts[i].count == 1 ? ~parts[i].first : build(nodes, levels, items, parts[i], level + 1);
   }
-  Node& node = nodes_[static_cast<std::size_t>(index)];
-  for (int i = 0; i < 4; ++i) {
-    const Box b = i < nr ? ranges[i].box : Box{};
-    for (int k = 0; k < 3; ++k) node.lo[k][i] = b.lo[k], node.hi[k][i] = b.hi[k];
-    node.child[i] = child[i];
-  }
+  fill(nodes[static_cast<std::size_t>(index)], parts, nr, child);
   return index;
 }
 
 NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp) const {
-  const int t = order_[static_cast<std::size_t>(slot)];
+  const int t = tris_[static_cast<std::size_t>(slot)].triangle;
   NearestPoint r;
   r.point = tp.point;
   r.triangle = t;
@@ -417,6 +515,11 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
       best2 = d2;
       best_slot = s;
       best = tp;
+      // What finish() reads for the sign, which is most often this triangle's.
+      const auto t = static_cast<std::size_t>(tri.triangle);
+      prefetch(&face_normal_[t], 1);
+      prefetch(&edge_normal_[t], 2);
+      prefetch(&mesh_->triangles[t], 1);
     }
   };
   if (hint_triangle >= 0 && static_cast<std::size_t>(hint_triangle) < slot_of_.size()) {
@@ -453,8 +556,18 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
       if (!(live & (1U << i))) continue;
       const int code = node.child[i];
       // Fetched now, while the nearer children are worked on: the walk is bound by memory.
-      prefetch(code >= 0 ? static_cast<const void*>(&nodes_[static_cast<std::size_t>(code)])
-                         : static_cast<const void*>(&tris_[static_cast<std::size_t>(~code)]));
+      if (code < 0) {
+        prefetch(&tris_[static_cast<std::size_t>(~code)]);
+      } else {
+        prefetch(&nodes_[static_cast<std::size_t>(code)]);
+        if (node.leaf[i] >= 0) {
+          // Up to four triangles, up to the end of the array: the lines they span.
+          const auto first = static_cast<std::size_t>(node.leaf[i]);
+          const std::size_t bytes = std::min<std::size_t>(4, tris_.size() - first) * sizeof(Tri);
+          const std::size_t skew = reinterpret_cast<std::uintptr_t>(&tris_[first]) % 64;
+          prefetch(&tris_[first], static_cast<int>((skew + bytes + 63) / 64));
+        }
+      }
       int j = top++;
       for (; j > base && stack[j - 1].d2 < d2[i]; --j) stack[j] = stack[j - 1];
       stack[j] = {code, d2[i]};

@@ -69,26 +69,36 @@ class MeshQuery {
   // distances. The boxes are in float, relative to center_ and rounded outwards, so they
   // only ever underestimate a distance and prune safely; the triangle tests stay in double.
   // A child code >= 0 is a node index, < 0 the triangle slot ~code; an unused slot has an
-  // empty box (lo = +inf, hi = -inf), which is infinitely far.
+  // empty box (lo = +inf, hi = -inf), which is infinitely far. A child node of at most four
+  // triangles (whose children are all triangles, in consecutive slots) has its first slot in
+  // `leaf`, -1 otherwise: its triangles are fetched together with it, a level early.
   struct alignas(64) Node {
     float lo[3][4];
     float hi[3][4];
     int child[4];
+    int leaf[4];
   };
+  // The triangle's index rides along with its corners: when a triangle becomes the nearest so
+  // far, its pseudo-normals are fetched at once, and are in cache when the walk ends.
   struct Tri {
     math::Vec3 a, b, c;
+    int triangle;
   };
   struct Box;
   struct BuildItem;
   struct Split;
-  int build(std::vector<BuildItem>& items, int first, int count, int depth, int level,
-            const Box& box, const Box& cbox);
+  struct Range;
+  void compute_normals();
+  void build_tree();
+  static int split_node(std::vector<BuildItem>& items, const Range& whole, Range* parts);
+  static int build(std::vector<Node>& nodes, int& levels, std::vector<BuildItem>& items,
+                   const Range& range, int level);
+  static void fill(Node& node, const Range* parts, int count, const int* child);
   NearestPoint finish(const math::Vec3& p, int slot, const TrianglePoint& tp) const;
 
   std::shared_ptr<const TriangleMesh> mesh_;
   std::vector<Node> nodes_;      // nodes_[0] is the root
   std::vector<Tri> tris_;        // triangles in slot (tree) order
-  std::vector<int> order_;       // slot -> triangle index
   std::vector<int> slot_of_;     // triangle index -> slot
   // Pseudo-normals, per triangle index: face, then edges 0..2; per vertex.
   std::vector<math::Vec3> face_normal_;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "mesh/huge_pages.h"
 #include "world/input_error.h"
 
 namespace snookie::mesh {
@@ -46,28 +47,48 @@ std::uint64_t bits(double v) {
 }  // namespace
 
 std::size_t weld_vertices(TriangleMesh& mesh) {
-  // An open-addressing table (linear probing, at most half full) of indices into `kept`:
-  // no node per vertex, which matters at the millions of corners of a large STL file.
+  // An open-addressing table (linear probing, at most half full) of indices into `kept`, whose
+  // coordinates are the keys: no node per vertex, which matters at the millions of corners of
+  // a large STL file. It starts at a quarter of the corners and doubles when half full: an STL
+  // file repeats each vertex about six times, and a table sized for the unique vertices stays
+  // in cache where one sized for every corner would not.
   const std::size_t n = mesh.vertices.size();
   std::size_t size = 16;
-  while (size < 2 * n) size *= 2;
-  const std::size_t mask = size - 1;
-  std::vector<int> table(size, -1);
-  std::vector<VertexKey> kept_keys;
-  kept_keys.reserve(n);
-  std::vector<int> remap(n);
+  while (size < n / 4) size *= 2;
+  std::vector<int> table;
+  reserve_huge(table, size);
+  table.assign(size, -1);
+  std::vector<int> remap;
+  reserve_huge(remap, n);
+  remap.resize(n);
   std::vector<Vec3> kept;
-  kept.reserve(n);
+  reserve_huge(kept, n);
   const VertexKeyHash hash;
+  auto key_of = [](const Vec3& v) { return VertexKey{bits(v.x()), bits(v.y()), bits(v.z())}; };
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& v = mesh.vertices[i];
-    const VertexKey key{bits(v.x()), bits(v.y()), bits(v.z())};
+    const VertexKey key = key_of(v);
+    std::size_t mask = table.size() - 1;
     std::size_t h = hash(key) & mask;
-    while (table[h] >= 0 && !(kept_keys[static_cast<std::size_t>(table[h])] == key)) h = (h + 1) & mask;
+    while (table[h] >= 0 && !(key_of(kept[static_cast<std::size_t>(table[h])]) == key)) h = (h + 1) & mask;
     if (table[h] < 0) {
+      if (2 * (kept.size() + 1) > table.size()) {
+        // Half full: the kept vertices, which are all distinct, go into a table twice the size.
+        std::vector<int> larger;
+        reserve_huge(larger, 2 * table.size());
+        larger.assign(2 * table.size(), -1);
+        table.swap(larger);
+        mask = table.size() - 1;
+        for (std::size_t j = 0; j < kept.size(); ++j) {
+          std::size_t g = hash(key_of(kept[j])) & mask;
+          while (table[g] >= 0) g = (g + 1) & mask;
+          table[g] = static_cast<int>(j);
+        }
+        h = hash(key) & mask;
+        while (table[h] >= 0) h = (h + 1) & mask;
+      }
       table[h] = static_cast<int>(kept.size());
       kept.push_back(v);
-      kept_keys.push_back(key);
     }
     remap[i] = table[h];
   }
@@ -104,14 +125,20 @@ bool is_closed(const TriangleMesh& mesh) {
       if (k < 0 || static_cast<std::size_t>(k) >= nv) return false;  // not a valid mesh at all
     }
   }
-  std::vector<int> start(nv + 1, 0);
+  std::vector<int> start;
+  reserve_huge(start, nv + 1);
+  start.assign(nv + 1, 0);
   for (const auto& t : mesh.triangles) {
     for (const int k : t) ++start[static_cast<std::size_t>(k) + 1];
   }
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<int> end(3 * mesh.triangles.size());
+  std::vector<int> end;
+  reserve_huge(end, 3 * mesh.triangles.size());
+  end.resize(3 * mesh.triangles.size());
   {
-    std::vector<int> fill(start.begin(), start.end() - 1);
+    std::vector<int> fill;
+    reserve_huge(fill, nv);
+    fill.assign(start.begin(), start.end() - 1);
     for (const auto& t : mesh.triangles) {
       for (std::size_t k = 0; k < 3; ++k) end[static_cast<std::size_t>(fill[static_cast<std::size_t>(t[k])]++)] = t[(k + 1) % 3];
     }

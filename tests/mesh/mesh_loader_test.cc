@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -172,6 +173,36 @@ TEST(MeshLoader, EachFormatLoadsTheCube) {
     SCOPED_TRACE(f);
     expect_placed_cube(load_mesh(dir.path() / f, p), p, t);
   }
+}
+
+TEST(MeshLoader, BinaryStlReadsExactlyAsAssimpReadsIt) {
+  // load_mesh reads a binary STL itself; load_mesh_from_memory always through assimp. A mesh
+  // with corners at -0 and +0, and coordinates that floats do not hold exactly, placed.
+  TempDir dir;
+  TriangleMesh m = box_mesh(Vec3(0.3, 0.7, 1.1));
+  for (Vec3& v : m.vertices) v += Vec3(0.1, -0.3, 0);
+  m.vertices[0].z() = -0.0;
+  const fs::path file = dir.path() / "box.STL";
+  write_stl(m, file, true);
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  MeshPlacement p;
+  p.unit = 0.001;
+  p.scale = Vec3(1, 2, 3);
+  p.rotation = math::quat_from_rpy(0.3, -0.2, 0.1);
+  p.position = Vec3(5, -1, 2);
+  const TriangleMesh direct = load_mesh(file, p);
+  const TriangleMesh assimp = load_mesh_from_memory(bytes.data(), bytes.size(), "stl", file.string(), p);
+  EXPECT_EQ(direct.source, file.string());
+  EXPECT_EQ(direct.name, assimp.name);
+  EXPECT_EQ(direct.closed, assimp.closed);
+  EXPECT_TRUE(direct.closed);
+  ASSERT_EQ(direct.vertices.size(), assimp.vertices.size());
+  ASSERT_EQ(direct.triangles.size(), assimp.triangles.size());
+  for (std::size_t i = 0; i < direct.vertices.size(); ++i) {
+    EXPECT_EQ(std::memcmp(direct.vertices[i].data(), assimp.vertices[i].data(), sizeof(Vec3)), 0) << i;
+  }
+  EXPECT_EQ(direct.triangles, assimp.triangles);
 }
 
 TEST(MeshLoader, PolygonsAreTriangulated) {

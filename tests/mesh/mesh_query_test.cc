@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -152,6 +153,36 @@ TEST(MeshQuery, EqualsBruteForceAtTenThousandPointsInsideAndOutside) {
   }
   EXPECT_GT(inside, 1000);
   EXPECT_GT(outside, 1000);
+}
+
+TEST(MeshQuery, LargeTreeFindsTheSameSmallestDistanceAsBruteForce) {
+  // 81 920 triangles: deep enough for many levels of nodes, and large enough that the normals
+  // and half the tree are built on other threads. Points anywhere in the box and points just
+  // off the surface, where boxes are nearly touched; the smallest squared distance is the same
+  // number whichever triangle attains it.
+  const auto mesh = shared(lumpy(6));
+  const MeshQuery q(mesh);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 500; ++i) {
+    Vec3 p = uniform_in_box(rng, Vec3::Constant(-1.6), Vec3::Constant(1.6));
+    if (i % 2 == 1) {
+      const Vec3& v = mesh->vertices[static_cast<std::size_t>(i) * 37 % mesh->vertices.size()];
+      p = v + 1e-4 * Vec3(u(rng), u(rng), u(rng));
+    }
+    double best2 = std::numeric_limits<double>::infinity();
+    for (const auto& t : mesh->triangles) {
+      const Vec3& a = mesh->vertices[static_cast<std::size_t>(t[0])];
+      const Vec3& b = mesh->vertices[static_cast<std::size_t>(t[1])];
+      const Vec3& c = mesh->vertices[static_cast<std::size_t>(t[2])];
+      best2 = std::min(best2, (p - closest_point_on_triangle(p, a, b, c).point).squaredNorm());
+    }
+    const NearestPoint got = q.nearest(p);
+    ASSERT_EQ(std::abs(got.distance), std::sqrt(best2)) << p.transpose();
+    if (i < 40) {
+      EXPECT_EQ(got.distance, nearest_brute_force(*mesh, p).distance) << p.transpose();
+    }
+  }
 }
 
 TEST(MeshQuery, OpenMeshGivesTheUnsignedDistanceAndFacesThePoint) {

@@ -164,8 +164,8 @@ void BM_MeshTreeBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshTreeBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Loading a 1M-triangle binary STL: assimp's parse, welding the 3M corners, dropping
-// degenerate triangles and classifying closedness.
+// Loading a 1M-triangle binary STL: reading it (directly, not through assimp), welding the 3M
+// corners, dropping degenerate triangles and classifying closedness.
 void BM_LoadBinaryStl(benchmark::State& state) {
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / ("snookie_bench_" + std::to_string(state.range(0)) + ".stl");
