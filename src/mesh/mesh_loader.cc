@@ -235,6 +235,9 @@ class PipeSink {
 // The child's whole life: read the file, stream what it holds, and leave through _exit, which
 // runs no atexit handlers or static destructors of the parent's copy (nor frees the scene).
 [[noreturn]] void child_main(int fd, const std::string& file, const MeshLimits& limits) {
+  // A fault dies of its signal, for the parent to name: the handlers the parent installed (a
+  // crash reporter, a sanitizer's, a fuzzer's) must not run in the child.
+  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
   std::string error;
   try {
     Assimp::Importer importer;

@@ -190,16 +190,11 @@ Split split_range(std::vector<Item>& items, int first, int count, const Box& cbo
     if (cbox.hi[k] - cbox.lo[k] > extent) axis = k, extent = cbox.hi[k] - cbox.lo[k];
   }
   const auto begin = items.begin() + first, end = begin + count;
-  if (median || !(extent > 0)) {
-    out.left = count / 2;
-    if (extent > 0) {
-      std::nth_element(begin, begin + out.left, end,
-                       [axis](const Item& x, const Item& y) { return x.c[axis] < y.c[axis]; });
-    }
-  } else {
-    const float lo = cbox.lo[axis], scale = kBins / extent;
+  const float scale = extent > 0 ? kBins / extent : 0;
+  if (!median && std::isfinite(scale) && scale > 0) {
+    const float lo = cbox.lo[axis];
     auto bin_of = [&](const Item& it) {
-      return std::min(kBins - 1, static_cast<int>((it.c[axis] - lo) * scale));
+      return std::clamp(static_cast<int>((it.c[axis] - lo) * scale), 0, kBins - 1);
     };
     int n[kBins] = {};
     Box b[kBins], cb[kBins];
@@ -229,13 +224,24 @@ Split split_range(std::vector<Item>& items, int first, int count, const Box& cbo
       const float cost = acc.half_area() * static_cast<float>(m) + right_cost[k];
       if (cost < best_cost) best_cost = cost, best = k;
     }
-    // The lowest and highest centres fall in the first and last bins, so a plane exists.
-    out.left = static_cast<int>(std::partition(begin, end, [&](const Item& it) { return bin_of(it) < best; }) - begin);
-    for (int k = 0; k < kBins; ++k) {
-      out.box[k < best ? 0 : 1].grow(b[k]);
-      out.cbox[k < best ? 0 : 1].grow(cb[k]);
+    // The lowest and highest centres fall in the first and last bins, so a plane exists; but
+    // its cost is infinite when the areas overflow the float range (a part wider than about
+    // 1e19), and then no plane is taken: the part is halved by count below instead.
+    if (best > 0) {
+      out.left = static_cast<int>(std::partition(begin, end, [&](const Item& it) { return bin_of(it) < best; }) - begin);
+      for (int k = 0; k < kBins; ++k) {
+        out.box[k < best ? 0 : 1].grow(b[k]);
+        out.cbox[k < best ? 0 : 1].grow(cb[k]);
+      }
+      return out;
     }
-    return out;
+  }
+  // The median by centre along the widest axis (in index order when all centres coincide):
+  // both halves are nonempty, so the depth stays logarithmic.
+  out.left = count / 2;
+  if (extent > 0) {
+    std::nth_element(begin, begin + out.left, end,
+                     [axis](const Item& x, const Item& y) { return x.c[axis] < y.c[axis]; });
   }
   range_bounds(items, first, out.left, out.box[0], out.cbox[0]);
   range_bounds(items, first + out.left, count - out.left, out.box[1], out.cbox[1]);

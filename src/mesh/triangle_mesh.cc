@@ -197,10 +197,14 @@ void validate(const TriangleMesh& mesh, const MeshLimits& limits) {
                            limits.max_triangles));
   }
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (!mesh.vertices[i].allFinite()) {
-      const Vec3& v = mesh.vertices[i];
+    const Vec3& v = mesh.vertices[i];
+    if (!v.allFinite()) {
       fail(mesh, fmt::format("vertex {} is ({}, {}, {}); expected finite coordinates", i, v.x(),
                              v.y(), v.z()));
+    }
+    if (v.cwiseAbs().maxCoeff() > limits.max_coordinate) {
+      fail(mesh, fmt::format("vertex {} is ({}, {}, {}); expected coordinates within ±{:g} (a "
+                             "corrupted file?)", i, v.x(), v.y(), v.z(), limits.max_coordinate));
     }
   }
   const auto n = static_cast<long long>(mesh.vertices.size());

@@ -24,6 +24,10 @@ struct TriangleMesh {
 struct MeshLimits {
   // Guard against files that would exhaust memory or make queries crawl.
   std::size_t max_triangles = 5'000'000;
+  // Largest |coordinate| in the file's units: far beyond any real obstacle (1000 km in mm), and
+  // far enough below the float range that the query tree's box areas stay finite. Corrupted
+  // binary files carry values near 1e38.
+  double max_coordinate = 1e9;
 };
 
 // Merges vertices with identical coordinates and renumbers the triangles; returns how many

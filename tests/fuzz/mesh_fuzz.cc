@@ -1,11 +1,16 @@
-// libFuzzer target: any bytes as a mesh file. The first byte picks the format assimp is told
-// (obj, stl, ply, off, gltf, glb); the rest is the file. Loading must end in a mesh or an
-// InputError; a loaded mesh then gets its tree built and a few queries, which must return
-// finite distances.
+// libFuzzer target: any bytes as a mesh file, loaded the way world files load meshes. The first
+// byte picks the file's extension (obj, stl, ply, off, gltf, glb), the rest is the file, written
+// to a scratch file and read by mesh::load_mesh, which runs assimp in a forked child. Loading
+// must end in a mesh or an InputError (an importer that aborts is one); a loaded mesh then gets
+// its tree built and a few queries, which must return finite distances.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -13,15 +18,34 @@
 #include "mesh/mesh_query.h"
 #include "world/input_error.h"
 
+namespace {
+
+// One scratch folder per fuzzing process (libFuzzer's -fork and -jobs run several).
+const std::filesystem::path& scratch() {
+  static const std::filesystem::path dir = [] {
+    std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("snookie_mesh_fuzz_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   static const char* kFormats[] = {"obj", "stl", "ply", "off", "gltf", "glb"};
-  const std::string hint = kFormats[data[0] % 6];
+  const std::filesystem::path file = scratch() / (std::string("input.") + kFormats[data[0] % 6]);
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+    if (!out) std::abort();  // the scratch folder must be writable
+  }
   snookie::mesh::MeshLimits limits;
   limits.max_triangles = 200000;  // keeps one input's work bounded
   try {
-    auto mesh = std::make_shared<const snookie::mesh::TriangleMesh>(snookie::mesh::load_mesh_from_memory(
-        data + 1, size - 1, hint, "<fuzz>." + hint, {}, limits));
+    auto mesh = std::make_shared<const snookie::mesh::TriangleMesh>(snookie::mesh::load_mesh(file, {}, limits));
     const snookie::mesh::MeshQuery q(mesh);
     const snookie::math::Vec3 c = q.bounding_center();
     const double r = q.bounding_radius();

@@ -216,6 +216,31 @@ TEST(MeshQuery, BoundingSphereHoldsEveryVertex) {
   EXPECT_GT(q.node_count(), 1U);
 }
 
+// A mesh whose extent overflows the tree's float box areas (a file with a few vertices near
+// the float range, as a corrupted STL has): the surface-area heuristic finds no plane worth
+// taking, and the build must still split and stay shallow. Found by the mesh fuzzer, which
+// crashed the tree build ("deeper than its stack") with such an STL.
+TEST(MeshQuery, ExtentsBeyondTheFloatAreaRangeStillBuildAndAnswerExactly) {
+  for (const double far : {3e38, 1e25}) {
+    TriangleMesh m = lumpy(2);  // 320 triangles about the origin
+    const int base = static_cast<int>(m.vertices.size());
+    m.vertices.emplace_back(far, 0, 0);
+    m.vertices.emplace_back(far, far, 0);
+    m.vertices.emplace_back(-far, 0, far);
+    m.triangles.push_back({base, base + 1, base + 2});
+    const auto mesh = shared(m);
+    const MeshQuery q(mesh);
+    std::mt19937_64 rng(11);
+    for (int i = 0; i < 500; ++i) {
+      const Vec3 p = uniform_in_box(rng, Vec3::Constant(-1.6), Vec3::Constant(1.6));
+      const NearestPoint ref = nearest_brute_force(*mesh, p);
+      const NearestPoint got = q.nearest(p);
+      ASSERT_NEAR(got.distance, ref.distance, 1e-12) << far << " " << p.transpose();
+      EXPECT_NEAR((got.point - ref.point).norm(), 0, 1e-12) << far;
+    }
+  }
+}
+
 TEST(WindingNumber, IsOneInsideAndZeroOutside) {
   const TriangleMesh m = icosphere(1, 2);
   EXPECT_NEAR(winding_number(m, {0.1, 0.2, -0.3}), 1, 1e-9);

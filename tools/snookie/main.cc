@@ -2,6 +2,7 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <cstdio>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -47,12 +48,19 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : snookie::cli::kUsageError;
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
-  if (*run) return snookie::cli::run_command(run_opts);
-  if (*info) return snookie::cli::info_command(info_opts);
-  if (*sensor) return snookie::cli::sensor_command(sensor_opts);
-  if (*figure) return snookie::cli::figure_command(figure_opts);
+  // The commands report bad input themselves; anything else that escapes is a fault of the
+  // program, said as such with exit status 1 rather than an abort.
+  try {
+    if (*run) return snookie::cli::run_command(run_opts);
+    if (*info) return snookie::cli::info_command(info_opts);
+    if (*sensor) return snookie::cli::sensor_command(sensor_opts);
+    if (*figure) return snookie::cli::figure_command(figure_opts);
 #ifdef SNOOKIE_HAVE_RENDER
-  if (*render) return snookie::cli::render_command(render_opts);
+    if (*render) return snookie::cli::render_command(render_opts);
 #endif
+  } catch (const std::exception& e) {
+    spdlog::error("internal error: {}", e.what());
+    return 1;
+  }
   return snookie::cli::kUsageError;
 }
