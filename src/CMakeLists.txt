@@ -18,6 +18,7 @@ add_library(snookie_core STATIC
   io/output_dir.cc
   io/run_files.cc
   mesh/binary_stl.cc
+  mesh/fd_io.cc
   mesh/huge_pages.cc
   mesh/mesh_loader.cc
   mesh/mesh_query.cc

@@ -6,13 +6,13 @@
 #include <unistd.h>
 
 #include <bit>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
 
+#include "mesh/fd_io.h"
 #include "mesh/huge_pages.h"
 #include "world/input_error.h"
 
@@ -42,19 +42,6 @@ class File {
  private:
   int fd_;
 };
-
-// Reads exactly `size` bytes; false at the end of the file or on an error.
-bool read_all(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t r = ::read(fd, p, size);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    size -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
 
 float float_at(const unsigned char* p) {
   float f;

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "mesh/binary_stl.h"
+#include "mesh/fd_io.h"
 #include "world/input_error.h"
 
 namespace snookie::mesh {
@@ -148,31 +149,6 @@ TriangleMesh empty_mesh_for(const std::string& file) {
 //   'E' n: an error message of n bytes; the end
 //   'D' 0: done
 // Both ends are this process's code on this machine, so the byte order is the native one.
-
-bool write_all(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t w = ::write(fd, p, size);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    size -= static_cast<std::size_t>(w);
-  }
-  return true;
-}
-
-// Reads exactly `size` bytes; false at end of stream (the child gone) or on an error.
-bool read_all(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t r = ::read(fd, p, size);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    size -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
 
 struct RecordHeader {
   char tag;

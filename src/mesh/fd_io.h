@@ -1,0 +1,15 @@
+// Whole reads and writes on a POSIX file descriptor, retried across partial transfers and
+// signals: the mesh importer's pipe and the binary STL reader.
+#pragma once
+
+#include <cstddef>
+
+namespace snookie::mesh {
+
+// Reads exactly `size` bytes; false at the end of the file or stream, or on an error.
+bool read_all(int fd, void* data, std::size_t size);
+
+// Writes all `size` bytes; false on an error.
+bool write_all(int fd, const void* data, std::size_t size);
+
+}  // namespace snookie::mesh
