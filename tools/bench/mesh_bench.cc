@@ -94,6 +94,27 @@ void BM_MeshQueryTree(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshQueryTree)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
 
+// The same points split by side: outside the mesh (where a vehicle is), and inside it. Deep
+// inside a near-sphere every triangle is about equally far (its medial axis is near the
+// centre), so an exact query there must test thousands of them; the inside eighth dominates
+// the mean of BM_MeshQueryTree.
+void query_by_side(benchmark::State& state, bool inside) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  std::vector<Vec3> points;
+  for (const Vec3& p : query_points(4 * 4096)) {
+    if ((q.nearest(p).distance < 0) == inside) points.push_back(p);
+  }
+  const std::size_t n = points.size();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q.nearest(points[i++ % n]));
+  }
+}
+void BM_MeshQueryTreeOutside(benchmark::State& state) { query_by_side(state, false); }
+void BM_MeshQueryTreeInside(benchmark::State& state) { query_by_side(state, true); }
+BENCHMARK(BM_MeshQueryTreeOutside)->Arg(1000)->Arg(100000)->Arg(1000000);
+BENCHMARK(BM_MeshQueryTreeInside)->Arg(1000)->Arg(100000)->Arg(1000000);
+
 // Points within 0.2 m of the surface on either side, in random order and without a hint: a
 // vehicle near an obstacle, queried cold.
 std::vector<Vec3> near_surface_points(std::size_t n) {
