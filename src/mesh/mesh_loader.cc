@@ -11,6 +11,7 @@
 
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -160,9 +161,6 @@ bool write_record(int fd, char tag, std::uint64_t count, const void* data, std::
          (size == 0 || write_all(fd, data, size));
 }
 
-bool read_header(int fd, RecordHeader& h) {
-  return read_all(fd, &h.tag, 1) && read_all(fd, &h.count, sizeof h.count);
-}
 
 // Collects into the pipe, in chunks.
 class PipeSink {
@@ -254,6 +252,9 @@ class Child {
     }
   }
   int fd() const { return fd_; }
+  void kill() {
+    if (pid_ > 0) ::kill(pid_, SIGKILL);
+  }
   void close_pipe() {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
@@ -300,12 +301,23 @@ TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
   ::close(fds[1]);
   Child child(pid, fds[0]);
 
+  // Every read waits at most until the import's deadline; a child that has not sent the whole
+  // mesh by then is killed.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limits.import_timeout));
+  bool timed_out = false;
+  auto read = [&](void* data, std::size_t size) {
+    const ReadStatus r = read_all_before(child.fd(), data, size, deadline);
+    timed_out = r == ReadStatus::kTimedOut;
+    return r == ReadStatus::kDone;
+  };
   TriangleMesh mesh = empty_mesh_for(file);
   std::vector<float> buffer;
   RecordHeader h{};
   bool done = false;
   std::string error;
-  while (!done && read_header(child.fd(), h)) {
+  while (!done && read(&h.tag, 1) && read(&h.count, sizeof h.count)) {
     switch (h.tag) {
       case 'M':
         // A reservation only, never more than the limit allows.
@@ -314,7 +326,7 @@ TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
       case 'V': {
         if (h.count > (1U << 20)) break;
         buffer.resize(3 * h.count);
-        if (!read_all(child.fd(), buffer.data(), buffer.size() * sizeof(float))) break;
+        if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
         for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
         continue;
       }
@@ -322,13 +334,13 @@ TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
         if (h.count > (1U << 20) || mesh.triangles.size() + h.count > limits.max_triangles) break;
         const std::size_t at = mesh.triangles.size();
         mesh.triangles.resize(at + h.count);  // std::array<int, 3> is three packed ints
-        if (!read_all(child.fd(), mesh.triangles.data() + at, h.count * sizeof(mesh.triangles[0]))) break;
+        if (!read(mesh.triangles.data() + at, h.count * sizeof(mesh.triangles[0]))) break;
         continue;
       }
       case 'E':
         if (h.count > (1U << 16)) break;
         error.resize(h.count);
-        if (!read_all(child.fd(), error.data(), error.size())) break;
+        if (!read(error.data(), error.size())) break;
         fail(file, error);
       case 'D':
         done = true;
@@ -337,6 +349,12 @@ TriangleMesh read_in_child(const std::string& file, const MeshLimits& limits) {
         break;
     }
     break;  // a record that makes no sense: treated like the child's end
+  }
+  if (timed_out) {
+    child.kill();
+    fail(file, fmt::format("the mesh importer (assimp) did not finish the file within {:g} s; "
+                           "expected a file it can read (a malformed file can make it loop)",
+                           limits.import_timeout));
   }
   child.close_pipe();
   const int status = child.wait();

@@ -28,6 +28,9 @@ struct MeshLimits {
   // far enough below the float range that the query tree's box areas stay finite. Corrupted
   // binary files carry values near 1e38.
   double max_coordinate = 1e9;
+  // Time the importer (assimp, in its child process) has to read the file and send the mesh
+  // [s]: a malformed file can make it loop. A million-triangle OBJ takes a few seconds.
+  double import_timeout = 120;
 };
 
 // Merges vertices with identical coordinates and renumbers the triangles; returns how many

@@ -44,6 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   snookie::mesh::MeshLimits limits;
   limits.max_triangles = 200000;  // keeps one input's work bounded
+  limits.import_timeout = 10;     // [s] below the fuzzer's 30 s timeout: a looping importer is
+                                  // an input error, as it is for users
   try {
     auto mesh = std::make_shared<const snookie::mesh::TriangleMesh>(snookie::mesh::load_mesh(file, {}, limits));
     const snookie::mesh::MeshQuery q(mesh);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -215,6 +216,28 @@ TEST(MeshLoader, PolygonsAreTriangulated) {
   EXPECT_EQ(m.triangles.size(), 12U);
   EXPECT_TRUE(m.closed);
   EXPECT_NEAR(signed_volume(m), 1, 1e-12);
+}
+
+// An importer that has not sent the whole mesh by the deadline is killed, and the file named.
+// Any loop in assimp looks like this from outside; here a real 80k-triangle OBJ meets a 1 ms
+// budget it cannot keep (the same file loads with the default budget).
+TEST(MeshLoader, AnImporterPastItsTimeIsKilledAndTheFileNamed) {
+  TempDir dir;
+  const fs::path file = dir.path() / "big.obj";
+  write_obj(icosphere(1.0, 6), file);
+  MeshLimits limits;
+  limits.import_timeout = 1e-3;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    (void)load_mesh(file, {}, limits);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const world::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.obj"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did not finish the file within 0.001 s"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_EQ(load_mesh(file).triangles.size(), 81920U);
 }
 
 TEST(MeshLoader, UnitNames) {
