@@ -9,18 +9,6 @@
 
 namespace snookie::mesh {
 
-bool read_all(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t r = ::read(fd, p, size);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    size -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
-
 ReadStatus read_all_before(int fd, void* data, std::size_t size,
                            std::chrono::steady_clock::time_point deadline) {
   char* p = static_cast<char*>(data);
@@ -39,6 +27,10 @@ ReadStatus read_all_before(int fd, void* data, std::size_t size,
     size -= static_cast<std::size_t>(r);
   }
   return ReadStatus::kDone;
+}
+
+bool read_all(int fd, void* data, std::size_t size) {
+  return read_all_before(fd, data, size, std::chrono::steady_clock::time_point::max()) == ReadStatus::kDone;
 }
 
 bool write_all(int fd, const void* data, std::size_t size) {

@@ -292,37 +292,12 @@ void MeshQuery::compute_normals() {
   for (Vec3& v : vertex_normal_) {
     if (v.squaredNorm() > 0) v.normalize();
   }
-  // The triangles around each edge, found through the edges leaving each vertex (a compressed
-  // table, vertex -> its outgoing edges' far ends and triangles) rather than a hash map: an
-  // edge {i, j} is every i -> j and every j -> i.
-  std::vector<int> out_start;
-  reserve_huge(out_start, nv + 1);
-  out_start.assign(nv + 1, 0);
-  for (const auto& tri : m.triangles) {
-    for (const int v : tri) ++out_start[static_cast<std::size_t>(v) + 1];
-  }
-  for (std::size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
-  std::vector<int> out_end, out_tri;
-  reserve_huge(out_end, 3 * m.triangles.size());
-  reserve_huge(out_tri, 3 * m.triangles.size());
-  out_end.resize(3 * m.triangles.size());
-  out_tri.resize(3 * m.triangles.size());
-  {
-    std::vector<int> fill;
-    reserve_huge(fill, nv);
-    fill.assign(out_start.begin(), out_start.end() - 1);
-    for (int t = 0; t < n; ++t) {
-      const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-      for (std::size_t k = 0; k < 3; ++k) {
-        const auto h = static_cast<std::size_t>(fill[static_cast<std::size_t>(tri[k])]++);
-        out_end[h] = tri[(k + 1) % 3];
-        out_tri[h] = t;
-      }
-    }
-  }
+  // The triangles around each edge, found through the edges leaving each vertex: an edge
+  // {i, j} is every i -> j and every j -> i.
+  const OutgoingEdges out = outgoing_edges(m);
   auto add_edges = [&](int from, int to, Vec3& sum) {
-    for (int h = out_start[static_cast<std::size_t>(from)]; h < out_start[static_cast<std::size_t>(from) + 1]; ++h) {
-      if (out_end[static_cast<std::size_t>(h)] == to) sum += face_normal_[static_cast<std::size_t>(out_tri[static_cast<std::size_t>(h)])];
+    for (int h = out.start[static_cast<std::size_t>(from)]; h < out.start[static_cast<std::size_t>(from) + 1]; ++h) {
+      if (out.end[static_cast<std::size_t>(h)] == to) sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
     }
   };
   for (int t = 0; t < n; ++t) {

@@ -115,43 +115,51 @@ std::size_t drop_degenerate_triangles(TriangleMesh& mesh) {
   return before - mesh.triangles.size();
 }
 
+OutgoingEdges outgoing_edges(const TriangleMesh& mesh) {
+  const std::size_t nv = mesh.vertices.size(), nh = 3 * mesh.triangles.size();
+  OutgoingEdges e;
+  reserve_huge(e.start, nv + 1);
+  e.start.assign(nv + 1, 0);
+  for (const auto& t : mesh.triangles) {
+    for (const int k : t) ++e.start[static_cast<std::size_t>(k) + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) e.start[v + 1] += e.start[v];
+  reserve_huge(e.end, nh);
+  reserve_huge(e.tri, nh);
+  e.end.resize(nh);
+  e.tri.resize(nh);
+  std::vector<int> fill;
+  reserve_huge(fill, nv);
+  fill.assign(e.start.begin(), e.start.end() - 1);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto h = static_cast<std::size_t>(fill[static_cast<std::size_t>(tri[k])]++);
+      e.end[h] = tri[(k + 1) % 3];
+      e.tri[h] = static_cast<int>(t);
+    }
+  }
+  return e;
+}
+
 bool is_closed(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return false;
-  // The directed edges leaving each vertex, as a compressed table (vertex -> far ends): the
-  // edges to look at for one edge are a vertex's handful, not a search of them all.
   const std::size_t nv = mesh.vertices.size();
   for (const auto& t : mesh.triangles) {
     for (const int k : t) {
       if (k < 0 || static_cast<std::size_t>(k) >= nv) return false;  // not a valid mesh at all
     }
   }
-  std::vector<int> start;
-  reserve_huge(start, nv + 1);
-  start.assign(nv + 1, 0);
-  for (const auto& t : mesh.triangles) {
-    for (const int k : t) ++start[static_cast<std::size_t>(k) + 1];
-  }
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<int> end;
-  reserve_huge(end, 3 * mesh.triangles.size());
-  end.resize(3 * mesh.triangles.size());
-  {
-    std::vector<int> fill;
-    reserve_huge(fill, nv);
-    fill.assign(start.begin(), start.end() - 1);
-    for (const auto& t : mesh.triangles) {
-      for (std::size_t k = 0; k < 3; ++k) end[static_cast<std::size_t>(fill[static_cast<std::size_t>(t[k])]++)] = t[(k + 1) % 3];
-    }
-  }
+  const OutgoingEdges e = outgoing_edges(mesh);
   auto count = [&](int from, int to) {
-    return std::count(end.begin() + start[static_cast<std::size_t>(from)],
-                      end.begin() + start[static_cast<std::size_t>(from) + 1], to);
+    return std::count(e.end.begin() + e.start[static_cast<std::size_t>(from)],
+                      e.end.begin() + e.start[static_cast<std::size_t>(from) + 1], to);
   };
   // A directed edge used twice means two triangles disagree on orientation or a third triangle
   // shares the edge; every directed edge needs its reverse exactly once.
   for (std::size_t v = 0; v < nv; ++v) {
-    for (int h = start[v]; h < start[v + 1]; ++h) {
-      const int to = end[static_cast<std::size_t>(h)];
+    for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
+      const int to = e.end[static_cast<std::size_t>(h)];
       if (count(static_cast<int>(v), to) != 1 || count(to, static_cast<int>(v)) != 1) return false;
     }
   }

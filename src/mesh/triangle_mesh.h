@@ -41,6 +41,15 @@ std::size_t weld_vertices(TriangleMesh& mesh);
 // longest edge); returns how many were dropped.
 std::size_t drop_degenerate_triangles(TriangleMesh& mesh);
 
+// The directed edges of the triangles (a -> b, b -> c, c -> a) grouped by the vertex they
+// leave, as a compressed table: vertex v's edges are h in [start[v], start[v + 1]), running to
+// end[h] in triangle tri[h]. The edges around one edge are a vertex's handful, not a search of
+// them all. Every index must be a valid vertex.
+struct OutgoingEdges {
+  std::vector<int> start, end, tri;
+};
+OutgoingEdges outgoing_edges(const TriangleMesh& mesh);
+
 // Whether every edge is shared by exactly two consistently oriented triangles (false for a
 // triangle with a vertex index out of range).
 bool is_closed(const TriangleMesh& mesh);

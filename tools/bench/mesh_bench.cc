@@ -83,13 +83,17 @@ std::vector<Vec3> query_points(std::size_t n) {
   return p;
 }
 
-void BM_MeshQueryTree(benchmark::State& state) {
-  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
-  const std::vector<Vec3> points = query_points(4096);
+// Queries cycling through `points`, cold (no warm start).
+void query_each(benchmark::State& state, const snookie::mesh::MeshQuery& q, const std::vector<Vec3>& points) {
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(q.nearest(points[i++ & 4095]));
+    benchmark::DoNotOptimize(q.nearest(points[i++ % points.size()]));
   }
+}
+
+void BM_MeshQueryTree(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  query_each(state, q, query_points(4096));
   state.counters["triangles"] = static_cast<double>(q.mesh().triangles.size());
 }
 BENCHMARK(BM_MeshQueryTree)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
@@ -104,11 +108,7 @@ void query_by_side(benchmark::State& state, bool inside) {
   for (const Vec3& p : query_points(4 * 4096)) {
     if ((q.nearest(p).distance < 0) == inside) points.push_back(p);
   }
-  const std::size_t n = points.size();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q.nearest(points[i++ % n]));
-  }
+  query_each(state, q, points);
 }
 void BM_MeshQueryTreeOutside(benchmark::State& state) { query_by_side(state, false); }
 void BM_MeshQueryTreeInside(benchmark::State& state) { query_by_side(state, true); }
@@ -131,11 +131,7 @@ std::vector<Vec3> near_surface_points(std::size_t n) {
 
 void BM_MeshQueryTreeNearSurface(benchmark::State& state) {
   const snookie::mesh::MeshQuery& q = query_for(state.range(0));
-  const std::vector<Vec3> points = near_surface_points(4096);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q.nearest(points[i++ & 4095]));
-  }
+  query_each(state, q, near_surface_points(4096));
 }
 BENCHMARK(BM_MeshQueryTreeNearSurface)->Arg(1000)->Arg(100000)->Arg(1000000);
 
