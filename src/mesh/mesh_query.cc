@@ -56,42 +56,84 @@ double corner_angle(const Vec3& at, const Vec3& u, const Vec3& v) {
   return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
 }
 
-// Squared distances from q to a node's four child boxes into d2, and a bit mask of those
-// below `bound`. Branch-free, two boxes per SSE2 instruction where available.
-template <typename Node>
-unsigned box_distances2(const Node& node, const Vec3& q, double bound, double* d2) {
+// Squared lower bounds on the distances from q to a node's four children into d2, and a bit
+// mask of those below `bound`: for each child the larger of the distances to its axis-aligned
+// and to its oriented box. With SSE, in float, four children per instruction; otherwise in
+// double. Either way the bound never exceeds the true distance:
+// - The oriented box's float axes are orthonormal only to rounding. With A the matrix of the
+//   axes, the distance it measures is at most |A (q - x)| <= (1 + 4e-7) |q - x| for the
+//   nearest point x, which the factor kShrink more than covers.
+// - Float arithmetic: q rounded to float, the projections and the differences each round by
+//   a few units of 2^-24 of |q|_1 plus the size of the box's coordinates (at most the
+//   bounding radius, as both are relative to the centre); the margin of 8·2^-24·(|q|_1 +
+//   scale) is taken off every per-axis distance before it is squared, and the squares' own
+//   rounding is within kShrink.
+// - Each per-axis distance is capped at 1e18 so that its square cannot overflow; a capped
+//   bound is still a bound, and an unused slot is masked out by its empty box.
+// - In double, the projections' rounding is covered by the intervals' padding near the mesh
+//   and by kShrink far from it.
+constexpr double kShrink = 1 - 1e-6;
 #if defined(__SSE2__)
-  unsigned live = 0;
-  const __m128d zero = _mm_setzero_pd(), limit = _mm_set1_pd(bound);
-  __m128 lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) lo[k] = _mm_load_ps(node.lo[k]), hi[k] = _mm_load_ps(node.hi[k]);
-  for (int half = 0; half < 2; ++half) {
-    __m128d sum = zero;
-    for (int k = 0; k < 3; ++k) {
-      const __m128 l = half == 0 ? lo[k] : _mm_movehl_ps(lo[k], lo[k]);
-      const __m128 h = half == 0 ? hi[k] : _mm_movehl_ps(hi[k], hi[k]);
-      const __m128d qk = _mm_set1_pd(q[k]);
-      const __m128d d = _mm_max_pd(_mm_max_pd(_mm_sub_pd(_mm_cvtps_pd(l), qk), _mm_sub_pd(qk, _mm_cvtps_pd(h))), zero);
-      sum = _mm_add_pd(sum, _mm_mul_pd(d, d));
-    }
-    _mm_storeu_pd(d2 + 2 * half, sum);
-    live |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(sum, limit))) << (2 * half);
+struct QueryPoint {
+  __m128 q[3];
+  __m128 margin;
+  QueryPoint(const Vec3& p, double scale) {
+    for (int k = 0; k < 3; ++k) q[k] = _mm_set1_ps(static_cast<float>(p[k]));
+    margin = _mm_set1_ps(static_cast<float>(8 * std::ldexp(p.lpNorm<1>() + scale, -24)));
   }
-  return live;
+};
+template <typename Node, typename Oriented>
+unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound, double* d2) {
+  const __m128 zero = _mm_setzero_ps(), cap = _mm_set1_ps(1e18f);
+  // The distance beyond an interval [lo, hi] of a coordinate x, less the margin, in [0, cap].
+  auto beyond = [&](__m128 x, const float* lo, const float* hi) {
+    const __m128 d = _mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), x), _mm_sub_ps(x, _mm_load_ps(hi)));
+    return _mm_min_ps(_mm_max_ps(_mm_sub_ps(d, f.margin), zero), cap);
+  };
+  __m128 box = zero, oriented = zero;
+  for (int k = 0; k < 3; ++k) {
+    const __m128 d = beyond(f.q[k], node.lo[k], node.hi[k]);
+    box = _mm_add_ps(box, _mm_mul_ps(d, d));
+    __m128 pr = _mm_mul_ps(_mm_load_ps(o.axis[k][0]), f.q[0]);
+    pr = _mm_add_ps(pr, _mm_mul_ps(_mm_load_ps(o.axis[k][1]), f.q[1]));
+    pr = _mm_add_ps(pr, _mm_mul_ps(_mm_load_ps(o.axis[k][2]), f.q[2]));
+    const __m128 e = beyond(pr, o.lo[k], o.hi[k]);
+    oriented = _mm_add_ps(oriented, _mm_mul_ps(e, e));
+  }
+  const __m128 used = _mm_cmple_ps(_mm_load_ps(node.lo[0]), _mm_load_ps(node.hi[0]));
+  const __m128 sum = _mm_mul_ps(_mm_max_ps(box, oriented), _mm_set1_ps(static_cast<float>(kShrink)));
+  const __m128d s01 = _mm_cvtps_pd(sum), s23 = _mm_cvtps_pd(_mm_movehl_ps(sum, sum));
+  _mm_storeu_pd(d2, s01);
+  _mm_storeu_pd(d2 + 2, s23);
+  const __m128d limit = _mm_set1_pd(bound);
+  const auto below = static_cast<unsigned>(_mm_movemask_pd(_mm_cmplt_pd(s01, limit)) |
+                                           _mm_movemask_pd(_mm_cmplt_pd(s23, limit)) << 2);
+  return below & static_cast<unsigned>(_mm_movemask_ps(used));
+}
 #else
+struct QueryPoint {
+  Vec3 q;
+  QueryPoint(const Vec3& p, double /*scale*/) : q(p) {}
+};
+template <typename Node, typename Oriented>
+unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound, double* d2) {
+  const Vec3& q = f.q;
   unsigned live = 0;
   for (int i = 0; i < 4; ++i) {
-    double sum = 0;
+    double box = 0, oriented = 0;
     for (int k = 0; k < 3; ++k) {
       const double d = std::max(std::max(node.lo[k][i] - q[k], q[k] - node.hi[k][i]), 0.0);
-      sum += d * d;
+      box += d * d;
+      const double pr = o.axis[k][0][i] * q[0] + o.axis[k][1][i] * q[1] + o.axis[k][2][i] * q[2];
+      const double e = std::max(std::max(o.lo[k][i] - pr, pr - o.hi[k][i]), 0.0);
+      oriented += e * e;
     }
-    d2[i] = sum;
-    if (sum < bound) live |= 1U << i;
+    d2[i] = std::max(box, oriented * kShrink);
+    if (d2[i] < bound) live |= 1U << i;
   }
   return live;
-#endif
 }
+#endif
 
 // The cache lines from p on: both of a node or a triangle.
 void prefetch(const void* p, int lines = 2) {
@@ -264,6 +306,7 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
   }
   if (!normals.valid()) compute_normals();
   build_tree();
+  fit_oriented_boxes();
   if (normals.valid()) normals.get();
 }
 
@@ -406,6 +449,135 @@ void MeshQuery::build_tree() {
   }
 }
 
+namespace {
+// The columns of m made exactly orthonormal (to double rounding; the bound's factor assumes
+// it): the first kept, the last made perpendicular to it, the middle one their cross product.
+// The 3x3 eigensolver's vectors can be far from orthogonal when eigenvalues nearly repeat;
+// any orthonormal axes give a valid bound, only a less tight one. A degenerate or non-finite
+// m gives the coordinate axes.
+math::Mat3 orthonormal(const math::Mat3& m) {
+  if (!m.allFinite() || m.col(0).norm() == 0) return math::Mat3::Identity();
+  const Vec3 w = m.col(0).normalized();
+  Vec3 u = m.col(2) - m.col(2).dot(w) * w;
+  if (!(u.norm() > 1e-6)) u = w.unitOrthogonal();
+  u.normalize();
+  math::Mat3 out;
+  out << w, u.cross(w), u;
+  return out;
+}
+}  // namespace
+
+// Each child's oriented box, bottom up. A triangle's axes are its own (an edge, the normal
+// and the third between them), so that its box is the flat rectangle around it. A node's axes
+// are the eigenvectors of the covariance of its triangles' corners (the thinnest along the
+// patch's normal), from moments summed up the tree, and its intervals those of its corners'
+// projections. (Bounding a node's interval by its children's boxes instead thickens a curved
+// patch's box by its children's sag at each level: 10-15% slower queries, and the build was
+// no faster, its time being mostly the first touch of the arrays.)
+void MeshQuery::fit_oriented_boxes() {
+  // Sums over a part's corners, relative to the centre, and its slots [first, last).
+  struct Moments {
+    int first = std::numeric_limits<int>::max(), last = -1;
+    Vec3 sum = Vec3::Zero();
+    math::Mat3 second = math::Mat3::Zero();
+  };
+  const std::size_t nn = nodes_.size();
+  std::vector<Moments> moments(nn);
+  reserve_huge(oriented_, nn);
+  oriented_.resize(nn);
+  // Rounding in the projections, here and in the query's double path, is a few units of 1e-16
+  // of the distance from the centre; this padding covers it.
+  const double pad = 1e-12 * radius_;
+
+  auto fit_node = [&](std::size_t n) {
+    const Node& node = nodes_[n];
+    Oriented& o = oriented_[n];
+    Moments& total = moments[n];
+    for (int i = 0; i < 4; ++i) {
+      const int code = node.child[i];
+      if (!(node.lo[0][i] <= node.hi[0][i])) {
+        // Unused: empty, infinitely far, like the axis-aligned box.
+        for (int k = 0; k < 3; ++k) {
+          for (int j = 0; j < 3; ++j) o.axis[k][j][i] = 0;
+          o.lo[k][i] = std::numeric_limits<float>::infinity();
+          o.hi[k][i] = -std::numeric_limits<float>::infinity();
+        }
+        continue;
+      }
+      math::Mat3 axes;
+      int first, last;
+      if (code < 0) {
+        const Tri& t = tris_[static_cast<std::size_t>(~code)];
+        for (const Vec3* v : {&t.a, &t.b, &t.c}) {
+          const Vec3 x = *v - center_;
+          total.sum += x;
+          total.second.noalias() += x * x.transpose();
+        }
+        const Vec3 u = (t.b - t.a).normalized(), nrm = (t.b - t.a).cross(t.c - t.a).normalized();
+        axes << u, nrm.cross(u), nrm;
+        first = ~code, last = ~code + 1;
+      } else {
+        const Moments& m = moments[static_cast<std::size_t>(code)];
+        total.sum += m.sum;
+        total.second += m.second;
+        const double count = 3.0 * (m.last - m.first);
+        const Vec3 mean = m.sum / count;
+        Eigen::SelfAdjointEigenSolver<math::Mat3> eig;
+        eig.computeDirect(m.second / count - mean * mean.transpose());
+        axes = eig.eigenvectors();
+        first = m.first, last = m.last;
+      }
+      total.first = std::min(total.first, first), total.last = std::max(total.last, last);
+      axes = orthonormal(axes);
+      // The axes as the query reads them, in float; the intervals are taken along those.
+      math::Mat3 a;
+      for (int k = 0; k < 3; ++k) {
+        for (int j = 0; j < 3; ++j) {
+          o.axis[k][j][i] = static_cast<float>(axes(j, k));
+          a(k, j) = o.axis[k][j][i];
+        }
+      }
+      Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+      for (int s = first; s < last; ++s) {
+        const Tri& t = tris_[static_cast<std::size_t>(s)];
+        for (const Vec3* v : {&t.a, &t.b, &t.c}) {
+          const Vec3 pr = a * (*v - center_);
+          lo = lo.cwiseMin(pr), hi = hi.cwiseMax(pr);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        o.lo[k][i] = round_down(lo[k] - pad), o.hi[k][i] = round_up(hi[k] + pad);
+      }
+    }
+  };
+  // The nodes come after their parents and each subtree is a run of consecutive indices, so
+  // a pass from the back meets every child before its parent. A large mesh's root children's
+  // subtrees (about half the nodes) are fitted on a second thread.
+  std::size_t cut = 1;
+  std::future<void> later;
+  if (tris_.size() >= kParallelTriangles && nn > 1) {
+    std::vector<std::size_t> starts;
+    for (int code : nodes_[0].child) {
+      if (code > 0) starts.push_back(static_cast<std::size_t>(code));
+    }
+    std::sort(starts.begin(), starts.end());
+    if (starts.size() >= 2) {
+      cut = starts[starts.size() / 2];
+      try {
+        later = std::async(std::launch::async, [&, cut] {
+          for (std::size_t n = nn; n-- > cut;) fit_node(n);
+        });
+      } catch (const std::system_error&) {
+        cut = 1;
+      }
+    }
+  }
+  if (!later.valid()) cut = nn;
+  for (std::size_t n = cut; n-- > 1;) fit_node(n);
+  if (later.valid()) later.get();
+  if (nn > 0) fit_node(0);
+}
+
 // A node's part split, largest piece first, until there are four pieces or every piece is one
 // triangle: the tree is as shallow and its nodes as full as the splits allow. Returns how many
 // pieces, in memory order, so that a node's triangles are neighbours in tris_.
@@ -482,6 +654,12 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
   return r;
 }
 
+std::size_t MeshQuery::memory_bytes() const {
+  return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) + tris_.size() * sizeof(Tri) +
+         slot_of_.size() * sizeof(int) + face_normal_.size() * sizeof(Vec3) +
+         edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3);
+}
+
 NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }
 
 NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
@@ -517,6 +695,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   int top = 0;
   stack[top++] = {0, 0.0};
   const Vec3 q = p - center_;
+  const QueryPoint fq(q, 2 * radius_);
   while (top > 0) {
     const Entry e = stack[--top];
     if (e.d2 >= best2) continue;
@@ -525,10 +704,12 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
       continue;
     }
     const Node& node = nodes_[static_cast<std::size_t>(e.code)];
-    // Squared distances from q to the four boxes (infinite for an unused slot), in double from
-    // the float bounds, which convert exactly; and which of them are nearer than the best.
+    const Oriented& o = oriented_[static_cast<std::size_t>(e.code)];
+    // Lower bounds on the squared distances from q to the four children (infinite for an unused
+    // slot), in double from the float boxes, which convert exactly; and which of them are
+    // nearer than the best.
     double d2[4];
-    const unsigned live = box_distances2(node, q, best2, d2);
+    const unsigned live = child_distances2(node, o, fq, best2, d2);
     if (live == 0) continue;
     // Those children, pushed farthest first (an insertion sort of at most four, in place on
     // the stack) so that the nearest is popped next.
@@ -540,7 +721,8 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
       if (code < 0) {
         prefetch(&tris_[static_cast<std::size_t>(~code)]);
       } else {
-        prefetch(&nodes_[static_cast<std::size_t>(code)]);
+        prefetch(&nodes_[static_cast<std::size_t>(code)], sizeof(Node) / 64);
+        prefetch(&oriented_[static_cast<std::size_t>(code)], sizeof(Oriented) / 64);
         if (node.leaf[i] >= 0) {
           // Up to four triangles, up to the end of the array: the lines they span.
           const auto first = static_cast<std::size_t>(node.leaf[i]);

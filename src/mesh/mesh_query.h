@@ -1,7 +1,9 @@
-// Nearest point on a triangle mesh, in double precision: a bounding-volume hierarchy of
-// axis-aligned boxes over the triangles (four children per node, float boxes rounded outwards,
-// split by the binned surface-area heuristic), built once, walked nearest-child-first with the
-// best distance so far pruning boxes; the triangle tests and the answer are in double. For a closed mesh the distance is signed (negative inside),
+// Nearest point on a triangle mesh, in double precision: a bounding-volume hierarchy over the
+// triangles (four children per node, split by the binned surface-area heuristic), each child
+// bounded by a float axis-aligned box and a float oriented box (its thin side along the
+// patch's normal), built once, walked nearest-child-first with the best distance so far
+// pruning children; the bounds only ever underestimate a distance, the triangle tests and the
+// answer are in double. For a closed mesh the distance is signed (negative inside),
 // the sign taken from the angle-weighted pseudo-normal of the face, edge or vertex the nearest
 // point lies on (Bærentzen and Aanæs, "Signed distance computation using the angle weighted
 // pseudonormal", IEEE TVCG 11(3), 2005). Bullet's own mesh distances are unsigned, flip the
@@ -63,6 +65,8 @@ class MeshQuery {
   const math::Vec3& bounding_center() const { return center_; }
   double bounding_radius() const { return radius_; }
   std::size_t node_count() const { return nodes_.size(); }
+  // The memory the query holds besides the mesh: tree, triangle copies, pseudo-normals [bytes].
+  std::size_t memory_bytes() const;
 
  private:
   // Four children per node, their boxes side by side so that one pass computes all four box
@@ -78,6 +82,16 @@ class MeshQuery {
     int child[4];
     int leaf[4];
   };
+  // Each node's children also have oriented boxes, in a parallel array: three float axes
+  // (orthonormal up to rounding; axis k, component j, child i in axis[k][j][i]) and the
+  // interval of the child's corners' projections on each, rounded outwards and padded. Far
+  // from a curved surface, the thin side of a patch's oriented box bounds the distance far
+  // more tightly than its axis-aligned box; a child's bound is the larger of the two.
+  struct alignas(64) Oriented {
+    float axis[3][3][4];
+    float lo[3][4];
+    float hi[3][4];
+  };
   // The triangle's index rides along with its corners: when a triangle becomes the nearest so
   // far, its pseudo-normals are fetched at once, and are in cache when the walk ends.
   struct Tri {
@@ -90,6 +104,7 @@ class MeshQuery {
   struct Range;
   void compute_normals();
   void build_tree();
+  void fit_oriented_boxes();
   static int split_node(std::vector<BuildItem>& items, const Range& whole, Range* parts);
   static int build(std::vector<Node>& nodes, int& levels, std::vector<BuildItem>& items,
                    const Range& range, int level);
@@ -98,6 +113,7 @@ class MeshQuery {
 
   std::shared_ptr<const TriangleMesh> mesh_;
   std::vector<Node> nodes_;      // nodes_[0] is the root
+  std::vector<Oriented> oriented_;  // per node
   std::vector<Tri> tris_;        // triangles in slot (tree) order
   std::vector<int> slot_of_;     // triangle index -> slot
   // Pseudo-normals, per triangle index: face, then edges 0..2; per vertex.

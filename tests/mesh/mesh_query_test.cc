@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "mesh/shapes.h"
 #include "world/nearest_surface.h"
@@ -237,6 +238,89 @@ TEST(MeshQuery, ExtentsBeyondTheFloatAreaRangeStillBuildAndAnswerExactly) {
       const NearestPoint got = q.nearest(p);
       ASSERT_NEAR(got.distance, ref.distance, 1e-12) << far << " " << p.transpose();
       EXPECT_NEAR((got.point - ref.point).norm(), 0, 1e-12) << far;
+    }
+  }
+}
+
+// A flat open square of n x n cells in the z = 0 plane, its inner vertices jittered in the
+// plane so that no two triangles are alike.
+TriangleMesh flat_grid(int n) {
+  TriangleMesh m;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const bool inner = i > 0 && i < n && j > 0 && j < n;
+      m.vertices.emplace_back((i + (inner ? jitter(rng) : 0)) / n - 0.5, (j + (inner ? jitter(rng) : 0)) / n - 0.5, 0);
+    }
+  }
+  auto at = [&](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  return m;
+}
+
+// The tree's bounds are float boxes, axis-aligned and oriented (an oriented box of a flat
+// patch has no thickness at all), computed in float at query time: they must never exceed a
+// true distance, or the nearest triangle would be pruned. Where rounding matters most — a
+// flat mesh, a tiny one, one far from the origin — and at points where the distance is zero
+// (vertices, points on faces), barely above the surface, and very far away (beyond the
+// float range of a squared distance), the smallest squared distance must be brute force's,
+// to the bit.
+TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
+  struct Case {
+    const char* name;
+    bool flat;
+    double scale;
+    Vec3 offset;
+  };
+  const Case cases[] = {{"lumpy", false, 1, Vec3::Zero()},
+                        {"flat", true, 1, Vec3::Zero()},
+                        {"tiny lumpy", false, 1e-6, Vec3::Zero()},
+                        {"lumpy far off", false, 1, Vec3(3e5, -2e5, 1e5)},
+                        {"small flat far off", true, 0.01, Vec3(1e4, 1e4, -5e3)}};
+  for (const Case& c : cases) {
+    TriangleMesh m = c.flat ? flat_grid(24) : lumpy(3);
+    for (Vec3& v : m.vertices) v = c.offset + c.scale * v;
+    classify(m);
+    const auto mesh = shared(m);
+    const MeshQuery q(mesh);
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(0, 1), s(-1, 1);
+    std::vector<Vec3> points;
+    for (int i = 0; i < 300; ++i) {
+      const auto& t = m.triangles[static_cast<std::size_t>(i * 7) % m.triangles.size()];
+      const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
+      const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
+      const Vec3& d = m.vertices[static_cast<std::size_t>(t[2])];
+      const double x = u(rng), y = u(rng) * (1 - x);
+      const Vec3 on_face = a + x * (b - a) + y * (d - a);
+      const Vec3 dir = Vec3(s(rng), s(rng), s(rng)).normalized();
+      points.push_back(a);                                       // a vertex
+      points.push_back(a + 1e-4 * c.scale * dir);                // near one, where the
+      points.push_back(a + 1e-6 * c.scale * dir);                // triangles around it are
+                                                                 // nearly equally far
+      points.push_back(on_face);                                 // on a face
+      points.push_back(on_face + 1e-9 * c.scale * dir);          // barely off it
+      points.push_back(on_face + 1e-6 * c.scale * dir);
+      points.push_back(c.offset + 1.6 * c.scale * Vec3(s(rng), s(rng), s(rng)));  // anywhere
+      points.push_back(c.offset + 1e3 * c.scale * dir);          // far
+      points.push_back(1e20 * dir);                              // beyond float squares
+    }
+    for (const Vec3& p : points) {
+      double best2 = std::numeric_limits<double>::infinity();
+      for (const auto& t : m.triangles) {
+        const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
+        const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
+        const Vec3& d = m.vertices[static_cast<std::size_t>(t[2])];
+        best2 = std::min(best2, (p - closest_point_on_triangle(p, a, b, d).point).squaredNorm());
+      }
+      const NearestPoint got = q.nearest(p);
+      ASSERT_EQ((p - got.point).squaredNorm(), best2) << c.name << " at " << p.transpose();
     }
   }
 }

@@ -174,10 +174,13 @@ BENCHMARK(BM_MeshQueryBruteForce)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(10000
 // Building the tree and pseudo-normals for a loaded mesh.
 void BM_MeshTreeBuild(benchmark::State& state) {
   const auto mesh = std::make_shared<const TriangleMesh>(lumpy_sphere(rings_for(state.range(0))));
+  std::size_t bytes = 0;
   for (auto _ : state) {
     snookie::mesh::MeshQuery q(mesh);
+    bytes = q.memory_bytes();
     benchmark::DoNotOptimize(q.node_count());
   }
+  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
 }
 BENCHMARK(BM_MeshTreeBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
