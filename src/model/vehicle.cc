@@ -80,6 +80,14 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
     thermistors.push_back(spec.thermistor);
   }
   v.thermistors = sensors::ThermistorBank::from(thermistors);
+  for (size_t start = 0; start < v.sensors.size(); start += flow::kBatch) {
+    Vehicle::SensorBatch& batch = v.sensor_batches.emplace_back();
+    for (size_t k = 0; k < static_cast<size_t>(flow::kBatch); ++k) {
+      const Sensor& s = v.sensors[start + k < v.sensors.size() ? start + k : start];
+      batch.position_N.row(static_cast<Eigen::Index>(k)) = s.position_N.transpose();
+      batch.direction.row(static_cast<Eigen::Index>(k)) = s.direction.transpose();
+    }
+  }
   return v;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/autopilot.h"
+#include "flow/dipole.h"
 #include "hydro/added_mass.h"
 #include "hydro/drag.h"
 #include "math/rotation.h"
@@ -74,6 +75,12 @@ struct Vehicle {
   Eigen::Matrix<double, 6, Eigen::Dynamic> thruster_matrix;
   std::vector<Sensor> sensors;
   sensors::ThermistorBank thermistors;  // the sensors' thermistors, vectorised
+  // The sensors' positions relative to N and directions, in body axes, flow::kBatch at a time
+  // as the flow stage reads them; a partial last batch repeats its first sensor.
+  struct SensorBatch {
+    flow::PointBatch position_N, direction;
+  };
+  std::vector<SensorBatch> sensor_batches;
 };
 
 // A sensor's position and preferred direction from its spherical angles on a nose of radius a.

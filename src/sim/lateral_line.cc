@@ -35,16 +35,13 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
   d.sensor_plane_distance.resize(n);
   const math::Mat3 R = d.q_WB.toRotationMatrix();
   using Column = Eigen::Array<double, flow::kBatch, 1>;
-  // The sensors in batches of flow::kBatch, structure of arrays on the stack; a partial last
-  // batch repeats its first sensor and discards the copies.
+  // The sensors in batches of flow::kBatch, structure of arrays, packed with the vehicle; a
+  // partial last batch repeats its first sensor and discards the copies.
   for (Eigen::Index start = 0; start < n; start += flow::kBatch) {
     const Eigen::Index count = std::min<Eigen::Index>(flow::kBatch, n - start);
-    flow::PointBatch p_N, s_N;  // body axes
-    for (int k = 0; k < flow::kBatch; ++k) {
-      const model::Sensor& s = v.sensors[static_cast<size_t>(start + (k < count ? k : 0))];
-      p_N.row(k) = s.position_N.transpose();
-      s_N.row(k) = s.direction.transpose();
-    }
+    const model::Vehicle::SensorBatch& batch = v.sensor_batches[static_cast<size_t>(start / flow::kBatch)];
+    const flow::PointBatch& p_N = batch.position_N;  // body axes
+    const flow::PointBatch& s_N = batch.direction;
     // World positions r = N + R p and directions R s, a row of R at a time.
     flow::PointBatch r_W, s_W, flow;
     for (int i = 0; i < 3; ++i) {

@@ -114,6 +114,44 @@ start: {position: [1, -2, -5], heading_deg: 30, velocity: [0.1, 0, 0]}
   RecordProperty("open_water_slip_m_s", std::to_string(d.sensor_speed[0]));
 }
 
+// The flow stage reads the sensors a batch of eight at a time; with 3 or 11 sensors (a partial
+// batch, a full one and a partial one) every sensor still reads its own free slip
+// (3/2)|V| sin θ, θ between its own normal and V, and its own direction's share of it.
+TEST(LateralLine, SensorCountsThatAreNotABatchReadEachSensorsOwnSlip) {
+  const model::Model base = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -5], heading_deg: 20, velocity: [0.1, 0.02, -0.01]}
+)");
+  for (const int count : {3, 11}) {
+    model::Model m = base;
+    model::VehicleParams params = base.vehicle.params;
+    params.sensors.clear();
+    for (int i = 0; i < count; ++i) {
+      model::SensorSpec spec = base.vehicle.params.sensors[static_cast<size_t>(i % 8)];
+      spec.name = std::to_string(i);
+      spec.polar = (20.0 + 6.0 * i) * kPi / 180;
+      spec.azimuth = (10.0 + 33.0 * i) * kPi / 180;
+      params.sensors.push_back(spec);
+    }
+    model::finalize(m, params);
+    Data d = make_data(m);
+    const math::Quat q_WB = d.q_WB;
+    step(m, d);
+    const Vec3 V = d.v_WN;
+    ASSERT_EQ(d.sensor_speed.size(), count);
+    for (int i = 0; i < count; ++i) {
+      const double th = (20.0 + 6.0 * i) * kPi / 180, ph = (10.0 + 33.0 * i) * kPi / 180;
+      const Vec3 n = q_WB * Vec3(std::cos(th), std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph));
+      const Vec3 s = q_WB * Vec3(-std::sin(th), std::cos(th) * std::cos(ph), std::cos(th) * std::sin(ph));
+      // Potential flow past a sphere: the surface velocity relative to the sphere is
+      // (3/2)(n × V) × n; the sensor reads its component along s (eq 7), here -(3/2) V·s.
+      const double expected = -1.5 * V.dot(s);
+      EXPECT_NEAR(d.sensor_speed[i], expected, 1e-13) << count << " sensors, sensor " << i;
+      EXPECT_LE(std::abs(d.sensor_speed[i]), 1.5 * V.norm() * n.cross(V.normalized()).norm() + 1e-13);
+    }
+  }
+}
+
 // Under thrust the speed changes, and each step's reading is the free slip (3/2)|V| sin θ_i for
 // the nose velocity V of that step, θ_i the angle between the sensor's normal and V.
 TEST(LateralLine, OpenWaterSlipFollowsTheNoseSpeed) {
