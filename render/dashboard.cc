@@ -149,25 +149,40 @@ void shade_obstacle_sections(Canvas& canvas, const Plot& plot, const model::Mode
   }
 }
 
+struct DashboardAnimator::Parts {
+  std::vector<TimeSeries> series;
+  Layout layout;
+  std::vector<double> path[3][2];  // per path plane, its horizontal and vertical coordinates
+  std::vector<Rgba> colors;        // per sample, its phase's
+};
+
 DashboardAnimator::DashboardAnimator(const RunRecord& run, const DashboardOptions& o)
     : run_(run), options_(o), background_(o.width, o.height, {246, 247, 249, 255}) {
-  const std::vector<TimeSeries> series = time_series(run);
-  draw_axes(background_, run, layout(run, o, series), series, std::clamp(o.height / 75, 10, 16));
+  auto parts = std::make_unique<Parts>();
+  parts->series = time_series(run);
+  parts->layout = layout(run, o, parts->series);
+  for (int p = 0; p < 3; ++p) {
+    for (int k = 0; k < 2; ++k) parts->path[p][k] = coordinate(run, kPlanes[p][k]);
+  }
+  for (size_t i = 0; i < run.samples(); ++i) parts->colors.push_back(phase_color(run.phase(i)));
+  draw_axes(background_, run, parts->layout, parts->series, std::clamp(o.height / 75, 10, 16));
+  parts_ = std::move(parts);
 }
+
+DashboardAnimator::~DashboardAnimator() = default;
 
 Image DashboardAnimator::frame(double t_until) const {
   Image img = background_;
   Canvas c(img);
-  const std::vector<TimeSeries> series = time_series(run_);
-  const Layout l = layout(run_, options_, series);
+  const std::vector<TimeSeries>& series = parts_->series;
+  const Layout& l = parts_->layout;
   const size_t n = run_.index_at(t_until) + 1;
   const std::vector<double> t = head(run_.trajectory.column("t_s"), n);
+  const std::vector<Rgba> colors(parts_->colors.begin(), parts_->colors.begin() + static_cast<long>(n));
   for (int p = 0; p < 3; ++p) {
     const Panel& pn = l.panels[static_cast<size_t>(p)];
     Plot plot(c, pn.area, pn.x, pn.y);
-    const std::vector<double> x = head(coordinate(run_, kPlanes[p][0]), n), y = head(coordinate(run_, kPlanes[p][1]), n);
-    std::vector<Rgba> colors;
-    for (size_t i = 0; i < n; ++i) colors.push_back(phase_color(run_.phase(i)));
+    const std::vector<double> x = head(parts_->path[p][0], n), y = head(parts_->path[p][1], n);
     plot.series(x, y, colors, 2.0);
     plot.marker(x.back(), y.back(), kNow, 4);
   }

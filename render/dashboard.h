@@ -3,6 +3,7 @@
 // traces for the drag-rig figures. CPU-drawn: they need no GL backend.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,16 +26,20 @@ struct DashboardOptions {
 // those of the whole run, so video frames do not jump.
 Image dashboard(const RunRecord& run, double t_until, const DashboardOptions& options = {});
 
-// Frames of the dashboard: the axes and obstacle sections are drawn once.
+// Frames of the dashboard: the axes and obstacle sections are drawn once, and the series,
+// their layout and the path's coordinates and colours are computed once.
 class DashboardAnimator {
  public:
   DashboardAnimator(const RunRecord& run, const DashboardOptions& options);
+  ~DashboardAnimator();
   Image frame(double t_until) const;
 
  private:
+  struct Parts;
   const RunRecord& run_;
   DashboardOptions options_;
   Image background_;
+  std::unique_ptr<const Parts> parts_;
 };
 
 // Fig. 9: the top view of the path coloured by phase, the obstacles' sections at the start
