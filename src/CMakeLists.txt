@@ -20,6 +20,7 @@ add_library(snookie_core STATIC
   mesh/binary_stl.cc
   mesh/fd_io.cc
   mesh/huge_pages.cc
+  mesh/import_child.cc
   mesh/mesh_loader.cc
   mesh/mesh_query.cc
   mesh/mesh_writer.cc

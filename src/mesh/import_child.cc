@@ -1,0 +1,240 @@
+#include "mesh/import_child.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+#include "mesh/fd_io.h"
+#include "world/input_error.h"
+
+namespace snookie::mesh {
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& message) {
+  throw world::InputError(file, 0, 0, "", message);
+}
+
+// The stream is a sequence of records, each a one-byte tag and a 64-bit count:
+//   'M' n: a mesh of at most n vertices follows (so that the reader can reserve)
+//   'V' n: n vertices, 3 floats each, in the importer's single precision (converted exactly)
+//   'T' n: n triangles, 3 int32 each, indices counted across meshes
+//   'E' n: an error message of n bytes; the end
+//   'D' 0: done
+// Both ends are this process's code on this machine, so the byte order is the native one.
+struct RecordHeader {
+  char tag;
+  std::uint64_t count;
+};
+
+bool write_record(int fd, char tag, std::uint64_t count, const void* data, std::size_t size) {
+  return write_all(fd, &tag, 1) && write_all(fd, &count, sizeof count) &&
+         (size == 0 || write_all(fd, data, size));
+}
+
+constexpr std::size_t kChunk = 1 << 15;  // vertices or triangles per record
+
+// The child's whole life: run the importer, stream what it hands over, and leave through
+// _exit, which runs no atexit handlers or static destructors of the parent's copy.
+[[noreturn]] void child_main(int fd, const std::function<void(MeshStreamWriter&)>& import) {
+  // A fault dies of its signal, for the parent to name: the handlers the parent installed (a
+  // crash reporter, a sanitizer's, a fuzzer's) must not run in the child.
+  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
+  std::string error;
+  try {
+    MeshStreamWriter out(fd);
+    import(out);
+    out.flush();
+    ::_exit(write_record(fd, 'D', 0, nullptr, 0) ? 0 : 3);
+  } catch (const ImportError& e) {
+    error = e.what();
+  } catch (const std::exception& e) {
+    error = std::string("cannot read the mesh: ") + e.what();
+  } catch (...) {
+    error = "cannot read the mesh: the importer threw an unknown exception";
+  }
+  ::_exit(write_record(fd, 'E', error.size(), error.data(), error.size()) ? 0 : 3);
+}
+
+// The child and our end of its pipe; the child is killed and reaped if the parent leaves early
+// (an exception while reading), so that no zombie is left behind.
+class Child {
+ public:
+  Child(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() {
+    close_pipe();
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      (void)wait();
+    }
+  }
+  int fd() const { return fd_; }
+  void kill() {
+    if (pid_ > 0) ::kill(pid_, SIGKILL);
+  }
+  void close_pipe() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  // The child's wait status, once; -1 if it cannot be had (SIGCHLD ignored, say).
+  int wait() {
+    int status = 0;
+    pid_t r;
+    do {
+      r = ::waitpid(pid_, &status, 0);
+    } while (r < 0 && errno == EINTR);
+    pid_ = -1;
+    return r < 0 ? -1 : status;
+  }
+
+ private:
+  pid_t pid_;
+  int fd_;
+};
+
+}  // namespace
+
+MeshStreamWriter::MeshStreamWriter(int fd) : fd_(fd) {
+  verts_.reserve(3 * kChunk);
+  tris_.reserve(3 * kChunk);
+}
+
+void MeshStreamWriter::begin_mesh(std::size_t vertices) {
+  flush();
+  send('M', vertices, nullptr, 0);
+}
+
+void MeshStreamWriter::vertex(float x, float y, float z) {
+  if (!tris_.empty()) flush();
+  verts_.insert(verts_.end(), {x, y, z});
+  ++vertices_;
+  if (verts_.size() >= 3 * kChunk) flush();
+}
+
+void MeshStreamWriter::triangle(const std::array<int, 3>& t) {
+  if (!verts_.empty()) flush();
+  tris_.insert(tris_.end(), t.begin(), t.end());
+  ++triangles_;
+  if (tris_.size() >= 3 * kChunk) flush();
+}
+
+void MeshStreamWriter::flush() {
+  if (!verts_.empty()) send('V', verts_.size() / 3, verts_.data(), verts_.size() * sizeof(float));
+  if (!tris_.empty()) send('T', tris_.size() / 3, tris_.data(), tris_.size() * sizeof(std::int32_t));
+  verts_.clear();
+  tris_.clear();
+}
+
+void MeshStreamWriter::send(char tag, std::uint64_t count, const void* data, std::size_t size) {
+  // The parent stopped reading (it threw, or was interrupted): nothing left to do.
+  if (!write_record(fd_, tag, count, data, size)) ::_exit(3);
+}
+
+TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
+                             const std::function<void(MeshStreamWriter&)>& import) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    fail(file, fmt::format("cannot start the mesh importer: pipe: {}", std::strerror(errno)));
+  }
+  // A larger pipe means fewer switches between the two processes for a large mesh (Linux;
+  // the default 64 KiB works too).
+#ifdef F_SETPIPE_SZ
+  (void)::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
+#endif
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    const int err = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    fail(file, fmt::format("cannot start the mesh importer: fork: {}", std::strerror(err)));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(fds[1], import);
+  }
+  ::close(fds[1]);
+  Child child(pid, fds[0]);
+
+  // Every read waits at most until the import's deadline; a child that has not sent the whole
+  // mesh by then is killed.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limits.import_timeout));
+  bool timed_out = false;
+  auto read = [&](void* data, std::size_t size) {
+    const ReadStatus r = read_all_before(child.fd(), data, size, deadline);
+    timed_out = r == ReadStatus::kTimedOut;
+    return r == ReadStatus::kDone;
+  };
+  TriangleMesh mesh;
+  std::vector<float> buffer;
+  RecordHeader h{};
+  bool done = false;
+  std::string error;
+  while (!done && read(&h.tag, 1) && read(&h.count, sizeof h.count)) {
+    switch (h.tag) {
+      case 'M':
+        // A reservation only, never more than the limit allows.
+        mesh.vertices.reserve(mesh.vertices.size() + std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
+        continue;
+      case 'V': {
+        if (h.count > (1U << 20)) break;
+        buffer.resize(3 * h.count);
+        if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
+        for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
+        continue;
+      }
+      case 'T': {
+        if (h.count > (1U << 20) || mesh.triangles.size() + h.count > limits.max_triangles) break;
+        const std::size_t at = mesh.triangles.size();
+        mesh.triangles.resize(at + h.count);  // std::array<int, 3> is three packed ints
+        if (!read(mesh.triangles.data() + at, h.count * sizeof(mesh.triangles[0]))) break;
+        continue;
+      }
+      case 'E':
+        if (h.count > (1U << 16)) break;
+        error.resize(h.count);
+        if (!read(error.data(), error.size())) break;
+        fail(file, error);
+      case 'D':
+        done = true;
+        continue;
+      default:
+        break;
+    }
+    break;  // a record that makes no sense: treated like the child's end
+  }
+  if (timed_out) {
+    child.kill();
+    fail(file, fmt::format("the mesh importer (assimp) did not finish the file within {:g} s; "
+                           "expected a file it can read (a malformed file can make it loop)",
+                           limits.import_timeout));
+  }
+  child.close_pipe();
+  const int status = child.wait();
+  if (done) return mesh;
+  if (status >= 0 && WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    const char* abbrev = ::sigabbrev_np(sig);  // glibc: "ABRT" for SIGABRT
+    fail(file, fmt::format("the mesh importer (assimp) crashed on the file, killed by signal {} "
+                           "(SIG{}); expected a file it can read",
+                           sig, abbrev ? abbrev : "?"));
+  }
+  if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    fail(file, fmt::format("the mesh importer (assimp) failed on the file, exit status {}; "
+                           "expected a file it can read",
+                           WEXITSTATUS(status)));
+  }
+  fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
+}
+
+}  // namespace snookie::mesh
