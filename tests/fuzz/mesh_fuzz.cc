@@ -2,15 +2,18 @@
 // byte picks the file's extension (obj, stl, ply, off, gltf, glb), the rest is the file, written
 // to a scratch file and read by mesh::load_mesh, which runs assimp in a forked child. Loading
 // must end in a mesh or an InputError (an importer that aborts is one); a loaded mesh then gets
-// its tree built and a few queries, which must return finite distances.
+// its tree built and a few queries, which must return finite distances equal to trying every
+// triangle.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -55,6 +58,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                          snookie::math::Vec3(c - snookie::math::Vec3(0, 2 * r, r))}) {
       const snookie::mesh::NearestPoint n = q.nearest(p);
       if (!std::isfinite(n.distance) || n.triangle < 0) std::abort();
+      // The tree's float bounds must never prune the nearest triangle: the same smallest
+      // squared distance as trying every triangle, to the bit.
+      double best2 = std::numeric_limits<double>::infinity();
+      for (const auto& t : mesh->triangles) {
+        const auto& v = mesh->vertices;
+        const snookie::math::Vec3 x = snookie::mesh::closest_point_on_triangle(
+            p, v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]).point;
+        best2 = std::min(best2, (p - x).squaredNorm());
+      }
+      if ((p - n.point).squaredNorm() != best2) std::abort();
     }
   } catch (const snookie::world::InputError&) {
   }
