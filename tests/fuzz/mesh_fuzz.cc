@@ -6,14 +6,12 @@
 // triangle.
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -60,14 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!std::isfinite(n.distance) || n.triangle < 0) std::abort();
       // The tree's float bounds must never prune the nearest triangle: the same smallest
       // squared distance as trying every triangle, to the bit.
-      double best2 = std::numeric_limits<double>::infinity();
-      for (const auto& t : mesh->triangles) {
-        const auto& v = mesh->vertices;
-        const snookie::math::Vec3 x = snookie::mesh::closest_point_on_triangle(
-            p, v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]).point;
-        best2 = std::min(best2, (p - x).squaredNorm());
-      }
-      if ((p - n.point).squaredNorm() != best2) std::abort();
+      if ((p - n.point).squaredNorm() != snookie::mesh::smallest_distance2_brute_force(*mesh, p)) std::abort();
     }
   } catch (const snookie::world::InputError&) {
   }

@@ -171,13 +171,7 @@ TEST(MeshQuery, LargeTreeFindsTheSameSmallestDistanceAsBruteForce) {
       const Vec3& v = mesh->vertices[static_cast<std::size_t>(i) * 37 % mesh->vertices.size()];
       p = v + 1e-4 * Vec3(u(rng), u(rng), u(rng));
     }
-    double best2 = std::numeric_limits<double>::infinity();
-    for (const auto& t : mesh->triangles) {
-      const Vec3& a = mesh->vertices[static_cast<std::size_t>(t[0])];
-      const Vec3& b = mesh->vertices[static_cast<std::size_t>(t[1])];
-      const Vec3& c = mesh->vertices[static_cast<std::size_t>(t[2])];
-      best2 = std::min(best2, (p - closest_point_on_triangle(p, a, b, c).point).squaredNorm());
-    }
+    const double best2 = smallest_distance2_brute_force(*mesh, p);
     const NearestPoint got = q.nearest(p);
     ASSERT_EQ(std::abs(got.distance), std::sqrt(best2)) << p.transpose();
     if (i < 40) {
@@ -312,15 +306,8 @@ TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
       points.push_back(1e20 * dir);                              // beyond float squares
     }
     for (const Vec3& p : points) {
-      double best2 = std::numeric_limits<double>::infinity();
-      for (const auto& t : m.triangles) {
-        const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
-        const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
-        const Vec3& d = m.vertices[static_cast<std::size_t>(t[2])];
-        best2 = std::min(best2, (p - closest_point_on_triangle(p, a, b, d).point).squaredNorm());
-      }
       const NearestPoint got = q.nearest(p);
-      ASSERT_EQ((p - got.point).squaredNorm(), best2) << c.name << " at " << p.transpose();
+      ASSERT_EQ((p - got.point).squaredNorm(), smallest_distance2_brute_force(m, p)) << c.name << " at " << p.transpose();
     }
   }
 }

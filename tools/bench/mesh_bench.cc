@@ -159,13 +159,7 @@ void BM_MeshQueryBruteForce(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Vec3& p = points[i++ & 4095];
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& t : m.triangles) {
-      const snookie::mesh::TrianglePoint tp = snookie::mesh::closest_point_on_triangle(
-          p, m.vertices[static_cast<std::size_t>(t[0])], m.vertices[static_cast<std::size_t>(t[1])],
-          m.vertices[static_cast<std::size_t>(t[2])]);
-      best = std::min(best, (p - tp.point).squaredNorm());
-    }
+    const double best = snookie::mesh::smallest_distance2_brute_force(m, p);
     benchmark::DoNotOptimize(best);
   }
 }
