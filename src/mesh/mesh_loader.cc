@@ -102,22 +102,17 @@ struct MeshSink {
   void triangle(const std::array<int, 3>& t) { mesh.triangles.push_back(t); }
 };
 
-// Places the collected mesh and prepares it.
+// Names the collected mesh after its file, places it and prepares it.
 TriangleMesh finish_mesh(TriangleMesh mesh, const std::string& file, const MeshPlacement& placement,
                          const MeshLimits& limits) {
+  mesh.source = file;
+  mesh.name = fs::path(file).filename().string();
   if (mesh.triangles.empty()) fail(file, "the file has no triangles; expected a triangle mesh");
   validate(mesh, limits);  // before placing, so that messages show the file's own coordinates
   const Vec3 s = placement.unit * placement.scale;
   const math::Mat3 R = placement.rotation.toRotationMatrix();
   for (Vec3& v : mesh.vertices) v = placement.position + R * s.cwiseProduct(v);
   prepare(mesh, limits);
-  return mesh;
-}
-
-TriangleMesh empty_mesh_for(const std::string& file) {
-  TriangleMesh mesh;
-  mesh.source = file;
-  mesh.name = fs::path(file).filename().string();
   return mesh;
 }
 
@@ -180,16 +175,10 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
   refuse_known_hangs(file_head(file), name);
   if (has_stl_extension(file)) {
     if (std::optional<TriangleMesh> stl = read_binary_stl(file, limits)) {
-      TriangleMesh mesh = empty_mesh_for(name);
-      mesh.vertices = std::move(stl->vertices);
-      mesh.triangles = std::move(stl->triangles);
-      return finish_mesh(std::move(mesh), name, placement, limits);
+      return finish_mesh(std::move(*stl), name, placement, limits);
     }
   }
-  TriangleMesh mesh = empty_mesh_for(name);
-  TriangleMesh read = import_in_child(name, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, name, limits); });
-  mesh.vertices = std::move(read.vertices);
-  mesh.triangles = std::move(read.triangles);
+  TriangleMesh mesh = import_in_child(name, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, name, limits); });
   return finish_mesh(std::move(mesh), name, placement, limits);
 }
 
@@ -207,7 +196,7 @@ TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std
     fail(name, std::string("cannot read the mesh: ") + e.what());
   }
   if (!scene) fail(name, no_scene_message(importer));
-  TriangleMesh mesh = empty_mesh_for(name);
+  TriangleMesh mesh;
   MeshSink sink{mesh};
   try {
     if (scene->mRootNode) collect(*scene, *scene->mRootNode, aiMatrix4x4(), sink, limits);
