@@ -36,9 +36,10 @@ double hull_clearance(const model::Model& m, const Data& d, double bound) {
       const double lower = (centre + s * axis - b.center).norm() - b.radius - v.params.radius;
       if (lower > best + kSlack) continue;
     }
+    int hint = -1;  // each point along the axis warm-starts the next
     for (int k = -2; k <= 2; ++k) {
       const math::Vec3 p = centre + (0.5 * k * half) * axis;
-      best = std::min(best, world::nearest_surface(m.obstacles[i].shape, p).distance - v.params.radius);
+      best = std::min(best, world::nearest_surface(m.obstacles[i].shape, p, hint).distance - v.params.radius);
     }
   }
   return best;

@@ -82,6 +82,9 @@ struct Data {
   math::Vec3 p_WN = math::Vec3::Zero();        // nose centre N [m]
   math::Vec3 v_WN = math::Vec3::Zero();        // velocity of N, world axes [m/s]
   std::vector<flow::TangentPlane> nearby;      // tangent planes of obstacles within range
+  // Per obstacle, the mesh triangle nearest N when it was last queried (-1 before): the warm
+  // start of the next query, which moves little between steps. Speed only; answers are the same.
+  std::vector<int> surface_hint;
   // Stage 2: flow at the sensors.
   Eigen::VectorXd sensor_speed;                // v_s = (v - V)·s, eq (7) [m/s]
   Eigen::VectorXd sensor_plane_distance;       // to the nearest tangent plane [m]; inf if none

@@ -82,9 +82,14 @@ SurfacePoint query(const Cylinder& c, const Vec3& p) {
   return {c.center + rho * u + s * hl * c.axis, s * c.axis, -to_cap};
 }
 
-SurfacePoint query(const Mesh& m, const Vec3& p) {
-  const mesh::NearestPoint n = m.query->nearest(p);
+SurfacePoint query(const Mesh& m, const Vec3& p, int& hint) {
+  const mesh::NearestPoint n = m.query->nearest(p, hint);
+  hint = n.triangle;
   return {n.point, n.normal, n.distance};
+}
+template <typename Primitive>
+SurfacePoint query(const Primitive& s, const Vec3& p, int& /*hint*/) {
+  return query(s, p);
 }
 
 }  // namespace
@@ -102,7 +107,12 @@ BoundingSphere bounding_sphere(const Shape& shape) {
 }
 
 SurfacePoint nearest_surface(const Shape& shape, const Vec3& p) {
-  return std::visit([&](const auto& s) { return query(s, p); }, shape);
+  int hint = -1;
+  return nearest_surface(shape, p, hint);
+}
+
+SurfacePoint nearest_surface(const Shape& shape, const Vec3& p, int& hint) {
+  return std::visit([&](const auto& s) { return query(s, p, hint); }, shape);
 }
 
 }  // namespace snookie::world

@@ -16,6 +16,11 @@ struct SurfacePoint {
 };
 
 SurfacePoint nearest_surface(const Shape& shape, const math::Vec3& p);
+// The same answer, with a warm start for a mesh: `hint` is a triangle believed near p (the
+// previous answer's, for a point that moves; -1 for none) and becomes this answer's. A query
+// that starts from the nearest triangle's bound opens a fraction of the tree. The other shapes
+// leave it alone.
+SurfacePoint nearest_surface(const Shape& shape, const math::Vec3& p, int& hint);
 
 // A sphere that holds the obstacle, for cheap culling; radius is infinite for a wall.
 struct BoundingSphere {

@@ -13,7 +13,8 @@ double hull_clearance(const model::Vehicle& vehicle, const Shape& shape, const m
   const double half = 0.5 * (vehicle.params.length - 2 * a);
   const math::Vec3 centre = p_WB + q_WB * vehicle.r_GB;
   const math::Vec3 axis = q_WB * math::Vec3::UnitX();
-  auto distance = [&](double s) { return nearest_surface(shape, centre + s * axis).distance; };
+  int hint = -1;  // the samples are neighbours: each warm-starts the next
+  auto distance = [&](double s) { return nearest_surface(shape, centre + s * axis, hint).distance; };
   constexpr double kSpacing = 1e-3;  // [m]
   const int n = std::max(1, static_cast<int>(std::ceil(2 * half / kSpacing)));
   const double h = 2 * half / n;

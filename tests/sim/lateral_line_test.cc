@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
 #include "sim/step.h"
+#include "world/nearest_surface.h"
 #include "world/world_file.h"
 
 namespace snookie::sim {
@@ -395,6 +397,55 @@ TEST(LateralLine, MeshSlabFeelsLikeTheWallInItsFacePlane) {
   EXPECT_LT(worst, 1e-12);
   EXPECT_NEAR((ds.sensor_voltage - dw.sensor_voltage).cwiseAbs().maxCoeff(), 0, 1e-12);
   EXPECT_GT(largest_change, 1e-3);  // the wall is felt
+  std::filesystem::remove_all(dir);
+}
+
+// The nose's query of each mesh starts from the triangle the last step found for that mesh
+// (Data::surface_hint), and finds what a query without a start finds: two spheres of 1280
+// triangles either side of the path, both in range.
+TEST(LateralLine, EachMeshsQueryStartsFromItsOwnLastTriangle) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "snookie_lateral_hint";
+  std::filesystem::create_directories(dir);
+  mesh::write_obj(mesh::icosphere(0.5, 3), dir / "ball.obj");
+  const model::Model m = world::load_world_string(
+      "vehicle: {file: " + std::string(SNOOKIE_WORLDS_DIR) +
+          "/vehicles/snookie.yaml}\n"
+          "start: {position: [0, 0, -5], heading_deg: 0, velocity: [0.3, 0, 0]}\n"
+          "simulation: {dt: 0.001, duration: 2}\n"
+          "sensors: {obstacle_range: 2}\n"
+          "obstacles:\n"
+          "  - {name: left, type: mesh, file: ball.obj, position: [1.0, 1.2, -5]}\n"
+          "  - {name: right, type: mesh, file: ball.obj, position: [1.3, -1.1, -5.2]}\n",
+      "hint.yaml", dir);
+  Data d = make_data(m);
+  int changes = 0;
+  std::vector<int> last(2, -1);
+  for (int k = 0; k < 1500; ++k) {
+    step(m, d);
+    ASSERT_EQ(d.nearby.size(), 2U);
+    ASSERT_EQ(d.surface_hint.size(), 2U);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto& shape = m.obstacles[i].shape;
+      const world::SurfacePoint cold = world::nearest_surface(shape, d.p_WN);
+      const flow::TangentPlane& plane = d.nearby[i];
+      ASSERT_EQ(plane.obstacle, static_cast<int>(i));
+      EXPECT_LT((plane.point - cold.point).norm(), 1e-12);
+      EXPECT_LT((plane.normal - cold.normal).norm(), 1e-12);
+      // The hint is a nearest triangle of this mesh, not of the other.
+      const mesh::MeshQuery& q = *std::get<world::Mesh>(shape).query;
+      const int t = d.surface_hint[i];
+      ASSERT_GE(t, 0);
+      const auto& tri = q.mesh().triangles[static_cast<std::size_t>(t)];
+      const Vec3 on = mesh::closest_point_on_triangle(d.p_WN, q.mesh().vertices[static_cast<std::size_t>(tri[0])],
+                                                      q.mesh().vertices[static_cast<std::size_t>(tri[1])],
+                                                      q.mesh().vertices[static_cast<std::size_t>(tri[2])])
+                          .point;
+      EXPECT_NEAR((d.p_WN - on).norm(), cold.distance, 1e-12);
+      if (t != last[i]) ++changes, last[i] = t;
+    }
+  }
+  // The nose passes both balls: the nearest triangles change along the way.
+  EXPECT_GT(changes, 6);
   std::filesystem::remove_all(dir);
 }
 
