@@ -308,6 +308,98 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
   build_tree();
   fit_oriented_boxes();
   if (normals.valid()) normals.get();
+  build_seeds();
+}
+
+void MeshQuery::build_seeds() {
+  // About a cell per four triangles, at most 32768 (384 kB, which stays in cache), cubes of
+  // edge h over the axes along which the box is at least h long; a single layer along the
+  // others (a flat mesh gets a square grid).
+  const double cells = std::clamp(static_cast<double>(mesh_->triangles.size()) / 4, 8.0, 32768.0);
+  const Vec3 extent = (bounds_.hi - bounds_.lo).cwiseMax(1e-12 * std::max(1.0, radius_));
+  bool spanned[3] = {true, true, true};
+  double h = 0;
+  for (bool changed = true; changed;) {
+    double volume = 1;
+    int axes = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (spanned[k]) volume *= extent[k], ++axes;
+    }
+    h = std::pow(volume / cells, 1.0 / axes);
+    changed = false;
+    for (int k = 0; k < 3; ++k) {
+      if (spanned[k] && extent[k] < h && axes > 1) spanned[k] = false, changed = true;
+    }
+  }
+  std::size_t total = 1;
+  for (int k = 0; k < 3; ++k) {
+    const int n = spanned[k] ? std::clamp(static_cast<int>(std::ceil(extent[k] / h)), 1, 64) : 1;
+    seed_cells_[static_cast<std::size_t>(k)] = n;
+    seed_scale_[k] = n / extent[k];
+    total *= static_cast<std::size_t>(n);
+  }
+  std::vector<std::array<float, 3>> seed(total);
+  // Slabs of z, row by row, each cell warm-started from its neighbour; the float's rounding of
+  // each nearest point is kept, the largest of it widens every bound.
+  auto fill = [&](int z0, int z1) {
+    double slack = 0;
+    int row_hint = -1;
+    for (int z = z0; z < z1; ++z) {
+      for (int y = 0; y < seed_cells_[1]; ++y) {
+        int hint = row_hint;
+        for (int x = 0; x < seed_cells_[0]; ++x) {
+          const NearestPoint n = nearest(seed_center(x, y, z), hint);
+          hint = n.triangle;
+          if (x == 0) row_hint = hint;
+          const Vec3 rel = n.point - center_;
+          auto& f = seed[seed_cell(x, y, z)];
+          for (int k = 0; k < 3; ++k) f[static_cast<std::size_t>(k)] = static_cast<float>(rel[k]);
+          slack = std::max(slack, (Vec3(f[0], f[1], f[2]) - rel).norm());
+        }
+      }
+    }
+    return slack;
+  };
+  const int nz = seed_cells_[2];
+  std::future<double> upper;
+  if (mesh_->triangles.size() >= kParallelTriangles && nz > 1) {
+    try {
+      upper = std::async(std::launch::async, fill, nz / 2, nz);
+    } catch (const std::system_error&) {
+      // No thread to be had: one after the other.
+    }
+  }
+  double slack = fill(0, upper.valid() ? nz / 2 : nz);
+  if (upper.valid()) slack = std::max(slack, upper.get());
+  seed_ = std::move(seed);
+  seed_slack_ = slack;
+}
+
+std::size_t MeshQuery::seed_cell(int x, int y, int z) const {
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(seed_cells_[1]) + static_cast<std::size_t>(y)) *
+             static_cast<std::size_t>(seed_cells_[0]) +
+         static_cast<std::size_t>(x);
+}
+
+Vec3 MeshQuery::seed_center(int x, int y, int z) const {
+  return bounds_.lo + Vec3((x + 0.5) / seed_scale_[0], (y + 0.5) / seed_scale_[1], (z + 0.5) / seed_scale_[2]);
+}
+
+double MeshQuery::distance_bound(const Vec3& p) const {
+  if (seed_.empty()) return kInf;
+  int i[3];
+  for (int k = 0; k < 3; ++k) {
+    const int n = seed_cells_[static_cast<std::size_t>(k)];
+    const double x = (p[k] - bounds_.lo[k]) * seed_scale_[k];
+    i[k] = x <= 0 ? 0 : x >= n ? n - 1 : static_cast<int>(x);
+  }
+  // The nearest point of the cell's centre is on the surface: p is no farther from the
+  // surface than from it. Widened by the float's rounding of that point, by the rounding of
+  // p - center_ and a little more, so that rounding cannot put the nearest triangle on or
+  // beyond the bound.
+  const auto& f = seed_[seed_cell(i[0], i[1], i[2])];
+  const double rounding = 1e-15 * (p.cwiseAbs().maxCoeff() + center_.cwiseAbs().maxCoeff()) + 1e-12 * radius_;
+  return ((p - center_) - Vec3(f[0], f[1], f[2])).norm() * (1 + 1e-9) + seed_slack_ + rounding;
 }
 
 void MeshQuery::compute_normals() {
@@ -657,7 +749,8 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
 std::size_t MeshQuery::memory_bytes() const {
   return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) + tris_.size() * sizeof(Tri) +
          slot_of_.size() * sizeof(int) + face_normal_.size() * sizeof(Vec3) +
-         edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3);
+         edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3) +
+         seed_.size() * sizeof(seed_[0]);
 }
 
 NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }
@@ -683,58 +776,70 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   };
   if (hint_triangle >= 0 && static_cast<std::size_t>(hint_triangle) < slot_of_.size()) {
     try_slot(slot_of_[static_cast<std::size_t>(hint_triangle)]);
+  } else {
+    const double u = distance_bound(p);
+    best2 = u * u;
   }
-  // Depth first, nearest child first: the first triangles reached give a tight bound that
-  // prunes most of the tree. Each entry keeps its box distance so stale entries are skipped
-  // cheaply. The boxes are relative to the centre; so is q.
-  struct Entry {
-    int code;
-    double d2;
-  };
-  Entry stack[kStackSize];
-  int top = 0;
-  stack[top++] = {0, 0.0};
-  const Vec3 q = p - center_;
-  const QueryPoint fq(q, 2 * radius_);
-  while (top > 0) {
-    const Entry e = stack[--top];
-    if (e.d2 >= best2) continue;
-    if (e.code < 0) {
-      try_slot(~e.code);
-      continue;
-    }
-    const Node& node = nodes_[static_cast<std::size_t>(e.code)];
-    const Oriented& o = oriented_[static_cast<std::size_t>(e.code)];
-    // Lower bounds on the squared distances from q to the four children (infinite for an unused
-    // slot), in double from the float boxes, which convert exactly; and which of them are
-    // nearer than the best.
-    double d2[4];
-    const unsigned live = child_distances2(node, o, fq, best2, d2);
-    if (live == 0) continue;
-    // Those children, pushed farthest first (an insertion sort of at most four, in place on
-    // the stack) so that the nearest is popped next.
-    const int base = top;
-    for (int i = 0; i < 4; ++i) {
-      if (!(live & (1U << i))) continue;
-      const int code = node.child[i];
-      // Fetched now, while the nearer children are worked on: the walk is bound by memory.
-      if (code < 0) {
-        prefetch(&tris_[static_cast<std::size_t>(~code)]);
-      } else {
-        prefetch(&nodes_[static_cast<std::size_t>(code)], sizeof(Node) / 64);
-        prefetch(&oriented_[static_cast<std::size_t>(code)], sizeof(Oriented) / 64);
-        if (node.leaf[i] >= 0) {
-          // Up to four triangles, up to the end of the array: the lines they span.
-          const auto first = static_cast<std::size_t>(node.leaf[i]);
-          const std::size_t bytes = std::min<std::size_t>(4, tris_.size() - first) * sizeof(Tri);
-          const std::size_t skew = reinterpret_cast<std::uintptr_t>(&tris_[first]) % 64;
-          prefetch(&tris_[first], static_cast<int>((skew + bytes + 63) / 64));
-        }
+  auto walk = [&] {
+    // Depth first, nearest child first: the first triangles reached give a tight bound that
+    // prunes most of the tree. Each entry keeps its box distance so stale entries are skipped
+    // cheaply. The boxes are relative to the centre; so is q.
+    struct Entry {
+      int code;
+      double d2;
+    };
+    Entry stack[kStackSize];
+    int top = 0;
+    stack[top++] = {0, 0.0};
+    const Vec3 q = p - center_;
+    const QueryPoint fq(q, 2 * radius_);
+    while (top > 0) {
+      const Entry e = stack[--top];
+      if (e.d2 >= best2) continue;
+      if (e.code < 0) {
+        try_slot(~e.code);
+        continue;
       }
-      int j = top++;
-      for (; j > base && stack[j - 1].d2 < d2[i]; --j) stack[j] = stack[j - 1];
-      stack[j] = {code, d2[i]};
+      const Node& node = nodes_[static_cast<std::size_t>(e.code)];
+      const Oriented& o = oriented_[static_cast<std::size_t>(e.code)];
+      // Lower bounds on the squared distances from q to the four children (infinite for an unused
+      // slot), in double from the float boxes, which convert exactly; and which of them are
+      // nearer than the best.
+      double d2[4];
+      const unsigned live = child_distances2(node, o, fq, best2, d2);
+      if (live == 0) continue;
+      // Those children, pushed farthest first (an insertion sort of at most four, in place on
+      // the stack) so that the nearest is popped next.
+      const int base = top;
+      for (int i = 0; i < 4; ++i) {
+        if (!(live & (1U << i))) continue;
+        const int code = node.child[i];
+        // Fetched now, while the nearer children are worked on: the walk is bound by memory.
+        if (code < 0) {
+          prefetch(&tris_[static_cast<std::size_t>(~code)]);
+        } else {
+          prefetch(&nodes_[static_cast<std::size_t>(code)], sizeof(Node) / 64);
+          prefetch(&oriented_[static_cast<std::size_t>(code)], sizeof(Oriented) / 64);
+          if (node.leaf[i] >= 0) {
+            // Up to four triangles, up to the end of the array: the lines they span.
+            const auto first = static_cast<std::size_t>(node.leaf[i]);
+            const std::size_t bytes = std::min<std::size_t>(4, tris_.size() - first) * sizeof(Tri);
+            const std::size_t skew = reinterpret_cast<std::uintptr_t>(&tris_[first]) % 64;
+            prefetch(&tris_[first], static_cast<int>((skew + bytes + 63) / 64));
+          }
+        }
+        int j = top++;
+        for (; j > base && stack[j - 1].d2 < d2[i]; --j) stack[j] = stack[j - 1];
+        stack[j] = {code, d2[i]};
+      }
     }
+  };
+  walk();
+  // Should rounding ever have made the grid's bound too tight to admit any triangle, the walk
+  // is repeated without it: the answer never depends on the grid.
+  if (best_slot < 0) {
+    best2 = kInf;
+    walk();
   }
   return finish(p, best_slot, best);
 }

@@ -2,8 +2,9 @@
 // triangles (four children per node, split by the binned surface-area heuristic), each child
 // bounded by a float axis-aligned box and a float oriented box (its thin side along the
 // patch's normal), built once, walked nearest-child-first with the best distance so far
-// pruning children; the bounds only ever underestimate a distance, the triangle tests and the
-// answer are in double. For a closed mesh the distance is signed (negative inside),
+// pruning children, starting from the previous answer's triangle or a coarse grid's upper
+// bound; the bounds only ever underestimate a distance, the triangle tests and the answer are
+// in double. For a closed mesh the distance is signed (negative inside),
 // the sign taken from the angle-weighted pseudo-normal of the face, edge or vertex the nearest
 // point lies on (Bærentzen and Aanæs, "Signed distance computation using the angle weighted
 // pseudonormal", IEEE TVCG 11(3), 2005). Bullet's own mesh distances are unsigned, flip the
@@ -58,6 +59,13 @@ class MeshQuery {
   // tight bound from the first step; the answer is the same.
   NearestPoint nearest(const math::Vec3& p, int hint_triangle) const;
 
+  // An upper bound on the unsigned distance from p to the surface [m], in constant time from a
+  // coarse grid over the mesh's box (about a cell per four triangles, at most 32 768): each
+  // cell holds the nearest surface point of its centre, and p is no farther from the surface
+  // than from that point. Inside the box it is within a cell's diagonal of the distance. A
+  // query without a hint starts from it, instead of from no bound at all.
+  double distance_bound(const math::Vec3& p) const;
+
   const TriangleMesh& mesh() const { return *mesh_; }
   const std::shared_ptr<const TriangleMesh>& mesh_ptr() const { return mesh_; }
   const Aabb& bounds() const { return bounds_; }
@@ -105,6 +113,9 @@ class MeshQuery {
   void compute_normals();
   void build_tree();
   void fit_oriented_boxes();
+  void build_seeds();
+  math::Vec3 seed_center(int x, int y, int z) const;
+  std::size_t seed_cell(int x, int y, int z) const;
   static int split_node(std::vector<BuildItem>& items, const Range& whole, Range* parts);
   static int build(std::vector<Node>& nodes, int& levels, std::vector<BuildItem>& items,
                    const Range& range, int level);
@@ -121,6 +132,12 @@ class MeshQuery {
   std::vector<std::array<math::Vec3, 3>> edge_normal_;
   std::vector<math::Vec3> vertex_normal_;
   Aabb bounds_;
+  // The grid of distance_bound over bounds_: per cell, the nearest surface point of its
+  // centre, relative to center_, in float; the largest rounding of those points.
+  std::vector<std::array<float, 3>> seed_;
+  double seed_slack_ = 0;
+  std::array<int, 3> seed_cells_{};
+  math::Vec3 seed_scale_ = math::Vec3::Zero();  // cells per metre, per axis
   math::Vec3 center_ = math::Vec3::Zero();
   double radius_ = 0;
   int depth_ = 0;  // levels of nodes below the root, for the traversal stack

@@ -312,6 +312,39 @@ TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
   }
 }
 
+// The bound a query without a hint starts from: never below the distance (or the nearest
+// triangle could not be accepted), and, inside the mesh's box, within a cell's diagonal of
+// it (p is within half a diagonal of its cell's centre, which is within the distance plus
+// that of the surface). With about a cell per four triangles, a cell's edge is at most the
+// cube root of the box's volume per cell (a flat mesh's grid is a square one: the square
+// root of its area per cell), and the diagonal of such a cube bounds the cell's.
+TEST(MeshQuery, DistanceBoundHoldsAndIsWithinACellOfTheDistance) {
+  for (const bool flat : {false, true}) {
+    TriangleMesh m = flat ? flat_grid(72) : lumpy(5);  // 10 368 / 20 480 triangles
+    classify(m);
+    const auto mesh = shared(m);
+    const MeshQuery q(mesh);
+    const Vec3 lo = q.bounds().lo, hi = q.bounds().hi;
+    const double cells = static_cast<double>(m.triangles.size()) / 4;
+    const Vec3 extent = (hi - lo).cwiseMax(1e-9);
+    const double edge = flat ? std::sqrt(extent.x() * extent.y() / cells) : std::cbrt(extent.prod() / cells);
+    const double diagonal = std::sqrt(3.0) * edge;
+    std::mt19937_64 rng(31);
+    double worst = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const bool in_box = i % 4 != 0;
+      // (Off a flat mesh's plane, too: its grid is a single layer, and the bound is as good.)
+      const Vec3 off = flat ? Vec3(0, 0, 0.3) : Vec3::Zero();
+      const Vec3 p = in_box ? uniform_in_box(rng, lo - off, hi + off) : uniform_in_box(rng, 3 * lo - off, 3 * hi + off);
+      const double d = std::sqrt(smallest_distance2_brute_force(m, p));
+      const double bound = q.distance_bound(p);
+      ASSERT_GE(bound, d) << (flat ? "flat" : "lumpy") << " at " << p.transpose();
+      if (in_box) worst = std::max(worst, bound - d);
+    }
+    EXPECT_LE(worst, diagonal * (1 + 1e-6)) << (flat ? "flat" : "lumpy");
+  }
+}
+
 TEST(WindingNumber, IsOneInsideAndZeroOutside) {
   const TriangleMesh m = icosphere(1, 2);
   EXPECT_NEAR(winding_number(m, {0.1, 0.2, -0.3}), 1, 1e-9);
