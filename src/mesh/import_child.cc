@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
+#include <new>
 
 #include "mesh/fd_io.h"
 #include "world/input_error.h"
@@ -41,12 +44,45 @@ bool write_record(int fd, char tag, std::uint64_t count, const void* data, std::
 
 constexpr std::size_t kChunk = 1 << 15;  // vertices or triangles per record
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// Set by the child's new-handler when an allocation fails: whatever the importer then makes of
+// it (an exception, an error string, an abort), the message says that memory ran out.
+bool out_of_memory = false;
+void note_out_of_memory() {
+  out_of_memory = true;
+  std::set_new_handler(nullptr);  // the allocation is retried once more, and throws
+}
+
+// The child's address space may grow by `extra` bytes beyond its size now. False when the
+// size cannot be read.
+bool limit_address_space(std::size_t extra) {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  if (!(statm >> pages)) return false;
+  const std::size_t now = pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  const rlimit limit{now + extra, now + extra};
+  return ::setrlimit(RLIMIT_AS, &limit) == 0;
+}
+
 // The child's whole life: run the importer, stream what it hands over, and leave through
 // _exit, which runs no atexit handlers or static destructors of the parent's copy.
-[[noreturn]] void child_main(int fd, const std::function<void(MeshStreamWriter&)>& import) {
+[[noreturn]] void child_main(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import) {
   // A fault dies of its signal, for the parent to name: the handlers the parent installed (a
   // crash reporter, a sanitizer's, a fuzzer's) must not run in the child.
   for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
+  const bool limited = !kSanitized && limit_address_space(limits.import_memory);
+  std::set_new_handler(note_out_of_memory);
   std::string error;
   try {
     MeshStreamWriter out(fd);
@@ -59,6 +95,11 @@ constexpr std::size_t kChunk = 1 << 15;  // vertices or triangles per record
     error = std::string("cannot read the mesh: ") + e.what();
   } catch (...) {
     error = "cannot read the mesh: the importer threw an unknown exception";
+  }
+  if (out_of_memory && limited) {
+    error = fmt::format("the mesh importer (assimp) needed more than the {} MiB it may take for a file; expected "
+                        "a file it can read (a malformed file can make it ask for far more memory than its mesh needs)",
+                        limits.import_memory >> 20);
   }
   ::_exit(write_record(fd, 'E', error.size(), error.data(), error.size()) ? 0 : 3);
 }
@@ -159,7 +200,7 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(fds[1], import);
+    child_main(fds[1], limits, import);
   }
   ::close(fds[1]);
   Child child(pid, fds[0]);
@@ -236,5 +277,7 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
   }
   fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
 }
+
+bool import_memory_is_limited() { return !kSanitized; }
 
 }  // namespace snookie::mesh

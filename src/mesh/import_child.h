@@ -46,8 +46,13 @@ class MeshStreamWriter {
 
 // The file's vertices (in file coordinates, not placed) and triangles as `import` streams them
 // in a child process; `import` throws ImportError (or any std::exception) when it cannot read
-// the file. The child is killed past limits.import_timeout.
+// the file. The child is killed past limits.import_timeout, and cannot grow its address space
+// by more than limits.import_memory where import_memory_is_limited().
 TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
                              const std::function<void(MeshStreamWriter&)>& import);
+
+// False in a sanitizer build: its shadow memory already fills terabytes of address space, so
+// the child's memory limit (an RLIMIT_AS) cannot be set there.
+bool import_memory_is_limited();
 
 }  // namespace snookie::mesh

@@ -8,8 +8,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <functional>
+#include <new>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "world/input_error.h"
 
@@ -55,6 +58,50 @@ TEST(ImportChild, AnImportErrorIsReportedAsItIsAfterTheFile) {
   EXPECT_NE(m.find("vertex 3 is (nan, 0, 0); expected finite coordinates"), std::string::npos) << m;
   const std::string other = failure([](MeshStreamWriter&) { throw std::runtime_error("bad header"); });
   EXPECT_NE(other.find("cannot read the mesh: bad header"), std::string::npos) << other;
+}
+
+// The child may grow by MeshLimits::import_memory beyond what it inherits: an importer that
+// asks for more is stopped with that said, whether it lets the failure escape or swallows it
+// and reports something else; one that stays within it, with the parent's memory inherited
+// on top, imports as usual.
+volatile char sink;  // what the importers below read, so that their memory is really asked for
+TEST(ImportChild, AnImporterPastItsMemoryIsStoppedSayingSo) {
+  if (!import_memory_is_limited()) GTEST_SKIP() << "no address-space limit in a sanitizer build";
+  MeshLimits limits;
+  limits.import_memory = std::size_t{256} << 20;
+  auto message = [&](const std::function<void(MeshStreamWriter&)>& import) {
+    try {
+      (void)import_in_child("dir/rock.obj", limits, import);
+    } catch (const world::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string escaped = message([](MeshStreamWriter&) {
+    std::vector<char> huge(std::size_t{2} << 30, 1);
+    sink = huge.back();
+  });
+  EXPECT_NE(escaped.find("needed more than the 256 MiB it may take for a file"), std::string::npos) << escaped;
+  const std::string swallowed = message([](MeshStreamWriter&) {
+    try {
+      std::vector<char> huge(std::size_t{2} << 30, 1);
+      sink = huge.back();
+    } catch (const std::bad_alloc&) {
+      throw ImportError("the file is corrupted");
+    }
+  });
+  EXPECT_NE(swallowed.find("needed more than the 256 MiB"), std::string::npos) << swallowed;
+  // 400 MB held by the parent are the child's too, but not counted against it.
+  std::vector<char> held(std::size_t{400} << 20, 1);
+  const TriangleMesh m = import_in_child("dir/rock.obj", limits, [](MeshStreamWriter& out) {
+    std::vector<char> some(std::size_t{100} << 20, 1);
+    sink = some.back();
+    out.begin_mesh(3);
+    for (int i = 0; i < 3; ++i) out.vertex(static_cast<float>(i == 1), static_cast<float>(i == 2), 0);
+    out.triangle({0, 1, 2});
+  });
+  EXPECT_EQ(m.triangles.size(), 1U);
+  EXPECT_EQ(held[12345], 1);
 }
 
 TEST(ImportChild, AnImporterThatCrashesIsNamedWithItsSignal) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/import_child.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
 #include "world/input_error.h"
@@ -238,6 +239,28 @@ TEST(MeshLoader, AnImporterPastItsTimeIsKilledAndTheFileNamed) {
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
   EXPECT_EQ(load_mesh(file).triangles.size(), 81920U);
+}
+
+// Found by the mesh fuzzer: a 26 kB PLY (a mutated pipe.ply whose face list reads a count of
+// 868 383 corners) on which assimp asks for 7.6 GB at once and 11 GB in all before it fails,
+// 45 s later. The importer's child may take only MeshLimits::import_memory more; past it the
+// file is rejected at once, saying so. (Not in a sanitizer build, where no limit can be set and
+// the file would take its 11 GB.)
+TEST(MeshLoader, AnImporterPastItsMemoryIsStoppedAndTheFileNamed) {
+  if (!import_memory_is_limited()) GTEST_SKIP() << "no address-space limit in a sanitizer build";
+  const fs::path file = fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed_meshes" / "ply_face_of_868383_corners.ply";
+  MeshLimits limits;
+  limits.import_memory = std::size_t{1} << 30;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    (void)load_mesh(file, {}, limits);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_NE(std::string(e.what()).find("needed more than the 1024 MiB it may take for a file"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
 }
 
 TEST(MeshLoader, UnitNames) {
