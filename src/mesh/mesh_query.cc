@@ -308,10 +308,10 @@ MeshQuery::MeshQuery(std::shared_ptr<const TriangleMesh> mesh) : mesh_(std::move
   build_tree();
   fit_oriented_boxes();
   if (normals.valid()) normals.get();
-  build_seeds();
+  build_bound_grid();
 }
 
-void MeshQuery::build_seeds() {
+void MeshQuery::build_bound_grid() {
   // About a cell per four triangles, at most 32768 (384 kB, which stays in cache), cubes of
   // edge h over the axes along which the box is at least h long; a single layer along the
   // others (a flat mesh gets a square grid).
@@ -334,25 +334,25 @@ void MeshQuery::build_seeds() {
   std::size_t total = 1;
   for (int k = 0; k < 3; ++k) {
     const int n = spanned[k] ? std::clamp(static_cast<int>(std::ceil(extent[k] / h)), 1, 64) : 1;
-    seed_cells_[static_cast<std::size_t>(k)] = n;
-    seed_scale_[k] = n / extent[k];
+    grid_cells_[static_cast<std::size_t>(k)] = n;
+    grid_scale_[k] = n / extent[k];
     total *= static_cast<std::size_t>(n);
   }
-  std::vector<std::array<float, 3>> seed(total);
+  std::vector<std::array<float, 3>> grid(total);
   // Slabs of z, row by row, each cell warm-started from its neighbour; the float's rounding of
   // each nearest point is kept, the largest of it widens every bound.
   auto fill = [&](int z0, int z1) {
     double slack = 0;
     int row_hint = -1;
     for (int z = z0; z < z1; ++z) {
-      for (int y = 0; y < seed_cells_[1]; ++y) {
+      for (int y = 0; y < grid_cells_[1]; ++y) {
         int hint = row_hint;
-        for (int x = 0; x < seed_cells_[0]; ++x) {
-          const NearestPoint n = nearest(seed_center(x, y, z), hint);
+        for (int x = 0; x < grid_cells_[0]; ++x) {
+          const NearestPoint n = nearest(grid_center(x, y, z), hint);
           hint = n.triangle;
           if (x == 0) row_hint = hint;
           const Vec3 rel = n.point - center_;
-          auto& f = seed[seed_cell(x, y, z)];
+          auto& f = grid[grid_cell(x, y, z)];
           for (int k = 0; k < 3; ++k) f[static_cast<std::size_t>(k)] = static_cast<float>(rel[k]);
           slack = std::max(slack, (Vec3(f[0], f[1], f[2]) - rel).norm());
         }
@@ -360,7 +360,7 @@ void MeshQuery::build_seeds() {
     }
     return slack;
   };
-  const int nz = seed_cells_[2];
+  const int nz = grid_cells_[2];
   std::future<double> upper;
   if (mesh_->triangles.size() >= kParallelTriangles && nz > 1) {
     try {
@@ -371,35 +371,35 @@ void MeshQuery::build_seeds() {
   }
   double slack = fill(0, upper.valid() ? nz / 2 : nz);
   if (upper.valid()) slack = std::max(slack, upper.get());
-  seed_ = std::move(seed);
-  seed_slack_ = slack;
+  grid_ = std::move(grid);
+  grid_slack_ = slack;
 }
 
-std::size_t MeshQuery::seed_cell(int x, int y, int z) const {
-  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(seed_cells_[1]) + static_cast<std::size_t>(y)) *
-             static_cast<std::size_t>(seed_cells_[0]) +
+std::size_t MeshQuery::grid_cell(int x, int y, int z) const {
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid_cells_[1]) + static_cast<std::size_t>(y)) *
+             static_cast<std::size_t>(grid_cells_[0]) +
          static_cast<std::size_t>(x);
 }
 
-Vec3 MeshQuery::seed_center(int x, int y, int z) const {
-  return bounds_.lo + Vec3((x + 0.5) / seed_scale_[0], (y + 0.5) / seed_scale_[1], (z + 0.5) / seed_scale_[2]);
+Vec3 MeshQuery::grid_center(int x, int y, int z) const {
+  return bounds_.lo + Vec3((x + 0.5) / grid_scale_[0], (y + 0.5) / grid_scale_[1], (z + 0.5) / grid_scale_[2]);
 }
 
 double MeshQuery::distance_bound(const Vec3& p) const {
-  if (seed_.empty()) return kInf;
+  if (grid_.empty()) return kInf;
   int i[3];
   for (int k = 0; k < 3; ++k) {
-    const int n = seed_cells_[static_cast<std::size_t>(k)];
-    const double x = (p[k] - bounds_.lo[k]) * seed_scale_[k];
+    const int n = grid_cells_[static_cast<std::size_t>(k)];
+    const double x = (p[k] - bounds_.lo[k]) * grid_scale_[k];
     i[k] = x <= 0 ? 0 : x >= n ? n - 1 : static_cast<int>(x);
   }
   // The nearest point of the cell's centre is on the surface: p is no farther from the
   // surface than from it. Widened by the float's rounding of that point, by the rounding of
   // p - center_ and a little more, so that rounding cannot put the nearest triangle on or
   // beyond the bound.
-  const auto& f = seed_[seed_cell(i[0], i[1], i[2])];
+  const auto& f = grid_[grid_cell(i[0], i[1], i[2])];
   const double rounding = 1e-15 * (p.cwiseAbs().maxCoeff() + center_.cwiseAbs().maxCoeff()) + 1e-12 * radius_;
-  return ((p - center_) - Vec3(f[0], f[1], f[2])).norm() * (1 + 1e-9) + seed_slack_ + rounding;
+  return ((p - center_) - Vec3(f[0], f[1], f[2])).norm() * (1 + 1e-9) + grid_slack_ + rounding;
 }
 
 void MeshQuery::compute_normals() {
@@ -750,7 +750,7 @@ std::size_t MeshQuery::memory_bytes() const {
   return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) + tris_.size() * sizeof(Tri) +
          slot_of_.size() * sizeof(int) + face_normal_.size() * sizeof(Vec3) +
          edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3) +
-         seed_.size() * sizeof(seed_[0]);
+         grid_.size() * sizeof(grid_[0]);
 }
 
 NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }

@@ -113,9 +113,9 @@ class MeshQuery {
   void compute_normals();
   void build_tree();
   void fit_oriented_boxes();
-  void build_seeds();
-  math::Vec3 seed_center(int x, int y, int z) const;
-  std::size_t seed_cell(int x, int y, int z) const;
+  void build_bound_grid();
+  math::Vec3 grid_center(int x, int y, int z) const;
+  std::size_t grid_cell(int x, int y, int z) const;
   static int split_node(std::vector<BuildItem>& items, const Range& whole, Range* parts);
   static int build(std::vector<Node>& nodes, int& levels, std::vector<BuildItem>& items,
                    const Range& range, int level);
@@ -134,10 +134,10 @@ class MeshQuery {
   Aabb bounds_;
   // The grid of distance_bound over bounds_: per cell, the nearest surface point of its
   // centre, relative to center_, in float; the largest rounding of those points.
-  std::vector<std::array<float, 3>> seed_;
-  double seed_slack_ = 0;
-  std::array<int, 3> seed_cells_{};
-  math::Vec3 seed_scale_ = math::Vec3::Zero();  // cells per metre, per axis
+  std::vector<std::array<float, 3>> grid_;
+  double grid_slack_ = 0;
+  std::array<int, 3> grid_cells_{};
+  math::Vec3 grid_scale_ = math::Vec3::Zero();  // cells per metre, per axis
   math::Vec3 center_ = math::Vec3::Zero();
   double radius_ = 0;
   int depth_ = 0;  // levels of nodes below the root, for the traversal stack

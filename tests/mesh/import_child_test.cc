@@ -20,15 +20,18 @@ namespace snookie::mesh {
 namespace {
 
 // The message of the InputError that importing with `import` raises, or "" when none.
-std::string failure(const std::function<void(MeshStreamWriter&)>& import, double timeout = 120) {
-  MeshLimits limits;
-  limits.import_timeout = timeout;
+std::string failure(const std::function<void(MeshStreamWriter&)>& import, const MeshLimits& limits) {
   try {
     (void)import_in_child("dir/rock.obj", limits, import);
   } catch (const world::InputError& e) {
     return e.what();
   }
   return "";
+}
+std::string failure(const std::function<void(MeshStreamWriter&)>& import, double timeout = 120) {
+  MeshLimits limits;
+  limits.import_timeout = timeout;
+  return failure(import, limits);
 }
 
 TEST(ImportChild, WhatTheImporterStreamsArrivesExactlyAcrossManyChunks) {
@@ -69,27 +72,19 @@ TEST(ImportChild, AnImporterPastItsMemoryIsStoppedSayingSo) {
   if (!import_memory_is_limited()) GTEST_SKIP() << "no address-space limit in a sanitizer build";
   MeshLimits limits;
   limits.import_memory = std::size_t{256} << 20;
-  auto message = [&](const std::function<void(MeshStreamWriter&)>& import) {
-    try {
-      (void)import_in_child("dir/rock.obj", limits, import);
-    } catch (const world::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  const std::string escaped = message([](MeshStreamWriter&) {
+  const std::string escaped = failure([](MeshStreamWriter&) {
     std::vector<char> huge(std::size_t{2} << 30, 1);
     sink = huge.back();
-  });
+  }, limits);
   EXPECT_NE(escaped.find("needed more than the 256 MiB it may take for a file"), std::string::npos) << escaped;
-  const std::string swallowed = message([](MeshStreamWriter&) {
+  const std::string swallowed = failure([](MeshStreamWriter&) {
     try {
       std::vector<char> huge(std::size_t{2} << 30, 1);
       sink = huge.back();
     } catch (const std::bad_alloc&) {
       throw ImportError("the file is corrupted");
     }
-  });
+  }, limits);
   EXPECT_NE(swallowed.find("needed more than the 256 MiB"), std::string::npos) << swallowed;
   // 400 MB held by the parent are the child's too, but not counted against it.
   std::vector<char> held(std::size_t{400} << 20, 1);
