@@ -202,6 +202,10 @@ schedule:
 // the gap, like the primitives, and the mesh does not throw the hull back: after the first
 // contact the hull stays at the surface with no velocity away from it (split impulse with a
 // zero penetration threshold; TOOLCHAIN.md §3c measured 0.22 m/s of bounce-back without it).
+// The obstacles sit off the grid of the steps (0.5 mm each) so that the first contact is 0.37
+// mm deep, as a contact in a run is: one that lands on the surface exactly has no depth to
+// push back from, and would pass without split impulse too (it did, at 2e-6 m/s; this one
+// bounces back at about 0.07 m/s without it).
 TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "snookie_collision_mesh";
   std::filesystem::create_directories(dir);
@@ -221,13 +225,14 @@ TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
     std::string obstacle;
     double gap, slack;
   };
+  constexpr double kOffGrid = 0.13e-3;  // [m]
   const Case cases[] = {
       {"slab", "  - {name: slab, type: mesh, file: " + (dir / "slab.stl").string() +
-                   ", position: [0.9, 0.05, -0.02]}",
-       0.9 - 0.1 - kHalfLength, 0},
+                   ", position: [" + std::to_string(0.9 + kOffGrid) + ", 0.05, -0.02]}",
+       0.9 + kOffGrid - 0.1 - kHalfLength, 0},
       {"icosphere", "  - {name: ball, type: mesh, file: " + (dir / "ball.obj").string() +
-                        ", position: [1.1, 0, 0]}",
-       1.1 - R - kHalfLength, tessellation},
+                        ", position: [" + std::to_string(1.1 + kOffGrid) + ", 0, 0]}",
+       1.1 + kOffGrid - R - kHalfLength, tessellation},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
