@@ -156,6 +156,103 @@ TEST(MeshQuery, EqualsBruteForceAtTenThousandPointsInsideAndOutside) {
   EXPECT_GT(outside, 1000);
 }
 
+// Each face of `base` raised into a three-sided spike of `height` [m] along its normal: a
+// closed mesh with sharp convex tips and edges, and concave valleys where the faces of `base`
+// met.
+TriangleMesh spiky(const TriangleMesh& base, double height) {
+  TriangleMesh m;
+  m.vertices = base.vertices;
+  for (const auto& t : base.triangles) {
+    const Vec3 &a = base.vertices[static_cast<size_t>(t[0])], &b = base.vertices[static_cast<size_t>(t[1])],
+               &c = base.vertices[static_cast<size_t>(t[2])];
+    const int apex = static_cast<int>(m.vertices.size());
+    m.vertices.push_back((a + b + c) / 3 + height * (b - a).cross(c - a).normalized());
+    m.triangles.push_back({t[0], t[1], apex});
+    m.triangles.push_back({t[1], t[2], apex});
+    m.triangles.push_back({t[2], t[0], apex});
+  }
+  classify(m);
+  return m;
+}
+
+// The sign near sharp edges and corners, convex and concave, where the face normal of the
+// nearest triangle is not enough (Bærentzen and Aanæs's point): at points near a regular
+// tetrahedron's edges and corners (also with faces split unevenly around its corners), and
+// near a spiked icosahedron's tips and valleys, the sign
+// equals the winding number's (independent of the pseudo-normals), and the nearest surface
+// point is brute force's. The points are chosen so that the face normal alone would get the
+// sign wrong at many of them, which the test also counts, so that it covers those cases.
+TEST(MeshQuery, SignNearSharpEdgesAndCornersFollowsTheWindingNumber) {
+  TriangleMesh tetrahedron;
+  tetrahedron.vertices = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  tetrahedron.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  classify(tetrahedron);
+  // The same with two faces split at their centres into three: at their corners such a face
+  // has two triangles, so only weighting each by its angle there keeps the corners' normals
+  // where they were.
+  TriangleMesh split = tetrahedron;
+  for (const std::size_t f : {std::size_t{0}, std::size_t{3}}) {
+    const auto t = split.triangles[f];
+    const int centre = static_cast<int>(split.vertices.size());
+    split.vertices.push_back((split.vertices[static_cast<size_t>(t[0])] + split.vertices[static_cast<size_t>(t[1])] +
+                              split.vertices[static_cast<size_t>(t[2])]) / 3);
+    split.triangles[f] = {t[0], t[1], centre};
+    split.triangles.push_back({t[1], t[2], centre});
+    split.triangles.push_back({t[2], t[0], centre});
+  }
+  classify(split);
+  struct Case {
+    const char* what;
+    TriangleMesh mesh;
+  };
+  const Case cases[] = {{"tetrahedron", tetrahedron},
+                        {"tetrahedron with two faces split", split},
+                        {"spiked icosahedron", spiky(icosphere(1, 0), 0.6)}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    ASSERT_TRUE(c.mesh.closed);
+    // Every face faces outwards: a point just outside its centre is outside.
+    ASSERT_NEAR(winding_number(c.mesh, 1.01 * c.mesh.vertices[0]), 0, 1e-9);
+    const auto mesh = shared(c.mesh);
+    const MeshQuery q(mesh);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0, 1), radius(0.002, 0.2);
+    std::normal_distribution<double> g(0, 1);
+    int inside = 0, outside = 0, face_rule_wrong = 0, off_face = 0;
+    for (int i = 0; i < 10000; ++i) {
+      // A point on a random edge (a corner when the fraction is 0), moved a random distance in
+      // a random direction.
+      const auto& t = mesh->triangles[static_cast<size_t>(rng() % mesh->triangles.size())];
+      const int k = static_cast<int>(rng() % 3);
+      const Vec3& a = mesh->vertices[static_cast<size_t>(t[static_cast<size_t>(k)])];
+      const Vec3& b = mesh->vertices[static_cast<size_t>(t[static_cast<size_t>((k + 1) % 3)])];
+      const double f = i % 4 == 0 ? 0.0 : u(rng);
+      const Vec3 p = a + f * (b - a) + radius(rng) * Vec3(g(rng), g(rng), g(rng)).normalized();
+      const double w = winding_number(*mesh, p);
+      ASSERT_TRUE(std::abs(w) < 1e-6 || std::abs(w - 1) < 1e-6) << w;
+      const bool truly_inside = w > 0.5;
+      const NearestPoint got = q.nearest(p);
+      const NearestPoint ref = nearest_brute_force(*mesh, p);
+      EXPECT_NEAR(std::abs(got.distance), std::abs(ref.distance), 1e-12);
+      EXPECT_EQ(got.distance < 0, truly_inside) << p.transpose() << " at " << got.distance;
+      // The normal points from the surface towards the point outside, away from it inside.
+      EXPECT_NEAR((got.point + got.distance * got.normal - p).norm(), 0, 1e-12);
+      // What the nearest triangle's face normal alone would say.
+      const auto& nt = mesh->triangles[static_cast<size_t>(got.triangle)];
+      const Vec3 &x = mesh->vertices[static_cast<size_t>(nt[0])], &y = mesh->vertices[static_cast<size_t>(nt[1])],
+                 &z = mesh->vertices[static_cast<size_t>(nt[2])];
+      const bool face_says_inside = (p - got.point).dot((y - x).cross(z - x)) < 0;
+      if (face_says_inside != truly_inside) ++face_rule_wrong;
+      if (closest_point_on_triangle(p, x, y, z).feature != Feature::kFace) ++off_face;
+      (truly_inside ? inside : outside)++;
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(outside, 1000);
+    EXPECT_GT(off_face, 2000);        // nearest to an edge or a corner
+    EXPECT_GT(face_rule_wrong, 150);  // where the face normal alone would fail
+  }
+}
+
 TEST(MeshQuery, LargeTreeFindsTheSameSmallestDistanceAsBruteForce) {
   // 81 920 triangles: deep enough for many levels of nodes, and large enough that the normals
   // and half the tree are built on other threads. Points anywhere in the box and points just
