@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "mesh/mesh_writer.h"
@@ -66,14 +68,18 @@ TEST(StartClearance, HullStartingInsideOrTouchingAMeshIsAnError) {
   const std::string vehicle =
       "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() + "}\n";
   auto world = [&](double x) {
+    // All the digits: the 1 µm below must survive the text.
+    std::ostringstream at;
+    at << std::setprecision(17) << x;
     return vehicle + "start: {position: [0, 0, 0]}\nobstacles:\n"
                      "  - {name: far, type: sphere, center: [0, 30, 0], radius: 1}\n"
                      "  - {name: crate, type: mesh, file: crate.obj, position: [" +
-           std::to_string(x) + ", 0, 0]}\n";
+           at.str() + ", 0, 0]}\n";
   };
   // The nose tip is at x = 0.37, the crate's face 0.5 before its centre. Closer than 1 µm
-  // counts as touching, as for contacts.
+  // counts as touching, as for contacts: 2 µm away is clear, 0.5 µm away is touching.
   EXPECT_EQ(load_error(world(0.37 + 0.5 + 1e-5), dir), "");
+  EXPECT_EQ(load_error(world(0.37 + 0.5 + 2e-6), dir), "");
   const std::string touching = load_error(world(0.37 + 0.5 + 5e-7), dir);
   EXPECT_NE(touching.find("world.yaml:2:"), std::string::npos) << touching;
   EXPECT_NE(touching.find("key 'start.position': the vehicle starts inside or touching obstacle "
