@@ -23,7 +23,13 @@ corpus=$build/corpus-$target
 findings=$build/findings-$target
 mkdir -p "$corpus" "$findings"
 if [ "$target" = world ]; then
-  cp "$root"/worlds/*.yaml "$root"/tests/data/malformed/*.yaml "$corpus"/
+  # The target resolves relative paths against worlds/, as the worlds' own seeds expect; the
+  # malformed worlds name their vehicle and mesh files relative to tests/data/malformed, so
+  # their copies name them by absolute path, and each seed fails as it does in the tests.
+  cp "$root"/worlds/*.yaml "$corpus"/
+  for f in "$root"/tests/data/malformed/*.yaml; do
+    sed -E "s#(file: *)([^/ ,}\"'][^,}]*)#\1$root/tests/data/malformed/\2#" "$f" > "$corpus/malformed-$(basename "$f")"
+  done
 else
   # One seed per file, prefixed with the byte of its format.
   for f in "$root"/assets/* "$root"/tests/data/malformed_meshes/*; do

@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as a world file. Loading must end in a Model or an InputError;
 // anything else (another exception, a crash, a sanitizer report) is a finding. Paths in the
-// input resolve against worlds/, so vehicle and mesh files from the seed corpus are found.
+// input resolve against worlds/, so vehicle and mesh files from the worlds' seeds are found;
+// tools/fuzz.sh gives the malformed worlds' seeds absolute paths.
 #include <cstddef>
 #include <cstdint>
 #include <string>
