@@ -36,15 +36,27 @@ void configure(Assimp::Importer& importer) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
 }
 
+// An error assimp reported while reading a file with this extension ("obj", ".STL", ...), as
+// the message of the error to throw: its words, and what the file should have been.
+std::string read_failure(std::string why, const std::string& extension) {
+  while (!why.empty() && (why.back() == '.' || why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  std::string format;
+  for (const char c : extension) {
+    if (c != '.') format += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  if (format == "GLTF" || format == "GLB") format = "glTF/GLB";
+  return "cannot read the mesh: " + why + "; expected a well-formed " + (format.empty() ? "mesh" : format) +
+         " file with at least one triangle";
+}
+
 // Why assimp returned no scene, as the message of the error to throw.
-std::string no_scene_message(const Assimp::Importer& importer) {
-  std::string why = importer.GetErrorString();
+std::string no_scene_message(const Assimp::Importer& importer, const std::string& extension) {
+  const std::string why = importer.GetErrorString();
   if (why.empty() || why.find("No suitable reader") != std::string::npos) {
     return "no reader could parse the file (an unknown format, or malformed); expected an OBJ, "
            "STL, PLY, glTF/GLB or OFF file";
   }
-  if (why.back() == '.') why.pop_back();
-  return "cannot read the mesh: " + why;
+  return read_failure(why, extension);
 }
 
 // Walks the scene graph and hands every vertex (node transforms applied, in assimp's float)
@@ -125,9 +137,9 @@ void import_with_assimp(MeshStreamWriter& out, const std::string& file, const Me
   try {
     scene = importer.ReadFile(file, kFlags);
   } catch (const std::exception& e) {
-    throw ImportError(std::string("cannot read the mesh: ") + e.what());
+    throw ImportError(read_failure(e.what(), fs::path(file).extension().string()));
   }
-  if (!scene) throw ImportError(no_scene_message(importer));
+  if (!scene) throw ImportError(no_scene_message(importer, fs::path(file).extension().string()));
   if (scene->mRootNode) collect(*scene, *scene->mRootNode, aiMatrix4x4(), out, limits);
 }
 
@@ -169,8 +181,13 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
                        const MeshLimits& limits) {
   const std::string name = file.string();
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(name, "cannot open the mesh file (no such file)");
-  if (!std::ifstream(file, std::ios::binary)) fail(name, "cannot open the mesh file for reading");
+  if (!fs::is_regular_file(file, ec)) {
+    fail(name, "cannot open the mesh file (no such file); expected an existing file (a world file's "
+               "paths are relative to the world file)");
+  }
+  if (!std::ifstream(file, std::ios::binary)) {
+    fail(name, "cannot open the mesh file for reading; expected a file this user may read");
+  }
   if (fs::file_size(file, ec) == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
   refuse_known_hangs(file_head(file), name);
   if (has_stl_extension(file)) {
@@ -193,9 +210,9 @@ TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std
   try {
     scene = importer.ReadFileFromMemory(data, size, kFlags, format_hint.c_str());
   } catch (const std::exception& e) {
-    fail(name, std::string("cannot read the mesh: ") + e.what());
+    fail(name, read_failure(e.what(), format_hint));
   }
-  if (!scene) fail(name, no_scene_message(importer));
+  if (!scene) fail(name, no_scene_message(importer, format_hint));
   TriangleMesh mesh;
   MeshSink sink{mesh};
   try {

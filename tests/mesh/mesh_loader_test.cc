@@ -302,6 +302,8 @@ TEST_P(MalformedMeshFile, FailsNamingTheFile) {
     EXPECT_EQ(e.file(), file.string());
     EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0U) << e.what();
     EXPECT_NE(std::string(e.what()).find(GetParam().fragment), std::string::npos) << e.what();
+    // And what the file should have been.
+    EXPECT_NE(std::string(e.what()).find("; expected "), std::string::npos) << e.what();
   }
 }
 
