@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <random>
 #include <string>
 #include <utility>
 #include <variant>
@@ -429,6 +430,58 @@ TEST(WorldFile, MeshObstacleIsPlacedAsTheBoxOfTheSamePlacement) {
   const BoundingSphere bs = bounding_sphere(m.obstacles[0].shape);
   EXPECT_NEAR((bs.center - math::Vec3(3, 1, -2)).norm(), 0, 1e-12);
   EXPECT_NEAR(bs.radius, 0.5 * std::sqrt(0.16 + 1 + 4), 1e-12);
+  fs::remove_all(dir);
+}
+
+// A binary STL in millimetres with a single-number scale: an icosphere of radius 250 mm,
+// scaled by 2, is a 0.5 m sphere where the world puts it. Its signed distance and normal at
+// points inside and outside are the sphere's within the tessellation (the faces lie inside
+// the sphere by at most `gap`); with the units or the scale ignored they would be off by
+// metres or by 0.25 m.
+TEST(WorldFile, MeshInMillimetresWithOneScaleIsTheSphereItModels) {
+  const fs::path dir = fs::temp_directory_path() / "snookie_world_mesh_mm_test";
+  fs::create_directories(dir);
+  const double r_mm = 250;
+  const mesh::TriangleMesh ball = mesh::icosphere(r_mm, 4);
+  mesh::write_stl(ball, dir / "ball_mm.stl", /*binary=*/true);
+  double gap = 0;     // [m], of the placed mesh
+  double turn = 0;    // the largest angle between a face's normal and its corners' radii
+  for (const auto& t : ball.triangles) {
+    const Vec3 &a = ball.vertices[static_cast<size_t>(t[0])], &b = ball.vertices[static_cast<size_t>(t[1])],
+               &c = ball.vertices[static_cast<size_t>(t[2])];
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    gap = std::max(gap, 2 * 1e-3 * (r_mm - n.dot(a)));
+    for (const Vec3* v : {&a, &b, &c}) turn = std::max(turn, std::acos(std::min(1.0, n.dot(v->normalized()))));
+  }
+  const model::Model m = load_world_string(
+      "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() +
+          "}\n"
+          "obstacles:\n"
+          "  - {name: ball, type: mesh, file: ball_mm.stl, units: mm, scale: 2,\n"
+          "     position: [1, -2, 4], rotation_deg: [15, 25, -40]}\n",
+      "world.yaml", dir);
+  ASSERT_EQ(m.obstacles.size(), 1U);
+  const Vec3 centre(1, -2, 4);
+  const double R = 0.5;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int inside = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p = centre + 0.9 * Vec3(u(rng), u(rng), u(rng));
+    const double r = (p - centre).norm();
+    if (r < 0.05) continue;  // near the centre the nearest face is anyone's
+    const SurfacePoint s = nearest_surface(m.obstacles[0].shape, p);
+    EXPECT_GE(s.distance, r - R - 1e-12) << p.transpose();
+    EXPECT_LE(s.distance, r - R + gap + 1e-12) << p.transpose();
+    // Outwards, from the surface towards a point outside and away from one inside: the
+    // radial direction, turned by at most a face's angle (deep inside, the nearest face need
+    // not be the one the radius crosses).
+    if (r > 0.3) {
+      EXPECT_GE(s.normal.dot((p - centre) / r), std::cos(turn) - 1e-9) << p.transpose();
+    }
+    if (s.distance < 0) ++inside;
+  }
+  EXPECT_GT(inside, 50);
   fs::remove_all(dir);
 }
 
