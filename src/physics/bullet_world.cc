@@ -119,7 +119,13 @@ struct BulletWorld::Impl {
     part.m_vertexType = PHY_DOUBLE;
     auto array = std::make_unique<btTriangleIndexVertexArray>();
     array->addIndexedMesh(part, PHY_INTEGER);
-    auto shape = std::make_unique<btBvhTriangleMeshShape>(array.get(), /*useQuantizedAabbCompression=*/true);
+    // The quantized tree packs a triangle's index into 21 bits (btQuantizedBvh.h: 31 bits less
+    // MAX_NUM_PARTS_IN_BITS); past 2^21 triangles its indices wrap and Bullet reads a mesh
+    // part that does not exist. Larger meshes (the loader allows 5 million) get the plain
+    // tree, 64 bytes a node instead of 16.
+    constexpr std::size_t kQuantizedTriangles = std::size_t{1} << 21;
+    const bool quantized = m.triangles.size() < kQuantizedTriangles;
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(array.get(), quantized);
     shape->setMargin(0);
     mesh_arrays.push_back(std::move(array));
     return add_shape(std::move(shape));

@@ -197,5 +197,49 @@ TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
   }
 }
 
+// Bullet's quantized mesh tree holds 2^21 triangles; a mesh with more (the loader allows 5
+// million) gets the plain tree. A mesh of 2 101 252 triangles: a fine sheet of 2 101 250 out of
+// the way, then a 1 m square in the wall's plane, 1 mm into the hull's nose, as triangles
+// 2 101 250 and 2 101 251. The contact is found (with the quantized tree Bullet read a mesh
+// part that does not exist, and crashed). Not in a sanitizer build, where the 1.2 GB and the
+// build time of such a mesh would dominate the suite.
+TEST(BulletWorld, MeshesPastTwoMillionTrianglesCollide) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a 2-million-triangle mesh is too heavy for a sanitizer build";
+#endif
+  const int n = 1025;  // the sheet's quads per side: 2·1025² triangles, 5 m aside
+  mesh::TriangleMesh m;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) m.vertices.emplace_back(0, 5 + 1.0 * j / n, 1.0 * i / n);
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({a, d, c});
+    }
+  }
+  const double tip = 0.37, x_face = tip - 0.001;
+  const int s = static_cast<int>(m.vertices.size());
+  for (const double y : {-0.5, 0.5}) {
+    for (const double z : {-0.5, 0.5}) m.vertices.emplace_back(x_face, y, z);
+  }
+  m.triangles.push_back({s, s + 1, s + 3});
+  m.triangles.push_back({s, s + 3, s + 2});
+  ASSERT_GT(m.triangles.size(), std::size_t{1} << 21);
+  model::Model model = world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>", SNOOKIE_WORLDS_DIR);
+  world::Mesh shape;
+  shape.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
+  ASSERT_GE(shape.query->nearest(Vec3(tip, 0, 0)).triangle, 1 << 21);
+  model.obstacles.push_back({"sheets", shape});
+  BulletWorld w(model);
+  w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+  ASSERT_FALSE(w.contacts().empty());
+  const ContactPoint& c = w.contacts().front();
+  EXPECT_EQ(c.obstacle, 0);
+  EXPECT_NEAR(c.distance, -0.001, 1e-9);
+  EXPECT_NEAR(c.point_W.x(), x_face, 1e-9);
+}
+
 }  // namespace
 }  // namespace snookie::physics
