@@ -736,7 +736,10 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
     } else if (tp.feature == Feature::kVertex) {
       pseudo = vertex_normal_[static_cast<std::size_t>(mesh_->triangles[ti][static_cast<std::size_t>(tp.index)])];
     }
-    const bool inside = diff.dot(pseudo) < 0;
+    // Beyond the bounding sphere a point is outside whatever the rounding: there, squared
+    // distances of 1e33 and more cannot tell a near face from a far one, and a far face's
+    // pseudo-normal would say inside.
+    const bool inside = diff.dot(pseudo) < 0 && (p - center_).norm() <= radius_;
     r.distance = inside ? -d : d;
     r.normal = d > 0 ? Vec3((inside ? -1.0 : 1.0) / d * diff) : pseudo;
   } else {

@@ -442,6 +442,21 @@ TEST(MeshQuery, DistanceBoundHoldsAndIsWithinACellOfTheDistance) {
   }
 }
 
+// Far beyond a closed mesh, where squared distances of 1e33 cannot tell its faces apart, the
+// point is outside whichever triangle wins the tie, and whatever the hint.
+TEST(MeshQuery, FarPointsAreOutsideWhateverTheHint) {
+  const auto mesh = shared(box_mesh(Vec3::Constant(1)));
+  ASSERT_TRUE(mesh->closed);
+  const MeshQuery q(mesh);
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> g(0, 1);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p = std::pow(10.0, 8 + i % 13) * Vec3(g(rng), g(rng), g(rng)).normalized();
+    EXPECT_GT(q.nearest(p).distance, 0) << p.transpose();
+    for (int hint = 0; hint < 12; ++hint) EXPECT_GT(q.nearest(p, hint).distance, 0) << p.transpose() << " hint " << hint;
+  }
+}
+
 TEST(WindingNumber, IsOneInsideAndZeroOutside) {
   const TriangleMesh m = icosphere(1, 2);
   EXPECT_NEAR(winding_number(m, {0.1, 0.2, -0.3}), 1, 1e-9);
