@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string_view>
+#include <utility>
 
 #include "mesh/binary_stl.h"
 #include "mesh/import_child.h"
@@ -67,6 +68,10 @@ template <typename Sink>
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, Sink& out,
              const MeshLimits& limits) {
   const aiMatrix4x4 to_root = parent * node.mTransformation;
+  // A node that mirrors (a negative scale) turns its triangles inside out: their corners are
+  // taken in the other order, so that every part keeps its own orientation (classify() can
+  // only turn the whole mesh).
+  const bool mirrored = to_root.Determinant() < 0;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     if (node.mMeshes[i] >= scene.mNumMeshes) throw ImportError("a node refers to a mesh that does not exist");
     const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
@@ -96,6 +101,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
         // An index past the mesh's vertices stays out of range, for validate() to report.
         t[static_cast<std::size_t>(k)] = idx < m.mNumVertices ? static_cast<int>(base + idx) : -1;
       }
+      if (mirrored) std::swap(t[1], t[2]);
       out.triangle(t);
     }
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "mesh/import_child.h"
+#include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
 #include "world/input_error.h"
@@ -205,6 +206,53 @@ TEST(MeshLoader, BinaryStlReadsExactlyAsAssimpReadsIt) {
     EXPECT_EQ(std::memcmp(direct.vertices[i].data(), assimp.vertices[i].data(), sizeof(Vec3)), 0) << i;
   }
   EXPECT_EQ(direct.triangles, assimp.triangles);
+}
+
+// A glTF scene using one cube twice, once through a node that mirrors it (scale -1 or -2 in
+// x): each copy keeps its outward faces, so the mesh is closed and both centres are inside.
+// Before, the mirrored copy's faces pointed in: the two volumes cancelled (open, both centres
+// "outside"), or the whole mesh was turned by the larger one, the other copy inside out.
+TEST(MeshLoader, MirroringNodesKeepEachPartsFacesOutwards) {
+  TempDir dir;
+  const TriangleMesh cube = box_mesh(Vec3::Constant(0.5));
+  std::string bin;
+  for (const auto& t : cube.triangles) {
+    for (const int i : t) {
+      const auto u = static_cast<std::uint32_t>(i);
+      bin.append(reinterpret_cast<const char*>(&u), sizeof u);
+    }
+  }
+  const std::size_t index_bytes = bin.size();
+  for (const Vec3& v : cube.vertices) {
+    for (int k = 0; k < 3; ++k) {
+      const auto f = static_cast<float>(v[k]);
+      bin.append(reinterpret_cast<const char*>(&f), sizeof f);
+    }
+  }
+  std::ofstream(dir.path() / "cube.bin", std::ios::binary) << bin;
+  for (const double mirror : {-1.0, -2.0}) {
+    SCOPED_TRACE(mirror);
+    std::ostringstream gltf;
+    gltf << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],)"
+         << R"("nodes": [{"mesh": 0, "translation": [-1, 0, 0]},)"
+         << R"({"mesh": 0, "translation": [1.5, 0, 0], "scale": [)" << mirror << R"(, 1, 1]}],)"
+         << R"("meshes": [{"primitives": [{"attributes": {"POSITION": 1}, "indices": 0}]}],)"
+         << R"("buffers": [{"byteLength": )" << bin.size() << R"(, "uri": "cube.bin"}],)"
+         << R"("bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" << index_bytes << "},"
+         << R"({"buffer": 0, "byteOffset": )" << index_bytes << R"(, "byteLength": )" << bin.size() - index_bytes << "}],"
+         << R"("accessors": [{"bufferView": 0, "componentType": 5125, "count": )" << 3 * cube.triangles.size()
+         << R"(, "type": "SCALAR"}, {"bufferView": 1, "componentType": 5126, "count": )" << cube.vertices.size()
+         << R"(, "type": "VEC3", "min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5]}]})";
+    std::ofstream(dir.path() / "cubes.gltf") << gltf.str();
+    const auto mesh = std::make_shared<const TriangleMesh>(load_mesh(dir.path() / "cubes.gltf"));
+    ASSERT_EQ(mesh->triangles.size(), 24U);
+    ASSERT_TRUE(mesh->closed);
+    const MeshQuery q(mesh);
+    EXPECT_NEAR(q.nearest(Vec3(-1, 0, 0)).distance, -0.5, 1e-6);
+    EXPECT_NEAR(q.nearest(Vec3(1.5, 0, 0)).distance, -0.5, 1e-6);
+    EXPECT_NEAR(q.nearest(Vec3(0, 0, 0)).distance, 0.5, 1e-6);  // between the two
+    EXPECT_NEAR(q.nearest(Vec3(1.5, 0, 0.75)).distance, 0.25, 1e-6);
+  }
 }
 
 TEST(MeshLoader, PolygonsAreTriangulated) {
