@@ -167,9 +167,10 @@ bool is_closed(const TriangleMesh& mesh) {
 }
 
 double signed_volume(const TriangleMesh& mesh) {
-  if (mesh.vertices.empty()) return 0;
-  // Tetrahedra from a point near the mesh keep the sum well conditioned far from the origin.
-  const Vec3 o = mesh.vertices.front();
+  if (mesh.triangles.empty()) return 0;
+  // Tetrahedra from a point on the mesh keep the sum well conditioned far from the origin (a
+  // corner of a triangle: a vertex no triangle uses may lie anywhere).
+  const Vec3 o = mesh.vertices[static_cast<std::size_t>(mesh.triangles.front()[0])];
   double six_v = 0;
   for (const auto& t : mesh.triangles) {
     const Vec3 a = mesh.vertices[static_cast<std::size_t>(t[0])] - o;
@@ -186,8 +187,15 @@ void classify(TriangleMesh& mesh) {
   const double volume = signed_volume(mesh);
   // A sheet welded to its own back (each triangle twice, once per side) passes the edge test
   // but encloses nothing: it has no inside.
-  Vec3 lo = mesh.vertices.front(), hi = lo;
-  for (const Vec3& v : mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  // The extent of the triangles' corners: a vertex left over from a dropped zero-area
+  // triangle, far off, must not make a closed mesh look flat.
+  Vec3 lo = mesh.vertices[static_cast<std::size_t>(mesh.triangles.front()[0])], hi = lo;
+  for (const auto& t : mesh.triangles) {
+    for (const int k : t) {
+      const Vec3& v = mesh.vertices[static_cast<std::size_t>(k)];
+      lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    }
+  }
   const double extent = (hi - lo).norm();
   if (!(std::abs(volume) > 1e-12 * extent * extent * extent)) {
     mesh.closed = false;

@@ -89,6 +89,28 @@ TEST(TriangleMesh, ASheetWithItsBackIsNotClosed) {
   EXPECT_FALSE(m.closed);  // but no volume
 }
 
+// A vertex no triangle uses (left by a dropped zero-area triangle, say) plays no part: a cube
+// with one 100 km away, or first in the list, is closed and turned outwards. Before, the far
+// vertex set the extent against which the cube's volume was judged, and it came out open.
+TEST(TriangleMesh, AnUnusedVertexFarOffLeavesAClosedMeshClosed) {
+  for (const bool first : {false, true}) {
+    SCOPED_TRACE(first ? "unused vertex first" : "unused vertex last");
+    TriangleMesh m = box_mesh({1, 1, 1});
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);  // inside out, for classify to turn
+    if (first) {
+      m.vertices.insert(m.vertices.begin(), Vec3(1e5, 0, 0));
+      for (auto& t : m.triangles) {
+        for (int& k : t) ++k;
+      }
+    } else {
+      m.vertices.emplace_back(1e5, 0, 0);
+    }
+    classify(m);
+    EXPECT_TRUE(m.closed);
+    EXPECT_NEAR(signed_volume(m), 8, 1e-9);
+  }
+}
+
 TEST(TriangleMesh, DegenerateTrianglesAreDropped) {
   TriangleMesh m = box_mesh({1, 1, 1});
   m.vertices.push_back({0.5, -1, -1});           // on the edge 0-1
