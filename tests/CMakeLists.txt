@@ -23,6 +23,7 @@ add_executable(snookie_tests
   hydro/restoring_test.cc
   io/output_dir_test.cc
   io/run_files_test.cc
+  math/rotation_test.cc
   mesh/import_child_test.cc
   mesh/mesh_loader_test.cc
   mesh/mesh_query_test.cc

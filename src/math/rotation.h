@@ -27,10 +27,18 @@ inline Quat quat_from_rpy(double roll, double pitch, double yaw) {
               Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
 
-// Inverse of quat_from_rpy; pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi].
+// Inverse of quat_from_rpy; pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi]. At pitch ±90°
+// (gimbal lock) only roll ∓ yaw is defined: yaw is then 0 and roll carries it, so that the
+// angles still give back the rotation (within 1e-7 rad near the lock).
 inline Vec3 rpy_from_quat(const Quat& q) {
   const Mat3 r = q.toRotationMatrix();
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double c = std::hypot(r(0, 0), r(1, 0));  // |cos(pitch)|
+  const double pitch = std::atan2(-r(2, 0), c);
+  if (c < 1e-7) {
+    // R = Rz(yaw) Ry(±90°) Rx(roll): r(0,1) = ±sin(roll ∓ yaw), r(1,1) = cos(roll ∓ yaw).
+    const double roll = r(2, 0) < 0 ? std::atan2(r(0, 1), r(1, 1)) : std::atan2(-r(0, 1), r(1, 1));
+    return {roll, pitch, 0.0};
+  }
   const double roll = std::atan2(r(2, 1), r(2, 2));
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   return {roll, pitch, yaw};
