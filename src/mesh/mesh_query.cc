@@ -354,7 +354,11 @@ void MeshQuery::build_bound_grid() {
           const Vec3 rel = n.point - center_;
           auto& f = grid[grid_cell(x, y, z)];
           for (int k = 0; k < 3; ++k) f[static_cast<std::size_t>(k)] = static_cast<float>(rel[k]);
-          slack = std::max(slack, (Vec3(f[0], f[1], f[2]) - rel).norm());
+          // Rounding to the nearest float moves each coordinate by at most 2^-24 of it (and a
+          // subnormal by less than 1e-45). Taken from that bound rather than by reading the
+          // floats back: gcc 12 at -O2 vectorises the read-back into the doubles before
+          // rounding, and the slack came out too small.
+          slack = std::max(slack, std::ldexp(rel.norm(), -24) + 2e-45);
         }
       }
     }
