@@ -131,6 +131,19 @@ TEST(BulletWorld, NoGyroscopicTermForAFreeSpinningHull) {
   EXPECT_NEAR((s.p_WB - (s0.p_WB + 2.0 * s0.v_W)).norm(), 0, 1e-10);
 }
 
+// One step from rest, the hull's nose 1 mm into obstacle 0's face, a plane x = x_face facing
+// -x: the contact is there, 1 mm deep.
+void expect_nose_contact(const model::Model& m, double x_face) {
+  BulletWorld w(m);
+  w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+  ASSERT_FALSE(w.contacts().empty());
+  const ContactPoint& c = w.contacts().front();
+  EXPECT_EQ(c.obstacle, 0);
+  EXPECT_NEAR(c.distance, -0.001, 1e-9);
+  EXPECT_NEAR(c.point_W.x(), x_face, 1e-9);
+  EXPECT_NEAR((c.normal_W - Vec3(-1, 0, 0)).norm(), 0, 1e-9);
+}
+
 TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   // A wall 1 cm beyond the nose tip: no contact (Bullet's manifold already holds points there);
   // moved into the nose by 1 mm, one contact with the wall's index, the point on the wall, the
@@ -153,14 +166,7 @@ TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   }
   {
     const model::Model m = world_with_wall(tip - 0.001);
-    BulletWorld w(m);
-    w.step(1e-3, Vec3::Zero(), Vec3::Zero());
-    ASSERT_FALSE(w.contacts().empty());
-    const ContactPoint& c = w.contacts().front();
-    EXPECT_EQ(c.obstacle, 0);
-    EXPECT_NEAR(c.distance, -0.001, 1e-9);
-    EXPECT_NEAR(c.point_W.x(), tip - 0.001, 1e-9);
-    EXPECT_NEAR((c.normal_W - Vec3(-1, 0, 0)).norm(), 0, 1e-9);
+    expect_nose_contact(m, tip - 0.001);
   }
 }
 
@@ -186,14 +192,7 @@ TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
     EXPECT_TRUE(w.contacts().empty());
   }
   {
-    BulletWorld w(world_with_slab(tip - 0.001));
-    w.step(1e-3, Vec3::Zero(), Vec3::Zero());
-    ASSERT_FALSE(w.contacts().empty());
-    const ContactPoint& c = w.contacts().front();
-    EXPECT_EQ(c.obstacle, 0);
-    EXPECT_NEAR(c.distance, -0.001, 1e-9);
-    EXPECT_NEAR(c.point_W.x(), tip - 0.001, 1e-9);
-    EXPECT_NEAR((c.normal_W - Vec3(-1, 0, 0)).norm(), 0, 1e-9);
+    expect_nose_contact(world_with_slab(tip - 0.001), tip - 0.001);
   }
 }
 
@@ -232,13 +231,7 @@ TEST(BulletWorld, MeshesPastTwoMillionTrianglesCollide) {
   shape.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
   ASSERT_GE(shape.query->nearest(Vec3(tip, 0, 0)).triangle, 1 << 21);
   model.obstacles.push_back({"sheets", shape});
-  BulletWorld w(model);
-  w.step(1e-3, Vec3::Zero(), Vec3::Zero());
-  ASSERT_FALSE(w.contacts().empty());
-  const ContactPoint& c = w.contacts().front();
-  EXPECT_EQ(c.obstacle, 0);
-  EXPECT_NEAR(c.distance, -0.001, 1e-9);
-  EXPECT_NEAR(c.point_W.x(), x_face, 1e-9);
+  expect_nose_contact(model, x_face);
 }
 
 }  // namespace
