@@ -37,15 +37,25 @@ void configure(Assimp::Importer& importer) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
 }
 
+// A file name's extension or a format hint (".STL", "obj", ...) in lower case, without the dot.
+std::string format_of(const std::string& extension) {
+  std::string ext;
+  for (const char c : extension) {
+    if (c != '.') ext += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return ext;
+}
+
 // An error assimp reported while reading a file with this extension ("obj", ".STL", ...), as
 // the message of the error to throw: its words, and what the file should have been.
 std::string read_failure(std::string why, const std::string& extension) {
   while (!why.empty() && (why.back() == '.' || why.back() == '\n' || why.back() == ' ')) why.pop_back();
-  std::string format;
-  for (const char c : extension) {
-    if (c != '.') format += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  std::string format = format_of(extension);
+  if (format == "gltf" || format == "glb") {
+    format = "glTF/GLB";
+  } else {
+    for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   }
-  if (format == "GLTF" || format == "GLB") format = "glTF/GLB";
   return "cannot read the mesh: " + why + "; expected a well-formed " + (format.empty() ? "mesh" : format) +
          " file with at least one triangle";
 }
@@ -168,11 +178,7 @@ std::string file_head(const fs::path& file) {
 
 // A file assimp would give its STL reader, which reads a binary STL exactly as read_binary_stl
 // does: by its extension.
-bool has_stl_extension(const fs::path& file) {
-  std::string ext = file.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".stl";
-}
+bool has_stl_extension(const fs::path& file) { return format_of(file.extension().string()) == "stl"; }
 
 }  // namespace
 

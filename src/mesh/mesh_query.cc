@@ -743,7 +743,7 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
     // Beyond the bounding sphere a point is outside whatever the rounding: there, squared
     // distances of 1e33 and more cannot tell a near face from a far one, and a far face's
     // pseudo-normal would say inside.
-    const bool inside = diff.dot(pseudo) < 0 && (p - center_).norm() <= radius_;
+    const bool inside = diff.dot(pseudo) < 0 && (p - center_).squaredNorm() <= radius_ * radius_;
     r.distance = inside ? -d : d;
     r.normal = d > 0 ? Vec3((inside ? -1.0 : 1.0) / d * diff) : pseudo;
   } else {

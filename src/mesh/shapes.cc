@@ -1,5 +1,6 @@
 #include "mesh/shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -43,6 +44,18 @@ TriangleMesh icosphere(double radius, int subdivisions) {
   for (Vec3& v : m.vertices) v *= radius;
   m.closed = true;
   return m;
+}
+
+SphereDeparture sphere_departure(const TriangleMesh& mesh, double radius) {
+  SphereDeparture d;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[static_cast<std::size_t>(t[0])], &b = mesh.vertices[static_cast<std::size_t>(t[1])],
+               &c = mesh.vertices[static_cast<std::size_t>(t[2])];
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    d.gap = std::max(d.gap, radius - n.dot(a));
+    for (const Vec3* v : {&a, &b, &c}) d.spread = std::max(d.spread, std::acos(std::min(1.0, n.dot(v->normalized()))));
+  }
+  return d;
 }
 
 TriangleMesh box_mesh(const Vec3& h) {

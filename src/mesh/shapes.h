@@ -11,6 +11,16 @@ namespace snookie::mesh {
 // triangles, all vertices on the sphere, triangles facing outwards.
 TriangleMesh icosphere(double radius, int subdivisions);
 
+// How far a mesh whose vertices lie on the sphere of `radius` about the origin (an icosphere)
+// departs from it: the largest gap between a face's plane and the sphere [m] (the faces lie
+// inside the sphere by at most that), and the largest angle between a face's normal and the
+// radius through one of its corners [rad].
+struct SphereDeparture {
+  double gap = 0;
+  double spread = 0;
+};
+SphereDeparture sphere_departure(const TriangleMesh& mesh, double radius);
+
 // The box [-h, h] (half extents [m]) as 12 triangles facing outwards.
 TriangleMesh box_mesh(const math::Vec3& half_extents);
 

@@ -68,15 +68,7 @@ TEST(MeshQuery, IcosphereMatchesTheSphereWithinItsTessellationError) {
   // The polyhedron lies between the sphere and the sphere shrunk by the largest gap between a
   // face's plane and the sphere; its normals turn from the radial by at most the angle a face
   // spans seen from the centre.
-  double gap = 0, spread = 0;
-  for (const auto& t : mesh->triangles) {
-    const Vec3 &a = mesh->vertices[static_cast<std::size_t>(t[0])],
-               &b = mesh->vertices[static_cast<std::size_t>(t[1])],
-               &c = mesh->vertices[static_cast<std::size_t>(t[2])];
-    const Vec3 n = (b - a).cross(c - a).normalized();
-    gap = std::max(gap, R - n.dot(a));
-    for (const Vec3* v : {&a, &b, &c}) spread = std::max(spread, std::acos(std::min(1.0, n.dot(v->normalized()))));
-  }
+  const auto [gap, spread] = sphere_departure(*mesh, R);
   ASSERT_GT(gap, 0);
   ASSERT_LT(gap, 0.01 * R);
   std::mt19937_64 rng(7);

@@ -214,12 +214,7 @@ TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
   const mesh::TriangleMesh ball = mesh::icosphere(R, 3);
   mesh::write_obj(ball, dir / "ball.obj");
   // The icosphere's surface lies inside the sphere by at most the largest face-plane gap.
-  double tessellation = 0;
-  for (const auto& t : ball.triangles) {
-    const Vec3 &a = ball.vertices[static_cast<size_t>(t[0])], &b = ball.vertices[static_cast<size_t>(t[1])],
-               &c = ball.vertices[static_cast<size_t>(t[2])];
-    tessellation = std::max(tessellation, R - (b - a).cross(c - a).normalized().dot(a));
-  }
+  const double tessellation = mesh::sphere_departure(ball, R).gap;
   struct Case {
     const char* what;
     std::string obstacle;

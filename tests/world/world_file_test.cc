@@ -444,15 +444,9 @@ TEST(WorldFile, MeshInMillimetresWithOneScaleIsTheSphereItModels) {
   const double r_mm = 250;
   const mesh::TriangleMesh ball = mesh::icosphere(r_mm, 4);
   mesh::write_stl(ball, dir / "ball_mm.stl", /*binary=*/true);
-  double gap = 0;     // [m], of the placed mesh
-  double turn = 0;    // the largest angle between a face's normal and its corners' radii
-  for (const auto& t : ball.triangles) {
-    const Vec3 &a = ball.vertices[static_cast<size_t>(t[0])], &b = ball.vertices[static_cast<size_t>(t[1])],
-               &c = ball.vertices[static_cast<size_t>(t[2])];
-    const Vec3 n = (b - a).cross(c - a).normalized();
-    gap = std::max(gap, 2 * 1e-3 * (r_mm - n.dot(a)));
-    for (const Vec3* v : {&a, &b, &c}) turn = std::max(turn, std::acos(std::min(1.0, n.dot(v->normalized()))));
-  }
+  // The placed mesh's departure from its sphere: the file's, in metres (1e-3) and scaled by 2.
+  const mesh::SphereDeparture departure = mesh::sphere_departure(ball, r_mm);
+  const double gap = 2e-3 * departure.gap, turn = departure.spread;  // [m], [rad]
   const model::Model m = load_world_string(
       "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() +
           "}\n"
