@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <array>
 #include <variant>
 
 #include "mesh/mesh_query.h"
@@ -28,12 +29,101 @@ constexpr double kTouchTolerance = 1e-6;
 // userIndex2 of a wall's collision object: 1 while it is far from the hull.
 constexpr int kFarWall = 1;
 
+// Bullet's manifold result lets every new contact point replace the kept point nearest to it
+// when the two lie within the contact-breaking threshold (about 7 mm on the hull), however
+// deep each is. Against a mesh of triangles smaller than that, the triangles near the deepest
+// point each add their own closest point, the last one processed wins, and the deepest point
+// can be lost: a sheet of 4 mm triangles 1 mm into the nose left the manifold (and so the
+// solver and the collision outcome) with no penetrating point at all. This result keeps
+// Bullet's rules (the deepest point and the largest area when the four places are full) but
+// lets a point added in the same pass be replaced only by a deeper one; points kept from the
+// previous step are still replaced by fresh ones, as Bullet does.
+class DeepestPointResult : public btManifoldResult {
+ public:
+  using btManifoldResult::btManifoldResult;
+
+  void addContactPoint(const btVector3& normal_on_b, const btVector3& point_on_b, btScalar depth) override {
+    if (depth > m_manifoldPtr->getContactBreakingThreshold()) return;
+    // The kept point Bullet would replace: the nearest one on body A, in A's frame, as
+    // btManifoldResult::addContactPoint computes it.
+    const bool swapped = m_manifoldPtr->getBody0() != m_body0Wrap->getCollisionObject();
+    const btCollisionObjectWrapper* a = swapped ? m_body1Wrap : m_body0Wrap;
+    const btVector3 point_on_a = point_on_b + normal_on_b * depth;
+    const btManifoldPoint probe(a->getCollisionObject()->getWorldTransform().invXform(point_on_a),
+                                btVector3(0, 0, 0), normal_on_b, depth);
+    unsigned& fresh = fresh_mask(m_manifoldPtr);
+    const int nearest = m_manifoldPtr->getCacheEntry(probe);
+    if (nearest >= 0 && (fresh >> nearest & 1u) && m_manifoldPtr->getContactPoint(nearest).getDistance() <= depth) {
+      return;
+    }
+    btManifoldResult::addContactPoint(normal_on_b, point_on_b, depth);
+    for (int i = 0; i < m_manifoldPtr->getNumContacts(); ++i) {
+      const btManifoldPoint& p = m_manifoldPtr->getContactPoint(i);
+      if (p.getDistance() == depth && p.m_positionWorldOnB == point_on_b) fresh |= 1u << i;
+    }
+  }
+
+ private:
+  // Which of a manifold's places hold a point added in this pass. A compound hull has a
+  // manifold for each child, so a pass may fill more than one; past kManifolds, a manifold's
+  // points count as old and Bullet's rule applies.
+  unsigned& fresh_mask(const btPersistentManifold* m) {
+    for (int i = 0; i < used_; ++i) {
+      if (manifolds_[i] == m) return masks_[i];
+    }
+    if (used_ == kManifolds) {
+      spare_ = 0;
+      return spare_;
+    }
+    manifolds_[used_] = m;
+    masks_[used_] = 0;
+    return masks_[used_++];
+  }
+  static constexpr int kManifolds = 4;
+  std::array<const btPersistentManifold*, kManifolds> manifolds_{};
+  std::array<unsigned, kManifolds> masks_{};
+  unsigned spare_ = 0;
+  int used_ = 0;
+};
+
+// Bullet tests a convex shape only against the triangles of a mesh that overlap the shape's
+// bounding box, while against a convex obstacle it reports points up to the contact-breaking
+// threshold ahead (speculative contacts, which stop the hull at the surface). A mesh triangle
+// thus came into view only once the box reached it: head-on into an icosphere of 5 mm
+// triangles, 0.36 mm before the surface, and one 0.55 mm step later the hull was 0.19 mm
+// inside. The hull's box reaches `reach` further on every side, so that triangles within the
+// threshold are tested, as convex obstacles are.
+class ReachingCapsule : public btCapsuleShapeX {
+ public:
+  ReachingCapsule(double radius, double height, double reach) : btCapsuleShapeX(radius, height), reach_(reach) {}
+  void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override {
+    btCapsuleShapeX::getAabb(t, aabb_min, aabb_max);
+    aabb_min -= btVector3(reach_, reach_, reach_);
+    aabb_max += btVector3(reach_, reach_, reach_);
+  }
+
+ private:
+  double reach_;
+};
+
+// Bullet's default near callback (discrete dispatch) with two changes: walls far from the hull
+// are skipped, and contact points go through DeepestPointResult.
 void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                    const btDispatcherInfo& info) {
   const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
   const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
   if (a->getUserIndex2() == kFarWall || b->getUserIndex2() == kFarWall) return;
-  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+  if (info.m_dispatchFunc != btDispatcherInfo::DISPATCH_DISCRETE) {
+    btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+    return;
+  }
+  if (!dispatcher.needsCollision(a, b)) return;
+  const btCollisionObjectWrapper wa(nullptr, a->getCollisionShape(), a, a->getWorldTransform(), -1, -1);
+  const btCollisionObjectWrapper wb(nullptr, b->getCollisionShape(), b, b->getWorldTransform(), -1, -1);
+  if (!pair.m_algorithm) pair.m_algorithm = dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  if (!pair.m_algorithm) return;
+  DeepestPointResult result(&wa, &wb);
+  pair.m_algorithm->processCollision(&wa, &wb, info, &result);
 }
 
 // One hull among static obstacles has a handful of overlapping pairs. Bullet's default pools
@@ -206,7 +296,8 @@ BulletWorld::BulletWorld(const model::Model& model) : impl_(std::make_unique<Imp
   s.hull_radius = a;
   s.hull_half_segment = 0.5 * (v.params.length - 2 * a);
   s.r_GB = v.r_GB;
-  btCollisionShape* capsule = s.add_shape(std::make_unique<btCapsuleShapeX>(a, v.params.length - 2 * a));
+  const double reach = btCapsuleShapeX(a, v.params.length - 2 * a).getContactBreakingThreshold(gContactBreakingThreshold);
+  btCollisionShape* capsule = s.add_shape(std::make_unique<ReachingCapsule>(a, v.params.length - 2 * a, reach));
   btCollisionShape* hull_shape = capsule;
   if (v.r_GB.norm() > 0) {  // the rigid body's origin is G; the capsule is centred on B
     auto compound = std::make_unique<btCompoundShape>();

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <memory>
+#include <random>
 #include <string>
 #include <variant>
 
@@ -144,6 +146,34 @@ void expect_nose_contact(const model::Model& m, double x_face) {
   EXPECT_NEAR((c.normal_W - Vec3(-1, 0, 0)).norm(), 0, 1e-9);
 }
 
+// Appends to `m` the square [corner.y, corner.y + side] × [corner.z, corner.z + side] in the
+// plane x = corner.x, as n × n quads of two triangles each, facing -x.
+void append_sheet(mesh::TriangleMesh& m, const Vec3& corner, double side, int n) {
+  const int s = static_cast<int>(m.vertices.size());
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) m.vertices.push_back(corner + Vec3(0, side * j / n, side * i / n));
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = s + i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({a, d, c});
+    }
+  }
+}
+
+model::Model snookie_with_mesh(mesh::TriangleMesh m, const std::string& name = "mesh") {
+  model::Model model = snookie_in_open_water();
+  world::Mesh shape;
+  shape.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
+  model.obstacles.push_back({name, shape});
+  return model;
+}
+
+const mesh::MeshQuery& mesh_of(const model::Model& m, int obstacle) {
+  return *std::get<world::Mesh>(m.obstacles[obstacle].shape).query;
+}
+
 TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   // A wall 1 cm beyond the nose tip: no contact (Bullet's manifold already holds points there);
   // moved into the nose by 1 mm, one contact with the wall's index, the point on the wall, the
@@ -175,15 +205,9 @@ TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
   // The same as for the wall, with a closed slab mesh whose face is the wall's plane; Bullet
   // collides the hull with the mesh's own triangles (no margin), so the numbers are the wall's.
   auto world_with_slab = [](double x_face) {
-    model::Model m = world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
-                                              SNOOKIE_WORLDS_DIR);
     mesh::TriangleMesh slab = mesh::box_mesh(Vec3(0.25, 1, 1));
     for (Vec3& v : slab.vertices) v.x() += x_face + 0.25;
-    world::Mesh shape;
-    shape.query = std::make_shared<const mesh::MeshQuery>(
-        std::make_shared<const mesh::TriangleMesh>(std::move(slab)));
-    m.obstacles.push_back({"slab", shape});
-    return m;
+    return snookie_with_mesh(std::move(slab), "slab");
   };
   const double tip = 0.37;  // L/2
   {
@@ -196,6 +220,112 @@ TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
   }
 }
 
+// Bullet keeps four contact points per manifold, and by its own rule a new point replaces the
+// kept one nearest to it (within about 7 mm on the hull) however shallow it is. Against
+// triangles smaller than that the deepest point was lost: a sheet of 4 mm or 1 mm triangles
+// 1 mm into the nose gave no contact at all. Each sheet here (0.4 m square, its grid shifted off
+// the hull's axis) gives the contact a wall gives, 1 mm deep, whatever its triangles' size.
+TEST(BulletWorld, AContactWithAFineMeshIsItsDeepestPoint) {
+  const double tip = 0.37, x_face = tip - 0.001;
+  for (const double h : {0.02, 0.004, 0.001}) {  // the grid's spacing [m]
+    SCOPED_TRACE("triangles of " + std::to_string(h) + " m");
+    mesh::TriangleMesh m;
+    const int n = static_cast<int>(std::lround(0.4 / h));
+    append_sheet(m, Vec3(x_face, -0.2 + 0.123 * h, -0.2 + 0.0861 * h), 0.4, n);
+    expect_nose_contact(snookie_with_mesh(std::move(m)), x_face);
+  }
+}
+
+// The hull at 0.5 m/s, pushed on at 0.5 m/s², into an icosphere of 0.5 m radius, head-on and off
+// its centre, turned and not: it must stop at the mesh's surface as at a sphere primitive (where
+// Bullet's speculative contacts leave a gap of under 1 µm). The penetration is measured by the
+// mesh query, not by Bullet: the smallest signed distance from 41 points along the hull's axis,
+// less its radius. Before the hull's box reached out by the contact threshold, a triangle came
+// into Bullet's view only once the box touched it, often one step too late: 0.12–0.19 mm
+// head-on into 5 mm triangles; with the deepest point lost as well, up to 5 mm at 327 680
+// triangles.
+TEST(BulletWorld, TheHullStopsAtAFineMeshAsAtTheSphereItModels) {
+  const double a = 0.125, half_axis = 0.37 - a;
+  for (const int subdivisions : {5, 6}) {  // 20 480 and 81 920 triangles, 5 and 2.5 mm edges
+    const Vec3 centre(0.37 + 0.5 + 0.05, 0, 0.013);
+    mesh::TriangleMesh sphere = mesh::icosphere(0.5, subdivisions);
+    for (Vec3& v : sphere.vertices) v += centre;
+    const model::Model model = snookie_with_mesh(std::move(sphere));
+    for (const double y : {0.0, 0.3, 0.55}) {
+      for (const double yaw : {0.0, 0.5}) {
+        SCOPED_TRACE(std::to_string(subdivisions) + " subdivisions, y " + std::to_string(y) +
+                     ", yaw " + std::to_string(yaw));
+        BulletWorld w(model);
+        BodyState s;
+        s.p_WB = Vec3(0, -y, 0);
+        s.q_WB = math::quat_from_rpy(0, 0, yaw);
+        s.v_W = Vec3(0.5, 0, 0);
+        w.set_state(s);
+        double deepest = 1;
+        int contact_steps = 0;
+        for (int i = 0; i < 800 && contact_steps < 50; ++i) {
+          w.step(1e-3, Vec3(0.5, 0, 0), Vec3::Zero());
+          const BodyState b = w.state();
+          for (int k = 0; k <= 40; ++k) {
+            const Vec3 p = b.p_WB + b.q_WB * Vec3(half_axis * (k / 20.0 - 1), 0, 0);
+            deepest = std::min(deepest, mesh_of(model, 0).nearest(p).distance - a);
+          }
+          contact_steps += !w.contacts().empty();
+        }
+        EXPECT_GT(contact_steps, 0);  // it did reach the mesh
+        EXPECT_GT(deepest, -1e-6);
+        EXPECT_LT(deepest, 1e-6);
+      }
+    }
+  }
+}
+
+// The hull's nose 0.2 mm into each mesh of the rocks world at 60 random surface points, the hull
+// pointing into the surface: a contact is found, as deep as the mesh query says the nose is.
+// Before the deepest point was kept, 11–20 of 300 such touches on the boulders and 57–75 of 300
+// on the pillars went unreported.
+TEST(BulletWorld, TouchesOnTheRocksMeshesAreFoundAtTheirDepth) {
+  const model::Model rocks = world::load_world(SNOOKIE_WORLDS_DIR "/rocks.yaml");
+  const double a = 0.125, half_axis = 0.37 - a, depth = 2e-4;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int meshes = 0;
+  for (const world::Obstacle& o : rocks.obstacles) {
+    const auto* shape = std::get_if<world::Mesh>(&o.shape);
+    if (shape == nullptr) continue;
+    ++meshes;
+    model::Model m = snookie_in_open_water();
+    m.obstacles.push_back(o);
+    const mesh::TriangleMesh& tm = shape->query->mesh();
+    int missed = 0;
+    for (int t = 0; t < 60; ++t) {
+      const std::array<int, 3>& tri = tm.triangles[rng() % tm.triangles.size()];
+      double b1 = u(rng), b2 = u(rng);
+      if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+      const Vec3& v0 = tm.vertices[tri[0]];
+      const Vec3 p = v0 + b1 * (tm.vertices[tri[1]] - v0) + b2 * (tm.vertices[tri[2]] - v0);
+      const Vec3 n = shape->query->nearest(p).normal;
+      const Vec3 nose = p + (a - depth) * n;
+      BodyState s;
+      s.q_WB = math::Quat::FromTwoVectors(Vec3::UnitX(), -n);
+      s.p_WB = nose - s.q_WB * Vec3(half_axis, 0, 0);
+      BulletWorld w(m);
+      w.set_state(s);
+      w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+      double reported = 1;
+      for (const ContactPoint& c : w.contacts()) reported = std::min(reported, c.distance);
+      if (reported > 0) {
+        ++missed;
+        continue;
+      }
+      const double expected = shape->query->nearest(nose).distance - a;  // ≤ -0.2 mm
+      EXPECT_NEAR(reported, expected, 1e-9) << o.name << " at " << p.transpose();
+    }
+    EXPECT_EQ(missed, 0) << o.name;
+  }
+  EXPECT_EQ(meshes, 5);
+}
+
 // Bullet's quantized mesh tree holds 2^21 triangles; a mesh with more (the loader allows 5
 // million) gets the plain tree. A mesh of 2 101 252 triangles: a fine sheet of 2 101 250 out of
 // the way, then a 1 m square in the wall's plane, 1 mm into the hull's nose, as triangles
@@ -206,31 +336,13 @@ TEST(BulletWorld, MeshesPastTwoMillionTrianglesCollide) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "a 2-million-triangle mesh is too heavy for a sanitizer build";
 #endif
-  const int n = 1025;  // the sheet's quads per side: 2·1025² triangles, 5 m aside
-  mesh::TriangleMesh m;
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; j <= n; ++j) m.vertices.emplace_back(0, 5 + 1.0 * j / n, 1.0 * i / n);
-  }
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
-      m.triangles.push_back({a, b, d});
-      m.triangles.push_back({a, d, c});
-    }
-  }
   const double tip = 0.37, x_face = tip - 0.001;
-  const int s = static_cast<int>(m.vertices.size());
-  for (const double y : {-0.5, 0.5}) {
-    for (const double z : {-0.5, 0.5}) m.vertices.emplace_back(x_face, y, z);
-  }
-  m.triangles.push_back({s, s + 1, s + 3});
-  m.triangles.push_back({s, s + 3, s + 2});
+  mesh::TriangleMesh m;
+  append_sheet(m, Vec3(0, 5, 0), 1, 1025);  // 2·1025² triangles out of the way
+  append_sheet(m, Vec3(x_face, -0.5, -0.5), 1, 1);
   ASSERT_GT(m.triangles.size(), std::size_t{1} << 21);
-  model::Model model = world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>", SNOOKIE_WORLDS_DIR);
-  world::Mesh shape;
-  shape.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
-  ASSERT_GE(shape.query->nearest(Vec3(tip, 0, 0)).triangle, 1 << 21);
-  model.obstacles.push_back({"sheets", shape});
+  const model::Model model = snookie_with_mesh(std::move(m), "sheets");
+  ASSERT_GE(mesh_of(model, 0).nearest(Vec3(tip, 0, 0)).triangle, 1 << 21);
   expect_nose_contact(model, x_face);
 }
 
