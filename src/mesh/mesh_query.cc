@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "mesh/huge_pages.h"
+#include "mesh/segment_distance.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -849,6 +850,70 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
     walk();
   }
   return finish(p, best_slot, best);
+}
+
+MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Vec3& p1, int hint_triangle) const {
+  double best2 = kInf;
+  int best_slot = -1;
+  SegmentTrianglePoint best;
+  auto try_slot = [&](int s) {
+    const Tri& tri = tris_[static_cast<std::size_t>(s)];
+    const SegmentTrianglePoint sp = closest_segment_triangle(p0, p1, tri.a, tri.b, tri.c);
+    if (sp.distance2 < best2) best2 = sp.distance2, best_slot = s, best = sp;
+  };
+  if (hint_triangle >= 0 && static_cast<std::size_t>(hint_triangle) < slot_of_.size()) {
+    try_slot(slot_of_[static_cast<std::size_t>(hint_triangle)]);
+  } else {
+    const double u = std::min(distance_bound(p0), distance_bound(p1));
+    best2 = u * u;
+  }
+  // The boxes are relative to the centre, in float rounded outwards; so are the segment's ends
+  // here, in double. Their rounding, and the box distance's, are far below this margin, taken
+  // off each box distance so that it stays a lower bound.
+  const Vec3 q0 = p0 - center_, q1 = p1 - center_;
+  const double margin = 1e-12 * (radius_ + q0.norm() + q1.norm());
+  const Vec3 seg_lo = q0.cwiseMin(q1), seg_hi = q0.cwiseMax(q1);
+  auto walk = [&] {
+    struct Entry {
+      int code;
+      double d2;
+    };
+    Entry stack[kStackSize];
+    int top = 0;
+    stack[top++] = {0, 0.0};
+    while (top > 0) {
+      const Entry e = stack[--top];
+      if (e.d2 >= best2) continue;
+      if (e.code < 0) {
+        try_slot(~e.code);
+        continue;
+      }
+      const Node& node = nodes_[static_cast<std::size_t>(e.code)];
+      const int base = top;
+      for (int i = 0; i < 4; ++i) {
+        const Vec3 lo(node.lo[0][i], node.lo[1][i], node.lo[2][i]), hi(node.hi[0][i], node.hi[1][i], node.hi[2][i]);
+        if (!(lo.x() <= hi.x())) continue;  // an unused slot
+        // The gap between the box and the segment's box first: cheap, and it settles most.
+        const Vec3 gap = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0);
+        const double coarse = std::max(0.0, gap.norm() - margin);
+        if (coarse * coarse >= best2) continue;
+        const double d = std::max(0.0, std::sqrt(segment_box_distance2(q0, q1, lo, hi)) - margin);
+        if (d * d >= best2) continue;
+        int j = top++;
+        for (; j > base && stack[j - 1].d2 < d * d; --j) stack[j] = stack[j - 1];
+        stack[j] = {node.child[i], d * d};
+      }
+    }
+  };
+  walk();
+  if (best_slot < 0) {  // the grid's bound was too tight for rounding: as in nearest()
+    best2 = kInf;
+    walk();
+  }
+  SegmentNearest r;
+  r.s = best.s;
+  r.surface = finish(p0 + best.s * (p1 - p0), best_slot, best.on_triangle);
+  return r;
 }
 
 double winding_number(const TriangleMesh& mesh, const Vec3& p) {

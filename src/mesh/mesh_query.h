@@ -59,6 +59,17 @@ class MeshQuery {
   // tight bound from the first step; the answer is the same.
   NearestPoint nearest(const math::Vec3& p, int hint_triangle) const;
 
+  // The point of the segment p0 + s (p1 - p0), s in [0, 1], nearest to the surface: its s, and
+  // its nearest surface point as nearest() gives it (signed for a closed mesh; distance 0 where
+  // the segment meets the surface). The same walk over the tree, the children's boxes bounding
+  // the segment's distance exactly (segment_box_distance2) and each triangle tested against the
+  // segment (closest_segment_triangle). `hint_triangle` as for nearest().
+  struct SegmentNearest {
+    double s = 0;
+    NearestPoint surface;
+  };
+  SegmentNearest nearest_to_segment(const math::Vec3& p0, const math::Vec3& p1, int hint_triangle = -1) const;
+
   // An upper bound on the unsigned distance from p to the surface [m], in constant time from a
   // coarse grid over the mesh's box (about a cell per four triangles, at most 32 768): each
   // cell holds the nearest surface point of its centre, and p is no farther from the surface

@@ -13,34 +13,39 @@ namespace snookie::sim {
 
 namespace {
 
-// Hull clearance, sampled along the capsule's axis: the nearest-surface distance of five
-// points of the axis minus the radius (exact for walls, whose minimum is at an end), lowered
-// from `bound` [m] (the run's minimum so far); returns min(bound, clearance).
+// Hull clearance: the least signed distance from the capsule's axis to each obstacle's surface
+// less the radius (world::nearest_surface_to_segment: exact while the axis is outside),
+// lowered from `bound` [m] (the run's minimum so far); returns min(bound, clearance).
 //
-// An obstacle inside a bounding sphere (c, ρ) is nowhere nearer to a point p than |p - c| - ρ
-// (for p inside the obstacle too: the signed distance is then -depth >= |p - c| - ρ), so one
-// whose sphere is farther from the axis than ρ + radius + bound cannot lower the minimum and
-// is not queried: the result is the same as querying every obstacle. The slack keeps rounding
-// in the bound from skipping an obstacle at exactly the minimum.
-double hull_clearance(const model::Model& m, const Data& d, double bound) {
+// Two lower bounds skip obstacles that cannot lower the minimum, so that the result is the same
+// as querying every obstacle. An obstacle inside a bounding sphere (c, ρ) is nowhere nearer to
+// a point p than |p - c| - ρ (for p inside the obstacle too: the signed distance is then
+// -depth >= |p - c| - ρ). And the signed distance changes no faster than the point moves, so
+// an obstacle is no nearer to the axis than at its last query less the farthest any axis point
+// has moved since. One whose bound is farther than radius + bound is not queried. The slack
+// keeps rounding in the bounds from skipping an obstacle at exactly the minimum.
+double hull_clearance(const model::Model& m, Data& d, double bound) {
   constexpr double kSlack = 1e-6;  // [m]
   const model::Vehicle& v = m.vehicle;
   const double half = 0.5 * v.params.length - v.params.radius;
   const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
   const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
+  if (d.axis_distance.size() != m.obstacles.size()) d.axis_distance.assign(m.obstacles.size(), {});
   double best = bound;
   for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    Data::AxisDistance& last = d.axis_distance[i];
+    const double moved = (centre - last.centre).norm() + half * (axis - last.axis).norm();
+    if (last.distance - moved - v.params.radius > best + kSlack) continue;
     if (cull) {
       const world::BoundingSphere& b = m.obstacle_bounds[i];  // infinite for a wall
       const double s = std::clamp((b.center - centre).dot(axis), -half, half);
       const double lower = (centre + s * axis - b.center).norm() - b.radius - v.params.radius;
       if (lower > best + kSlack) continue;
     }
-    int hint = -1;  // each point along the axis warm-starts the next
-    for (int k = -2; k <= 2; ++k) {
-      const math::Vec3 p = centre + (0.5 * k * half) * axis;
-      best = std::min(best, world::nearest_surface(m.obstacles[i].shape, p, hint).distance - v.params.radius);
-    }
+    const world::SegmentDistance a = world::nearest_surface_to_segment(
+        m.obstacles[i].shape, centre - half * axis, centre + half * axis, last.hint);
+    last.distance = a.distance, last.centre = centre, last.axis = axis;
+    best = std::min(best, a.distance - v.params.radius);
   }
   return best;
 }
@@ -173,6 +178,9 @@ void autopilot_tick(const model::Model& m, Data& d) {
 void control(const model::Model& m, Data& d) {
   if (d.external_controller) return external_tick(m, d);
   if (m.mission.enabled) return autopilot_tick(m, d);
+  // An open-loop run has no controller; its clearance is measured at the controller's rate too.
+  double tick = 0;
+  if (!m.obstacles.empty() && controller_due(m, d, tick)) d.min_clearance = hull_clearance(m, d, d.min_clearance);
   const control::SchedulePiece* piece = control::piece_at(m.schedule, d.t);
   if (piece == nullptr) {
     d.thrust.setZero();

@@ -85,6 +85,14 @@ struct Data {
   // Per obstacle, the mesh triangle nearest N when it was last queried (-1 before): the warm
   // start of the next query, which moves little between steps. Speed only; answers are the same.
   std::vector<int> surface_hint;
+  // Per obstacle, the hull axis's last measured distance and where the axis was then: the
+  // distance changes no faster than the axis's points move, which bounds it at the next tick.
+  struct AxisDistance {
+    int hint = -1;  // the nearest mesh triangle, the next query's warm start
+    double distance = -std::numeric_limits<double>::infinity();  // [m]; none yet
+    math::Vec3 centre = math::Vec3::Zero(), axis = math::Vec3::Zero();
+  };
+  std::vector<AxisDistance> axis_distance;
   // Stage 2: flow at the sensors.
   Eigen::VectorXd sensor_speed;                // v_s = (v - V)·s, eq (7) [m/s]
   Eigen::VectorXd sensor_plane_distance;       // to the nearest tangent plane [m]; inf if none

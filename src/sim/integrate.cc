@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "physics/bullet_world.h"
 #include "sim/stages.h"
 
@@ -23,6 +25,8 @@ void integrate(const model::Model& m, Data& d) {
   d.contacts.clear();
   for (const physics::ContactPoint& c : d.world->contacts()) {
     d.contacts.push_back({t_before, c.obstacle, c.point_W, std::max(0.0, -c.distance)});
+    // Between the controller's ticks, where the clearance is measured, a contact lowers it.
+    d.min_clearance = std::min(d.min_clearance, c.distance);
   }
   if (!d.contacts.empty()) {
     ++d.contact_steps;

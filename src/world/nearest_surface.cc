@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mesh/mesh_query.h"
+#include "mesh/segment_distance.h"
 
 namespace snookie::world {
 namespace {
@@ -92,7 +93,96 @@ SurfacePoint query(const Primitive& s, const Vec3& p, int& /*hint*/) {
   return query(s, p);
 }
 
+// Golden-section search for the least of f on [lo, hi] [segment parameter], down to an
+// interval of `tol`; updates `best` with every value it sees.
+template <typename F>
+void golden_section(const F& f, double lo, double hi, double tol, SegmentDistance& best) {
+  auto eval = [&](double s) {
+    const double v = f(s);
+    if (v < best.distance) best = {v, s};
+    return v;
+  };
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = eval(x1), f2 = eval(x2);
+  while (hi - lo > tol) {
+    if (f1 < f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = hi - g * (hi - lo), f1 = eval(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = lo + g * (hi - lo), f2 = eval(x2);
+    }
+  }
+}
+
+// The least of f on [0, 1], sampled at `samples` + 1 even points and refined around the least
+// sample: exact (to tol) for a convex f, whose least lies between the neighbours of the least
+// sample; within half a spacing times f's slope bound otherwise.
+template <typename F>
+SegmentDistance least_along(const F& f, int samples, double tol) {
+  SegmentDistance best{std::numeric_limits<double>::infinity(), 0};
+  int at = 0;
+  for (int i = 0; i <= samples; ++i) {
+    const double s = static_cast<double>(i) / samples, v = f(s);
+    if (v < best.distance) best = {v, s}, at = i;
+  }
+  golden_section(f, std::max(0.0, (at - 1.0) / samples), std::min(1.0, (at + 1.0) / samples), tol, best);
+  return best;
+}
+
+// Stops golden-section searches 1e-7 m along the segment.
+double parameter_tolerance(const Vec3& p0, const Vec3& p1) {
+  const double length = (p1 - p0).norm();
+  return length > 0 ? std::min(1.0, 1e-7 / length) : 1.0;
+}
+
+SegmentDistance along(const Wall& w, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
+  const double h0 = w.normal.dot(p0 - w.point), h1 = w.normal.dot(p1 - w.point);
+  return h0 <= h1 ? SegmentDistance{h0, 0} : SegmentDistance{h1, 1};
+}
+
+SegmentDistance along(const Sphere& sp, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
+  const Vec3 d = p1 - p0;
+  const double dd = d.squaredNorm();
+  const double s = dd > 0 ? std::clamp((sp.center - p0).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return {(p0 + s * d - sp.center).norm() - sp.radius, s};
+}
+
+SegmentDistance along(const Box& b, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
+  const math::Mat3 rt = b.rotation.toRotationMatrix().transpose();
+  double s = 0;
+  const double d2 = mesh::segment_box_distance2(rt * (p0 - b.center), rt * (p1 - b.center), -b.half_extents,
+                                                b.half_extents, &s);
+  if (d2 > 0) return {std::sqrt(d2), s};
+  const Vec3 d = p1 - p0;
+  return least_along([&](double t) { return query(b, p0 + t * d).distance; }, 8, parameter_tolerance(p0, p1));
+}
+
+SegmentDistance along(const Cylinder& c, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
+  const Vec3 d = p1 - p0;
+  return least_along([&](double t) { return query(c, p0 + t * d).distance; }, 8, parameter_tolerance(p0, p1));
+}
+
+SegmentDistance along(const Mesh& m, const Vec3& p0, const Vec3& p1, int& hint) {
+  const mesh::MeshQuery::SegmentNearest n = m.query->nearest_to_segment(p0, p1, hint);
+  hint = n.surface.triangle;
+  SegmentDistance best{n.surface.distance, n.s};
+  if (best.distance > 0 || !m.query->mesh().closed) return best;
+  // Inside, or across the surface: the deepest point is wanted, which the nearest is not.
+  const Vec3 d = p1 - p0;
+  constexpr double kSpacing = 1e-3;  // [m]
+  const int samples = std::max(1, static_cast<int>(std::ceil(d.norm() / kSpacing)));
+  const SegmentDistance deepest = least_along(
+      [&](double t) { return query(m, p0 + t * d, hint).distance; }, samples, parameter_tolerance(p0, p1));
+  return deepest.distance < best.distance ? deepest : best;
+}
+
 }  // namespace
+
+SegmentDistance nearest_surface_to_segment(const Shape& shape, const Vec3& p0, const Vec3& p1, int& hint) {
+  return std::visit([&](const auto& s) { return along(s, p0, p1, hint); }, shape);
+}
 
 BoundingSphere bounding_sphere(const Shape& shape) {
   if (const auto* b = std::get_if<Box>(&shape)) return {b->center, b->half_extents.norm()};

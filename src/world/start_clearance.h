@@ -9,9 +9,9 @@
 namespace snookie::world {
 
 // Distance from the hull (a capsule: the segment of its axis swept by the radius a) at pose
-// (p_WB, q_WB) to the obstacle's surface [m]: negative when they overlap. The axis is sampled
-// every millimetre and the best sample refined, which is exact for walls and convex obstacles
-// and within 0.5 mm for any other (the distance changes at most as fast as the point moves).
+// (p_WB, q_WB) to the obstacle's surface [m]: negative when they overlap. The axis's least
+// signed distance (nearest_surface_to_segment) less a: exact while the axis is outside the
+// obstacle, within 0.5 mm when it is inside a mesh.
 double hull_clearance(const model::Vehicle& vehicle, const Shape& shape, const math::Vec3& p_WB,
                       const math::Quat& q_WB);
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "mesh/segment_distance.h"
 #include "mesh/shapes.h"
 #include "world/nearest_surface.h"
 
@@ -166,6 +167,51 @@ TriangleMesh spiky(const TriangleMesh& base, double height) {
   classify(m);
   return m;
 }
+
+// The segment query against trying every triangle with the segment (closest_segment_triangle,
+// whose own exactness tests/mesh/segment_distance_test.cc checks), on the lumpy mesh and the
+// boulder-like spiky one: 5 000 segments of the hull's length (0.49 m) at random places and
+// directions, outside, inside, across the surface. The distance is the brute force's; its
+// sign is the winding number's at the segment's nearest point; a warm start gives the same.
+TEST(MeshQuery, SegmentQueryEqualsBruteForceOverEveryTriangle) {
+  for (const bool spikes : {false, true}) {
+    TriangleMesh m = spikes ? spiky(icosphere(1.0, 2), 0.3) : lumpy(3);
+    classify(m);
+    ASSERT_TRUE(m.closed);
+    const auto mesh = shared(m);
+    const MeshQuery q(mesh);
+    std::mt19937_64 rng(spikes ? 13 : 11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int inside = 0, outside = 0, across = 0, previous = -1;
+    for (int i = 0; i < 5000; ++i) {
+      const Vec3 mid = uniform_in_box(rng, Vec3::Constant(-1.7), Vec3::Constant(1.7));
+      const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Vec3 p0 = mid - 0.245 * dir, p1 = mid + 0.245 * dir;
+      double ref2 = std::numeric_limits<double>::infinity();
+      for (const auto& t : mesh->triangles) {
+        const SegmentTrianglePoint sp = closest_segment_triangle(p0, p1, mesh->vertices[static_cast<size_t>(t[0])],
+                                                                 mesh->vertices[static_cast<size_t>(t[1])],
+                                                                 mesh->vertices[static_cast<size_t>(t[2])]);
+        ref2 = std::min(ref2, sp.distance2);
+      }
+      const MeshQuery::SegmentNearest got = q.nearest_to_segment(p0, p1);
+      ASSERT_EQ(std::abs(got.surface.distance), std::sqrt(ref2)) << mid.transpose();
+      if (ref2 == 0) {
+        ++across;
+      } else {
+        const bool in = winding_number(*mesh, p0 + got.s * (p1 - p0)) > 0.5;
+        EXPECT_EQ(got.surface.distance < 0, in) << mid.transpose();
+        (in ? inside : outside)++;
+      }
+      EXPECT_EQ(q.nearest_to_segment(p0, p1, previous).surface.distance, got.surface.distance);
+      previous = got.surface.triangle;
+    }
+    EXPECT_GT(inside, 300);
+    EXPECT_GT(outside, 1000);
+    EXPECT_GT(across, 300);
+  }
+}
+
 
 // The sign near sharp edges and corners, convex and concave, where the face normal of the
 // nearest triangle is not enough (Bærentzen and Aanæs's point): at points near a regular

@@ -254,5 +254,36 @@ TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
   std::filesystem::remove_all(dir);
 }
 
+// A 2 cm bar across the hull's top, 6 cm ahead of its centre: between points 12 cm apart along
+// the axis, where the clearance was once sampled, and 8 mm or more from the nearest of them.
+// The hull at rest 5 mm under it: the run's minimum clearance is those 5 mm. Rising into it at
+// 2 cm/s: Bullet stops it there, and the minimum clearance is the contact's (within 1 µm), no
+// deeper than Bullet lets it go.
+TEST(Collision, MinimumClearanceUnderABarBetweenAxisPointsIsTheGap) {
+  const double gap = 0.005;
+  for (const double rise : {0.0, 0.02}) {
+    SCOPED_TRACE("rising at " + num(rise) + " m/s");
+    std::ostringstream y;
+    y.precision(17);
+    y << "vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {c_forward: 0, c_side: 0}}}\n"
+      << "start: {position: [0, 0, 0], velocity: [0, 0, " << rise << "]}\n"
+      << "obstacles:\n"
+      << "  - {name: bar, type: box, center: [0.06, 0, " << kRadius + gap + 0.01 << "], size: [0.02, 2, 0.02]}\n"
+      << "simulation: {dt: " << kDt << ", duration: 1.0}\n";
+    const model::Model m = load(y.str());
+    Data d = make_data(m);
+    run(m, d);
+    if (rise == 0) {
+      EXPECT_EQ(d.outcome, Outcome::kOk);
+      EXPECT_NEAR(d.min_clearance, gap, 1e-9);
+    } else {
+      EXPECT_EQ(d.outcome, Outcome::kCollision);
+      EXPECT_GT(d.contact_steps, 100);
+      EXPECT_LT(d.min_clearance, 1e-6);
+      EXPECT_GT(d.min_clearance, -1e-4);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace snookie::sim

@@ -188,8 +188,8 @@ simulation: {duration: 1, dt: 0.001}
 }
 
 // The reported minimum hull clearance skips obstacles by their bounding spheres; it must equal,
-// bit for bit, the minimum over every obstacle of the five axis samples' nearest-surface
-// distances minus the hull radius, taken at each controller tick (hull_clearance's definition),
+// bit for bit, the minimum over every obstacle of the least distance from the hull's axis minus
+// the hull radius, taken at each controller tick (hull_clearance's definition),
 // here among primitives and a mesh, near the path and far from it.
 TEST(WallAvoidance, MinimumClearanceIsTheMinimumOverEveryObstacle) {
   const std::string yaml = R"(
@@ -218,10 +218,9 @@ simulation: {duration: 12, dt: 0.001}
       const double half = 0.5 * v.params.length - v.params.radius;
       const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
       for (const world::Obstacle& o : m.obstacles) {
-        for (int j = -2; j <= 2; ++j) {
-          const math::Vec3 p = centre + (0.5 * j * half) * axis;
-          expected = std::min(expected, world::nearest_surface(o.shape, p).distance - v.params.radius);
-        }
+        int hint = -1;
+        const double a = world::nearest_surface_to_segment(o.shape, centre - half * axis, centre + half * axis, hint).distance;
+        expected = std::min(expected, a - v.params.radius);
       }
     }
     step(m, d);

@@ -6,10 +6,15 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "mesh/mesh_query.h"
+#include "mesh/shapes.h"
+#include "mesh/triangle_mesh.h"
 
 namespace snookie::world {
 namespace {
@@ -323,6 +328,83 @@ TEST(NearestSurface, Sphere) {
   EXPECT_NEAR((q.point - (s.center + 0.3 * Vec3(0.6, -0.8, 0))).norm(), 0, kEps);
   // The centre: every surface point ties; the distance is still -R.
   EXPECT_NEAR(nearest_surface(s, s.center).distance, -s.radius, kEps);
+}
+
+// The least signed distance along a segment (what the hull's clearance is made of), for every
+// kind of shape, at 3 000 segments of the hull's axis length in random places and directions
+// around and through each. The signed distance of a convex shape is convex along a line, so a
+// ternary search of the point query along the segment (200 rounds) is an independent exact
+// reference; the answer must also be no larger than any of 501 even samples of the point
+// query (it misses no lower point), and the reported s must give the reported distance. For the
+// cube mesh, whose signed distance is the box's, the same holds against the box.
+TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
+  Box box;
+  box.center = Vec3(0.5, -0.3, 1.0);
+  box.rotation = math::quat_from_rpy(0.35, -0.6, 0.9);
+  box.half_extents = Vec3(0.3, 0.2, 0.15);
+  Cylinder cyl;
+  cyl.center = Vec3(-0.2, 0.4, 0.1);
+  cyl.axis = Vec3(1, 2, -0.5).normalized();
+  cyl.radius = 0.12;
+  cyl.length = 0.9;
+  Sphere sphere;
+  sphere.center = Vec3(0.1, 0.2, -0.3);
+  sphere.radius = 0.35;
+  Wall wall;
+  wall.point = Vec3(0.2, 0.1, 0.0);
+  wall.normal = Vec3(0.3, -0.2, 1).normalized();
+  Mesh cube;
+  {
+    mesh::TriangleMesh m = mesh::box_mesh(box.half_extents);
+    const math::Mat3 r = box.rotation.toRotationMatrix();
+    for (Vec3& v : m.vertices) v = box.center + r * v;
+    mesh::classify(m);
+    cube.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
+  }
+  struct Case {
+    std::string name;
+    Shape shape;
+    Shape reference;  // whose point query is the convex reference
+    Vec3 centre;
+  };
+  const std::vector<Case> cases = {{"wall", wall, wall, wall.point},
+                                   {"sphere", sphere, sphere, sphere.center},
+                                   {"box", box, box, box.center},
+                                   {"cylinder", cyl, cyl, cyl.center},
+                                   {"cube mesh", cube, box, box.center}};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    int negative = 0, positive = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Vec3 mid = c.centre + 0.5 * Vec3(u(rng), u(rng), u(rng));
+      const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Vec3 p0 = mid - 0.245 * dir, p1 = mid + 0.245 * dir;
+      auto at = [&](const Shape& shape, double t) { return nearest_surface(shape, p0 + t * (p1 - p0)).distance; };
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 200; ++k) {
+        const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (at(c.reference, m1) < at(c.reference, m2)) {
+          hi = m2;
+        } else {
+          lo = m1;
+        }
+      }
+      const double want = std::min({at(c.reference, 0.5 * (lo + hi)), at(c.reference, 0), at(c.reference, 1)});
+      int hint = -1;
+      const SegmentDistance got = nearest_surface_to_segment(c.shape, p0, p1, hint);
+      // Closed forms are exact; the golden-section searches (cylinder; a box or mesh the segment
+      // enters) stop 1e-7 m along the segment, which is at most as far in distance.
+      ASSERT_NEAR(got.distance, want, 1e-7) << "segment " << i;
+      if (got.distance > 0 && c.name != "cylinder") ASSERT_NEAR(got.distance, want, 1e-12) << "segment " << i;
+      ASSERT_NEAR(at(c.shape, got.s), got.distance, 1e-9) << "segment " << i;
+      for (int k = 0; k <= 500; ++k) ASSERT_LE(got.distance, at(c.shape, k / 500.0) + 1e-12) << "segment " << i;
+      (got.distance < 0 ? negative : positive)++;
+    }
+    EXPECT_GT(negative, 200);  // segments entering the shape
+    EXPECT_GT(positive, 200);
+  }
 }
 
 }  // namespace
