@@ -916,19 +916,6 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
   return r;
 }
 
-double winding_number(const TriangleMesh& mesh, const Vec3& p) {
-  double omega = 0;
-  for (const auto& t : mesh.triangles) {
-    const Vec3 a = corner(mesh, t, 0) - p, b = corner(mesh, t, 1) - p, c = corner(mesh, t, 2) - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    // Van Oosterom and Strackee: tan(Ω/2) for the solid angle Ω the triangle subtends at p.
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    omega += 2 * std::atan2(num, den);
-  }
-  return omega / (4 * std::numbers::pi);
-}
-
 double smallest_distance2_brute_force(const TriangleMesh& mesh, const Vec3& p, int* triangle) {
   double best2 = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {

@@ -161,8 +161,4 @@ NearestPoint nearest_brute_force(const TriangleMesh& mesh, const math::Vec3& p);
 // same number (to the bit) whichever triangle attains it; `triangle` gets the first that does.
 double smallest_distance2_brute_force(const TriangleMesh& mesh, const math::Vec3& p, int* triangle = nullptr);
 
-// Generalised winding number of a closed mesh about p: 1 inside, 0 outside (Jacobson et al.,
-// "Robust inside-outside segmentation using generalized winding numbers", 2013).
-double winding_number(const TriangleMesh& mesh, const math::Vec3& p);
-
 }  // namespace snookie::mesh

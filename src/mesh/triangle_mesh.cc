@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <numbers>
 
 #include "mesh/huge_pages.h"
 #include "world/input_error.h"
@@ -142,28 +143,40 @@ OutgoingEdges outgoing_edges(const TriangleMesh& mesh) {
   return e;
 }
 
-bool is_closed(const TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) return false;
+namespace {
+
+// Whether every index names a vertex.
+bool indices_valid(const TriangleMesh& mesh) {
   const std::size_t nv = mesh.vertices.size();
   for (const auto& t : mesh.triangles) {
     for (const int k : t) {
-      if (k < 0 || static_cast<std::size_t>(k) >= nv) return false;  // not a valid mesh at all
+      if (k < 0 || static_cast<std::size_t>(k) >= nv) return false;
     }
   }
-  const OutgoingEdges e = outgoing_edges(mesh);
+  return true;
+}
+
+// A directed edge used twice means two triangles disagree on orientation or a third triangle
+// shares the edge; every directed edge needs its reverse exactly once.
+bool every_edge_has_one_reverse(const OutgoingEdges& e) {
   auto count = [&](int from, int to) {
     return std::count(e.end.begin() + e.start[static_cast<std::size_t>(from)],
                       e.end.begin() + e.start[static_cast<std::size_t>(from) + 1], to);
   };
-  // A directed edge used twice means two triangles disagree on orientation or a third triangle
-  // shares the edge; every directed edge needs its reverse exactly once.
-  for (std::size_t v = 0; v < nv; ++v) {
+  for (std::size_t v = 0; v + 1 < e.start.size(); ++v) {
     for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
       const int to = e.end[static_cast<std::size_t>(h)];
       if (count(static_cast<int>(v), to) != 1 || count(to, static_cast<int>(v)) != 1) return false;
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool is_closed(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty() || !indices_valid(mesh)) return false;  // not a valid mesh at all
+  return every_edge_has_one_reverse(outgoing_edges(mesh));
 }
 
 double signed_volume(const TriangleMesh& mesh) {
@@ -181,29 +194,128 @@ double signed_volume(const TriangleMesh& mesh) {
   return six_v / 6;
 }
 
-void classify(TriangleMesh& mesh) {
-  mesh.closed = is_closed(mesh);
-  if (!mesh.closed) return;
-  const double volume = signed_volume(mesh);
-  // A sheet welded to its own back (each triangle twice, once per side) passes the edge test
-  // but encloses nothing: it has no inside.
-  // The extent of the triangles' corners: a vertex left over from a dropped zero-area
-  // triangle, far off, must not make a closed mesh look flat.
-  Vec3 lo = mesh.vertices[static_cast<std::size_t>(mesh.triangles.front()[0])], hi = lo;
-  for (const auto& t : mesh.triangles) {
-    for (const int k : t) {
-      const Vec3& v = mesh.vertices[static_cast<std::size_t>(k)];
-      lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+namespace {
+
+// The solid angle of the triangles `tris` about p over 4π.
+double winding_number(const TriangleMesh& mesh, const std::vector<int>& tris, const Vec3& p) {
+  double omega = 0;
+  for (const int t : tris) {
+    const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
+    const Vec3 a = mesh.vertices[static_cast<std::size_t>(tri[0])] - p;
+    const Vec3 b = mesh.vertices[static_cast<std::size_t>(tri[1])] - p;
+    const Vec3 c = mesh.vertices[static_cast<std::size_t>(tri[2])] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    // Van Oosterom and Strackee: tan(Ω/2) for the solid angle Ω the triangle subtends at p.
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    omega += 2 * std::atan2(num, den);
+  }
+  return omega / (4 * std::numbers::pi);
+}
+
+// An edge-connected part of a closed mesh.
+struct Part {
+  std::vector<int> tris;
+  Vec3 lo, hi;        // box of its triangles' corners
+  double volume = 0;  // enclosed, signed
+  int depth = 0;      // how many other parts hold it
+};
+
+// The parts of a closed mesh: triangles joined across their shared edges (union-find; in a
+// closed mesh each directed edge has exactly one reverse).
+std::vector<Part> parts_of(const TriangleMesh& mesh, const OutgoingEdges& e) {
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<int> parent(nt);
+  for (std::size_t t = 0; t < nt; ++t) parent[t] = static_cast<int>(t);
+  auto root = [&](int t) {
+    while (parent[static_cast<std::size_t>(t)] != t) {
+      t = parent[static_cast<std::size_t>(t)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(t)])];
+    }
+    return t;
+  };
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
+      const auto to = static_cast<std::size_t>(e.end[static_cast<std::size_t>(h)]);
+      for (int r = e.start[to]; r < e.start[to + 1]; ++r) {
+        if (e.end[static_cast<std::size_t>(r)] != static_cast<int>(v)) continue;
+        const int a = root(e.tri[static_cast<std::size_t>(h)]), b = root(e.tri[static_cast<std::size_t>(r)]);
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
     }
   }
-  const double extent = (hi - lo).norm();
-  if (!(std::abs(volume) > 1e-12 * extent * extent * extent)) {
-    mesh.closed = false;
-    return;
+  std::vector<int> index(nt, -1);
+  std::vector<Part> parts;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto r = static_cast<std::size_t>(root(static_cast<int>(t)));
+    if (index[r] < 0) index[r] = static_cast<int>(parts.size()), parts.emplace_back();
+    parts[static_cast<std::size_t>(index[r])].tris.push_back(static_cast<int>(t));
   }
-  if (volume < 0) {
-    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  return parts;
+}
+
+}  // namespace
+
+void classify(TriangleMesh& mesh) {
+  mesh.closed = false;
+  if (mesh.triangles.empty() || !indices_valid(mesh)) return;
+  const OutgoingEdges e = outgoing_edges(mesh);
+  if (!every_edge_has_one_reverse(e)) return;
+  mesh.closed = true;
+  std::vector<Part> parts = parts_of(mesh, e);
+  for (Part& part : parts) {
+    // Tetrahedra from a corner of the part keep the sum well conditioned far from the origin.
+    const Vec3 o = mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(part.tris[0])][0])];
+    part.lo = part.hi = o;
+    double six_v = 0, magnitude = 0;
+    for (const int t : part.tris) {
+      const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
+      const Vec3 a = mesh.vertices[static_cast<std::size_t>(tri[0])] - o;
+      const Vec3 b = mesh.vertices[static_cast<std::size_t>(tri[1])] - o;
+      const Vec3 c = mesh.vertices[static_cast<std::size_t>(tri[2])] - o;
+      const double term = a.dot(b.cross(c));
+      six_v += term, magnitude += std::abs(term);
+      for (const int k : tri) {
+        const Vec3& v = mesh.vertices[static_cast<std::size_t>(k)];
+        part.lo = part.lo.cwiseMin(v), part.hi = part.hi.cwiseMax(v);
+      }
+    }
+    // A sheet welded to its own back (each triangle twice, once per side) passes the edge test,
+    // but its tetrahedra cancel to rounding: it encloses nothing.
+    if (!(std::abs(six_v) > 1e-9 * magnitude)) {
+      mesh.closed = false;
+      return;
+    }
+    part.volume = six_v / 6;
   }
+  if (parts.size() > 1) {
+    for (Part& inner : parts) {
+      // Up to eight corners spread over the part's triangles.
+      std::vector<Vec3> probes;
+      const std::size_t n = inner.tris.size(), step = std::max<std::size_t>(1, n / 8);
+      for (std::size_t i = 0; i < n && probes.size() < 8; i += step) {
+        probes.push_back(mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(inner.tris[i])][i % 3])]);
+      }
+      for (const Part& outer : parts) {
+        if (&outer == &inner) continue;
+        if ((inner.lo.array() < outer.lo.array()).any() || (inner.hi.array() > outer.hi.array()).any()) continue;
+        const bool holds = std::all_of(probes.begin(), probes.end(), [&](const Vec3& p) {
+          return std::abs(winding_number(mesh, outer.tris, p)) > 0.5;
+        });
+        inner.depth += holds;
+      }
+    }
+  }
+  for (const Part& part : parts) {
+    const bool outwards = part.depth % 2 == 0;
+    if ((part.volume > 0) == outwards) continue;
+    for (const int t : part.tris) std::swap(mesh.triangles[static_cast<std::size_t>(t)][1], mesh.triangles[static_cast<std::size_t>(t)][2]);
+  }
+}
+
+double winding_number(const TriangleMesh& mesh, const Vec3& p) {
+  std::vector<int> all(mesh.triangles.size());
+  for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
+  return winding_number(mesh, all, p);
 }
 
 void validate(const TriangleMesh& mesh, const MeshLimits& limits) {

@@ -60,9 +60,19 @@ OutgoingEdges outgoing_edges(const TriangleMesh& mesh);
 // triangle with a vertex index out of range).
 bool is_closed(const TriangleMesh& mesh);
 
-// Sets `closed` and, for a closed mesh whose triangles face inwards (negative enclosed volume),
-// reverses them all so that they face outwards.
+// Sets `closed`, and orients a closed mesh's parts (its edge-connected components) so that
+// its triangles face out of the solid: a part that no other part holds faces outwards
+// (positive enclosed volume), a part inside one other part (a hollow's inner wall) faces into
+// the hollow, one inside two faces outwards again, and so on. A part holds another when every
+// one of up to eight of the other's corners, spread over it, has a winding number about the
+// part of magnitude above one half: parts that cross each other (overlapping solids from one
+// file) hold none. A part that encloses no volume (a sheet welded to its own back) leaves the
+// whole mesh open: it has no inside.
 void classify(TriangleMesh& mesh);
+
+// Generalised winding number of a closed mesh about p: 1 inside, 0 outside (Jacobson et al.,
+// "Robust inside-outside segmentation using generalized winding numbers", 2013).
+double winding_number(const TriangleMesh& mesh, const math::Vec3& p);
 
 // Volume enclosed by a closed mesh [m³]; negative when its triangles face inwards.
 double signed_volume(const TriangleMesh& mesh);

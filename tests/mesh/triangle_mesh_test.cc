@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -109,6 +110,110 @@ TEST(TriangleMesh, AnUnusedVertexFarOffLeavesAClosedMeshClosed) {
     EXPECT_TRUE(m.closed);
     EXPECT_NEAR(signed_volume(m), 8, 1e-9);
   }
+}
+
+// Appends `part` moved by `offset` to `m`, inside out if asked; returns its first triangle.
+std::size_t append(TriangleMesh& m, const TriangleMesh& part, const Vec3& offset, bool inside_out = false) {
+  const int base = static_cast<int>(m.vertices.size());
+  const std::size_t first = m.triangles.size();
+  for (const Vec3& v : part.vertices) m.vertices.push_back(v + offset);
+  for (auto t : part.triangles) {
+    if (inside_out) std::swap(t[1], t[2]);
+    m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  return first;
+}
+
+// The signed volume of triangles [first, first + count) of `m`, a closed part of it.
+double part_volume(const TriangleMesh& m, std::size_t first, std::size_t count) {
+  TriangleMesh p;
+  p.vertices = m.vertices;
+  p.triangles.assign(m.triangles.begin() + static_cast<std::ptrdiff_t>(first),
+                     m.triangles.begin() + static_cast<std::ptrdiff_t>(first + count));
+  return signed_volume(p);
+}
+
+// Two separate cubes wound oppositely, of equal size (whose volumes cancelled, and the mesh
+// came out open) and of different sizes (the smaller stayed inside out): each part is turned
+// outwards on its own.
+TEST(TriangleMesh, PartsWoundOppositelyEachFaceOutwards) {
+  for (const double second : {1.0, 0.5}) {
+    SCOPED_TRACE("second cube's half side " + std::to_string(second));
+    TriangleMesh m;
+    const std::size_t a = append(m, box_mesh({1, 1, 1}), Vec3::Zero());
+    const std::size_t b = append(m, box_mesh(Vec3::Constant(second)), Vec3(5, 0, 0), /*inside_out=*/true);
+    classify(m);
+    ASSERT_TRUE(m.closed);
+    EXPECT_NEAR(part_volume(m, a, 12), 8, 1e-12);
+    EXPECT_NEAR(part_volume(m, b, 12), 8 * second * second * second, 1e-12);
+  }
+}
+
+// A hollow cube (a wall between half sides 1 and 0.5) with a solid cube of half side 0.25 in
+// its hollow, every part wound outwards in the file, or the hollow's wall already inwards: the
+// outer wall faces out, the hollow's wall into the hollow, the solid inside it out. Inside
+// parts are found by their corners' winding numbers; the signs of the query follow.
+TEST(TriangleMesh, AHollowsInnerWallFacesTheHollowAndASolidInItFacesOut) {
+  for (const bool inner_inwards : {false, true}) {
+    SCOPED_TRACE(inner_inwards ? "hollow's wall wound inwards" : "every part wound outwards");
+    TriangleMesh m;
+    const std::size_t outer = append(m, box_mesh({1, 1, 1}), Vec3::Zero());
+    const std::size_t wall = append(m, box_mesh(Vec3::Constant(0.5)), Vec3::Zero(), inner_inwards);
+    const std::size_t core = append(m, box_mesh(Vec3::Constant(0.25)), Vec3::Zero());
+    classify(m);
+    ASSERT_TRUE(m.closed);
+    EXPECT_NEAR(part_volume(m, outer, 12), 8, 1e-12);
+    EXPECT_NEAR(part_volume(m, wall, 12), -1, 1e-12);
+    EXPECT_NEAR(part_volume(m, core, 12), 0.125, 1e-12);
+    // In the solid wall, in the hollow, in the core: inside, outside, inside (the winding
+    // number of the whole mesh agrees: 1, 0, 1).
+    EXPECT_NEAR(winding_number(m, Vec3(0.75, 0.1, 0)), 1, 1e-9);
+    EXPECT_NEAR(winding_number(m, Vec3(0.4, 0.1, 0)), 0, 1e-9);
+    EXPECT_NEAR(winding_number(m, Vec3(0.1, 0.1, 0)), 1, 1e-9);
+  }
+}
+
+// Two cubes that overlap (an unmerged union, as modelling tools export one) hold neither each
+// other: both face outwards, whichever way each was wound.
+TEST(TriangleMesh, OverlappingPartsFaceOutwards) {
+  for (const bool flip : {false, true}) {
+    TriangleMesh m;
+    const std::size_t a = append(m, box_mesh({1, 1, 1}), Vec3::Zero());
+    const std::size_t b = append(m, box_mesh({1, 1, 1}), Vec3(1, 0.5, 0.25), flip);
+    classify(m);
+    ASSERT_TRUE(m.closed);
+    EXPECT_NEAR(part_volume(m, a, 12), 8, 1e-12);
+    EXPECT_NEAR(part_volume(m, b, 12), 8, 1e-12);
+  }
+}
+
+// A sheet welded to its back beside a closed cube: the sheet has no inside, so neither has the
+// mesh (before, the cube's volume kept it closed, and above the sheet was "inside").
+TEST(TriangleMesh, ASheetWithItsBackBesideAClosedPartLeavesItOpen) {
+  TriangleMesh m = box_mesh({1, 1, 1});
+  const int s = static_cast<int>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), {{3, 0, 0}, {4, 0, 0}, {3, 1, 0}});
+  m.triangles.push_back({s, s + 1, s + 2});
+  m.triangles.push_back({s, s + 2, s + 1});
+  ASSERT_TRUE(is_closed(m));
+  classify(m);
+  EXPECT_FALSE(m.closed);
+}
+
+// Closed meshes whose volume is tiny against the cube of their extent: two 1 cm cubes 1 km
+// apart, and a box 1000 m long and 1 mm thick. Each part's volume is judged against its own
+// tetrahedra, not against the extent (before, both came out open).
+TEST(TriangleMesh, SmallPartsFarApartAndALongThinBoxAreClosed) {
+  TriangleMesh pair;
+  append(pair, box_mesh(Vec3::Constant(0.005)), Vec3::Zero(), true);
+  append(pair, box_mesh(Vec3::Constant(0.005)), Vec3(1000, 0, 0));
+  classify(pair);
+  EXPECT_TRUE(pair.closed);
+  EXPECT_NEAR(signed_volume(pair), 2e-6, 1e-15);
+  TriangleMesh rod = box_mesh({500, 0.0005, 0.0005});
+  classify(rod);
+  EXPECT_TRUE(rod.closed);
+  EXPECT_NEAR(signed_volume(rod), 1e-3, 1e-12);
 }
 
 TEST(TriangleMesh, DegenerateTrianglesAreDropped) {

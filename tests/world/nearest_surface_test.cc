@@ -397,7 +397,9 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
       // Closed forms are exact; the golden-section searches (cylinder; a box or mesh the segment
       // enters) stop 1e-7 m along the segment, which is at most as far in distance.
       ASSERT_NEAR(got.distance, want, 1e-7) << "segment " << i;
-      if (got.distance > 0 && c.name != "cylinder") ASSERT_NEAR(got.distance, want, 1e-12) << "segment " << i;
+      if (got.distance > 0 && c.name != "cylinder") {
+        ASSERT_NEAR(got.distance, want, 1e-12) << "segment " << i;
+      }
       ASSERT_NEAR(at(c.shape, got.s), got.distance, 1e-9) << "segment " << i;
       for (int k = 0; k <= 500; ++k) ASSERT_LE(got.distance, at(c.shape, k / 500.0) + 1e-12) << "segment " << i;
       (got.distance < 0 ? negative : positive)++;
