@@ -167,7 +167,7 @@ struct MeshQuery::Box {
   }
 };
 
-TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+TrianglePoint closest_point_by_regions(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return {a, Feature::kVertex, 0};
@@ -187,6 +187,39 @@ TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3
   }
   const double denom = 1 / (va + vb + vc);
   return {a + ab * (vb * denom) + ac * (vc * denom), Feature::kFace, 0};
+}
+
+TrianglePoint closest_point_by_candidates(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3* corners[3] = {&a, &b, &c};
+  TrianglePoint best;
+  double best2 = kInf;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& from = *corners[k];
+    const Vec3& to = *corners[(k + 1) % 3];
+    const Vec3 e = to - from;
+    const double t = std::clamp((p - from).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const Vec3 q = t == 1 ? to : from + t * e;
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best2) {
+      best2 = d2;
+      best = t == 0 ? TrianglePoint{from, Feature::kVertex, k}
+                    : t == 1 ? TrianglePoint{to, Feature::kVertex, (k + 1) % 3} : TrianglePoint{q, Feature::kEdge, k};
+    }
+  }
+  const Vec3 n = (b - a).cross(c - a);
+  const Vec3 q = p - ((p - a).dot(n) / n.squaredNorm()) * n;
+  const bool inside = n.dot((b - a).cross(q - a)) > 0 && n.dot((c - b).cross(q - b)) > 0 && n.dot((a - c).cross(q - c)) > 0;
+  if (inside && (p - q).squaredNorm() < best2) best = {q, Feature::kFace, 0};
+  return best;
+}
+
+bool is_sliver(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return (b - a).cross(c - a).squaredNorm() < 1e-6 * l2 * l2;
+}
+
+TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  return is_sliver(a, b, c) ? closest_point_by_candidates(p, a, b, c) : closest_point_by_regions(p, a, b, c);
 }
 
 struct MeshQuery::BuildItem {
@@ -466,6 +499,7 @@ void MeshQuery::build_tree() {
     }
   }
   center_ = 0.5 * (bounds_.lo + bounds_.hi);
+  offset_slack_ = std::ldexp(center_.lpNorm<1>(), -26);
   for (const auto& tri : m.triangles) {
     for (int k = 0; k < 3; ++k) radius_ = std::max(radius_, (corner(m, tri, k) - center_).norm());
   }
@@ -541,7 +575,8 @@ void MeshQuery::build_tree() {
   for (int s = 0; s < n; ++s) {
     const int t = items[static_cast<std::size_t>(s)].triangle;
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-    tris_[static_cast<std::size_t>(s)] = {corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2), t};
+    tris_[static_cast<std::size_t>(s)] = {corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2), t,
+                                          is_sliver(corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2))};
     slot_of_[static_cast<std::size_t>(t)] = s;
   }
 }
@@ -769,7 +804,8 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   TrianglePoint best;
   auto try_slot = [&](int s) {
     const Tri& tri = tris_[static_cast<std::size_t>(s)];
-    const TrianglePoint tp = closest_point_on_triangle(p, tri.a, tri.b, tri.c);
+    const TrianglePoint tp = tri.sliver ? closest_point_by_candidates(p, tri.a, tri.b, tri.c)
+                                        : closest_point_by_regions(p, tri.a, tri.b, tri.c);
     const double d2 = (p - tp.point).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
@@ -800,7 +836,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
     int top = 0;
     stack[top++] = {0, 0.0};
     const Vec3 q = p - center_;
-    const QueryPoint fq(q, 2 * radius_);
+    const QueryPoint fq(q, 2 * radius_ + offset_slack_);
     while (top > 0) {
       const Entry e = stack[--top];
       if (e.d2 >= best2) continue;
@@ -871,7 +907,7 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
   // here, in double. Their rounding, and the box distance's, are far below this margin, taken
   // off each box distance so that it stays a lower bound.
   const Vec3 q0 = p0 - center_, q1 = p1 - center_;
-  const double margin = 1e-12 * (radius_ + q0.norm() + q1.norm());
+  const double margin = 1e-12 * (radius_ + q0.norm() + q1.norm()) + std::ldexp(center_.lpNorm<1>(), -50);
   const Vec3 seg_lo = q0.cwiseMin(q1), seg_hi = q0.cwiseMax(q1);
   auto walk = [&] {
     struct Entry {

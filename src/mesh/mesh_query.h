@@ -38,10 +38,21 @@ struct TrianglePoint {
   Feature feature = Feature::kFace;
   int index = 0;  // the edge or corner
 };
-// The nearest point of triangle (a, b, c) to p, by its Voronoi regions (Ericson, Real-Time
-// Collision Detection, 5.1.5).
+// The nearest point of triangle (a, b, c) to p: by its Voronoi regions (Ericson, Real-Time
+// Collision Detection, 5.1.5), or by candidates for a sliver.
 TrianglePoint closest_point_on_triangle(const math::Vec3& p, const math::Vec3& a,
                                         const math::Vec3& b, const math::Vec3& c);
+// The two ways. The regions' tests are differences of products of edge lengths, which cancel
+// catastrophically on a sliver (a point on a triangle 1 long and 1e-9 wide came out 0.048 from
+// it); the candidates (the nearest point of each edge, and the projection onto the plane where
+// it falls inside) are each computed without cancellation, and the nearest is taken.
+TrianglePoint closest_point_by_regions(const math::Vec3& p, const math::Vec3& a, const math::Vec3& b,
+                                       const math::Vec3& c);
+TrianglePoint closest_point_by_candidates(const math::Vec3& p, const math::Vec3& a, const math::Vec3& b,
+                                          const math::Vec3& c);
+// A sliver: its height over its longest edge is below 1e-3 (|(b - a) × (c - a)|² < 1e-6 L⁴),
+// where the regions' relative rounding (about 1e-16 / (h/L)²) could start to show.
+bool is_sliver(const math::Vec3& a, const math::Vec3& b, const math::Vec3& c);
 
 struct Aabb {
   math::Vec3 lo = math::Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -116,6 +127,7 @@ class MeshQuery {
   struct Tri {
     math::Vec3 a, b, c;
     int triangle;
+    bool sliver;  // is_sliver, decided once
   };
   struct Box;
   struct BuildItem;
@@ -151,6 +163,11 @@ class MeshQuery {
   math::Vec3 grid_scale_ = math::Vec3::Zero();  // cells per metre, per axis
   math::Vec3 center_ = math::Vec3::Zero();
   double radius_ = 0;
+  // Added to the scale of a query's float margin: the rounding of every corner and query
+  // point less center_ (2^-53 of |center_| per coordinate, twice), which the boxes, made from
+  // those differences, do not hold. Negligible unless the mesh is far from the origin against
+  // its size (a millimetre mesh 1e9 m out).
+  double offset_slack_ = 0;
   int depth_ = 0;  // levels of nodes below the root, for the traversal stack
 };
 

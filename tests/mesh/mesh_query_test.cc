@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "mesh/segment_distance.h"
@@ -18,6 +19,8 @@ namespace snookie::mesh {
 namespace {
 
 using math::Vec3;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 std::shared_ptr<const TriangleMesh> shared(TriangleMesh m) {
   return std::make_shared<const TriangleMesh>(std::move(m));
@@ -60,6 +63,122 @@ TEST(ClosestPointOnTriangle, EachRegionGivesItsFeature) {
   EXPECT_EQ(vc.index, 2);
   EXPECT_EQ(closest_point_on_triangle({-1, -1, 5}, a, b, c).index, 0);
   EXPECT_EQ(closest_point_on_triangle({3, -1, 5}, a, b, c).index, 1);
+}
+
+// Both ways give each region's feature on a well-shaped triangle, and the same points at
+// random places around random triangles.
+TEST(ClosestPointOnTriangle, RegionsAndCandidatesAgreeOnWellShapedTriangles) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
+    if (is_sliver(a, b, c)) continue;
+    const Vec3 p = 2 * Vec3(u(rng), u(rng), u(rng));
+    const TrianglePoint r = closest_point_by_regions(p, a, b, c), k = closest_point_by_candidates(p, a, b, c);
+    ASSERT_NEAR((r.point - k.point).norm(), 0, 1e-12) << i;
+    if ((r.point - k.point).norm() < 1e-14) {
+      EXPECT_EQ(r.feature, k.feature) << i;
+      EXPECT_EQ(r.index, k.index) << i;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 19000);
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  for (const auto& [p, feature, index] : std::vector<std::tuple<Vec3, Feature, int>>{
+           {{0.2, 0.3, 0.7}, Feature::kFace, 0}, {{0.5, -2, 1}, Feature::kEdge, 0}, {{1, 1, -1}, Feature::kEdge, 1},
+           {{-1, 0.25, 0}, Feature::kEdge, 2}, {{-1, 3, 0}, Feature::kVertex, 2}, {{-1, -1, 5}, Feature::kVertex, 0},
+           {{3, -1, 5}, Feature::kVertex, 1}}) {
+    const TrianglePoint k = closest_point_by_candidates(p, a, b, c);
+    EXPECT_EQ(k.feature, feature) << p.transpose();
+    EXPECT_EQ(k.index, index) << p.transpose();
+  }
+}
+
+// On slivers (1 long, 1e-3 to 1e-12 wide, needles and flat ones, at random tilts), points on
+// and near the triangle: the nearest point is on the triangle, and no farther from p than any
+// of 2 000 points spread over the triangle nor than the nearest point of any edge (each found
+// without the regions' cancellation); and it is at least the plane's distance, less what the
+// plane's rounding allows. The regions' way alone put a point lying on a triangle 1e-9 wide
+// 0.048 from it.
+TEST(ClosestPointOnTriangle, SliversGiveTheNearestPoint) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  int regions_wrong = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double width = std::pow(10.0, -3 - 9 * u(rng));
+    const math::Quat turn = math::quat_from_rpy(6 * u(rng), 6 * u(rng), 6 * u(rng));
+    // A flat sliver (the third corner near the long edge) or a needle (a short base).
+    const bool needle = i % 2 == 1;
+    const Vec3 a = turn * Vec3(0, 0, 0), b = turn * (needle ? Vec3(1, 0, 0) : Vec3(1, 0, 0));
+    const Vec3 c = turn * (needle ? Vec3(1, width, 0) : Vec3(u(rng), width, 0));
+    ASSERT_TRUE(is_sliver(a, b, c));
+    const double w1 = u(rng), w2 = (1 - w1) * u(rng);
+    const Vec3 on = a + w1 * (b - a) + w2 * (c - a);
+    const Vec3 p = on + turn * Vec3(0, width * (u(rng) - 0.5) * 4, 1e-3 * (u(rng) - 0.5) * (i % 3));
+    const TrianglePoint got = closest_point_on_triangle(p, a, b, c);
+    const double d = (p - got.point).norm();
+    double best_sample = kInfinity;
+    for (int s = 0; s < 2000; ++s) {
+      const double s1 = u(rng), s2 = (1 - s1) * u(rng);
+      best_sample = std::min(best_sample, (p - (a + s1 * (b - a) + s2 * (c - a))).norm());
+    }
+    EXPECT_LE(d, best_sample + 1e-15) << i;
+    const Vec3* corners[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = *corners[(k + 1) % 3] - *corners[k];
+      const double t = std::clamp((p - *corners[k]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      EXPECT_LE(d, (p - (*corners[k] + t * e)).norm() + 1e-15) << i;
+    }
+    // The plane of a sliver is known only to a relative 1e-16 L / width from double corners, so
+    // the face's projection may fall short of the plane by that much of the distance to it;
+    // the plane itself from long double (5e-20 L / width).
+    using LVec = Eigen::Matrix<long double, 3, 1>;
+    const LVec la = a.cast<long double>(), lb = b.cast<long double>(), lc = c.cast<long double>();
+    const LVec ln = (lb - la).cross(lc - la).normalized();
+    const double plane = static_cast<double>(std::abs((p.cast<long double>() - la).dot(ln)));
+    EXPECT_GE(d, plane - 1e-15 - 4e-16 / width) << i;
+    regions_wrong += (p - closest_point_by_regions(p, a, b, c).point).norm() > d + 1e-9;
+  }
+  EXPECT_GT(regions_wrong, 10);  // the cases the regions' way gets wrong were among them
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0.5, 1e-9, 0), p(0.3, 0.2e-9, 0);
+  EXPECT_LT((p - closest_point_on_triangle(p, a, b, c).point).norm(), 1e-15);
+}
+
+// A flattened, stretched icosphere (1000 × 1 × 0.001 m: triangles up to 1e6 times longer than
+// wide): at 5 000 points near its surface (off a random face point along the face's normal by
+// up to 0.3 mm, outwards and in), the sign is the winding number's and the distance brute
+// force's. With the regions' way for every triangle in the tree's walk (brute force takes the
+// candidates' way on slivers), distances here were off by up to 2e-11 m.
+TEST(MeshQuery, SignsNearAFlatStretchedEllipsoidFollowTheWindingNumber) {
+  TriangleMesh m = icosphere(1.0, 3);
+  for (Vec3& v : m.vertices) v = v.cwiseProduct(Vec3(500, 0.5, 0.0005));
+  classify(m);
+  ASSERT_TRUE(m.closed);
+  const auto mesh = shared(m);
+  const MeshQuery q(mesh);
+  int slivers = 0;
+  for (const auto& t : mesh->triangles) {
+    slivers += is_sliver(mesh->vertices[static_cast<size_t>(t[0])], mesh->vertices[static_cast<size_t>(t[1])],
+                         mesh->vertices[static_cast<size_t>(t[2])]);
+  }
+  EXPECT_GT(slivers, 100);
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(0, 1);
+  int wrong = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const auto& t = mesh->triangles[rng() % mesh->triangles.size()];
+    const Vec3 &a = mesh->vertices[static_cast<size_t>(t[0])], &b = mesh->vertices[static_cast<size_t>(t[1])],
+               &c = mesh->vertices[static_cast<size_t>(t[2])];
+    const double w1 = u(rng), w2 = (1 - w1) * u(rng);
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    const Vec3 p = a + w1 * (b - a) + w2 * (c - a) + 3e-4 * (2 * u(rng) - 1) * n;
+    const NearestPoint got = q.nearest(p);
+    const bool inside = winding_number(*mesh, p) > 0.5;
+    wrong += (got.distance < 0) != inside;
+    EXPECT_NEAR(std::abs(got.distance), std::sqrt(smallest_distance2_brute_force(*mesh, p)), 1e-12);
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(MeshQuery, IcosphereMatchesTheSphereWithinItsTessellationError) {
@@ -411,7 +530,11 @@ TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
                         {"flat", true, 1, Vec3::Zero()},
                         {"tiny lumpy", false, 1e-6, Vec3::Zero()},
                         {"lumpy far off", false, 1, Vec3(3e5, -2e5, 1e5)},
-                        {"small flat far off", true, 0.01, Vec3(1e4, 1e4, -5e3)}};
+                        {"small flat far off", true, 0.01, Vec3(1e4, 1e4, -5e3)},
+                        // At the loader's coordinate limit: the rounding of each corner less the
+                        // mesh's centre (1e-7 m here) is as large as the triangles' spacing.
+                        {"millimetre lumpy 1e9 m off", false, 1e-3, Vec3(1e9, -7e8, 3e8)},
+                        {"millimetre flat 1e9 m off", true, 1e-3, Vec3(-6e8, 1e9, 2e8)}};
   for (const Case& c : cases) {
     TriangleMesh m = c.flat ? flat_grid(24) : lumpy(3);
     for (Vec3& v : m.vertices) v = c.offset + c.scale * v;
