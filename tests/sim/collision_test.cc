@@ -139,13 +139,12 @@ TEST(Collision, ObstaclesDeadAheadAreHitAtTheAnalyticTime) {
       // A box 0.2 m thick: its face at x_c - 0.1.
       {"box", "  - {name: block, type: box, center: [0.8, 0, 0], size: [0.2, 1, 1]}",
        0.8 - 0.1 - kHalfLength},
-      // A rotated box: 45° about z turns a corner edge towards the nose at x_c - 0.1·√2.
-      // Bullet rounds box edges with the 1 mm obstacle margin, which moves that edge back by
-      // 1 mm·(√2 - 1).
+      // A rotated box: 45° about z turns a corner edge towards the nose at x_c - 0.1·√2
+      // (Bullet's boxes have no margin, which would round that edge and move it back).
       {"rotated box",
        "  - {name: diamond, type: box, center: [1.0, 0, 0], size: [0.2, 0.2, 1], "
        "rotation_deg: [0, 0, 45]}",
-       1.0 - 0.1 * std::sqrt(2.0) - kHalfLength, 1e-3 * (std::sqrt(2.0) - 1)},
+       1.0 - 0.1 * std::sqrt(2.0) - kHalfLength},
       // A sphere of radius 0.3: its surface at x_c - 0.3.
       {"sphere", "  - {name: ball, type: sphere, center: [1.2, 0, 0], radius: 0.3}",
        1.2 - 0.3 - kHalfLength},
