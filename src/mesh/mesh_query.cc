@@ -925,6 +925,7 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
         continue;
       }
       const Node& node = nodes_[static_cast<std::size_t>(e.code)];
+      const Oriented& o = oriented_[static_cast<std::size_t>(e.code)];
       const int base = top;
       for (int i = 0; i < 4; ++i) {
         const Vec3 lo(node.lo[0][i], node.lo[1][i], node.lo[2][i]), hi(node.hi[0][i], node.hi[1][i], node.hi[2][i]);
@@ -933,7 +934,17 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
         const Vec3 gap = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0);
         const double coarse = std::max(0.0, gap.norm() - margin);
         if (coarse * coarse >= best2) continue;
-        const double d = std::max(0.0, std::sqrt(segment_box_distance2(q0, q1, lo, hi)) - margin);
+        double d = std::max(0.0, std::sqrt(segment_box_distance2(q0, q1, lo, hi)) - margin);
+        if (d * d >= best2) continue;
+        // The oriented box, in its own axes: far tighter beside a curved patch. The float axes
+        // are orthonormal to about 1e-7, so distances along them are shrunk by 1e-6.
+        math::Mat3 axes;
+        for (int k = 0; k < 3; ++k) {
+          for (int j = 0; j < 3; ++j) axes(k, j) = o.axis[k][j][i];
+        }
+        const Vec3 olo(o.lo[0][i], o.lo[1][i], o.lo[2][i]), ohi(o.hi[0][i], o.hi[1][i], o.hi[2][i]);
+        const double od = std::sqrt(segment_box_distance2(axes * q0, axes * q1, olo, ohi)) * (1 - 1e-6) - margin;
+        d = std::max(d, od);
         if (d * d >= best2) continue;
         int j = top++;
         for (; j > base && stack[j - 1].d2 < d * d; --j) stack[j] = stack[j - 1];

@@ -281,13 +281,27 @@ TEST(BulletWorld, TheHullStopsAtAFineMeshAsAtTheSphereItModels) {
   }
 }
 
+// One step from rest with the hull's axis along `dir` and its nose sphere's centre at `nose`:
+// the smallest distance of the contacts reported (1 when there are none) [m].
+double deepest_contact_pointing_into(const model::Model& m, const Vec3& nose, const Vec3& dir) {
+  BodyState s;
+  s.q_WB = math::Quat::FromTwoVectors(Vec3::UnitX(), dir);
+  s.p_WB = nose - s.q_WB * Vec3(0.37 - 0.125, 0, 0);
+  BulletWorld w(m);
+  w.set_state(s);
+  w.step(1e-3, Vec3::Zero(), Vec3::Zero());
+  double deepest = 1;
+  for (const ContactPoint& c : w.contacts()) deepest = std::min(deepest, c.distance);
+  return deepest;
+}
+
 // The hull's nose 0.2 mm into each mesh of the rocks world at 60 random surface points, the hull
 // pointing into the surface: a contact is found, as deep as the mesh query says the nose is.
 // Before the deepest point was kept, 11–20 of 300 such touches on the boulders and 57–75 of 300
 // on the pillars went unreported.
 TEST(BulletWorld, TouchesOnTheRocksMeshesAreFoundAtTheirDepth) {
   const model::Model rocks = world::load_world(SNOOKIE_WORLDS_DIR "/rocks.yaml");
-  const double a = 0.125, half_axis = 0.37 - a, depth = 2e-4;
+  const double a = 0.125, depth = 2e-4;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   int meshes = 0;
@@ -307,14 +321,7 @@ TEST(BulletWorld, TouchesOnTheRocksMeshesAreFoundAtTheirDepth) {
       const Vec3 p = v0 + b1 * (tm.vertices[tri[1]] - v0) + b2 * (tm.vertices[tri[2]] - v0);
       const Vec3 n = shape->query->nearest(p).normal;
       const Vec3 nose = p + (a - depth) * n;
-      BodyState s;
-      s.q_WB = math::Quat::FromTwoVectors(Vec3::UnitX(), -n);
-      s.p_WB = nose - s.q_WB * Vec3(half_axis, 0, 0);
-      BulletWorld w(m);
-      w.set_state(s);
-      w.step(1e-3, Vec3::Zero(), Vec3::Zero());
-      double reported = 1;
-      for (const ContactPoint& c : w.contacts()) reported = std::min(reported, c.distance);
+      const double reported = deepest_contact_pointing_into(m, nose, -n);
       if (reported > 0) {
         ++missed;
         continue;
@@ -332,7 +339,7 @@ TEST(BulletWorld, TouchesOnTheRocksMeshesAreFoundAtTheirDepth) {
 // the nearest-surface query says the nose is (within 1e-9 m). With Bullet's edges rounded by a
 // 1 mm margin, 297 of 300 such box touches and 224 of 300 cylinder touches went unreported.
 TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
-  const double a = 0.125, half_axis = 0.37 - a, depth = 2e-4;
+  const double a = 0.125, depth = 2e-4;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   const Vec3 c(2, 1, -1);
@@ -369,14 +376,7 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
         m.obstacles.push_back({"cylinder", cyl});
       }
       const Vec3 nose = p + (a - depth) * n;
-      BodyState s;
-      s.q_WB = math::Quat::FromTwoVectors(Vec3::UnitX(), -n);
-      s.p_WB = nose - s.q_WB * Vec3(half_axis, 0, 0);
-      BulletWorld w(m);
-      w.set_state(s);
-      w.step(1e-3, Vec3::Zero(), Vec3::Zero());
-      double reported = 1;
-      for (const ContactPoint& cp : w.contacts()) reported = std::min(reported, cp.distance);
+      const double reported = deepest_contact_pointing_into(m, nose, -n);
       if (reported > 0) {
         ++missed;
         continue;

@@ -5,6 +5,7 @@
 // 1M-triangle binary STL loads (parse, weld, classify) in under 2 s.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -150,6 +151,41 @@ void BM_MeshQueryTreeMovingPoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MeshQueryTreeMovingPoint)->Arg(1000)->Arg(100000)->Arg(1000000);
+
+// The hull's clearance query: the least distance from a segment of the hull's axis length
+// (0.49 m), centred within 0.2 m of the surface in a random direction, cold; and a hull
+// moving along the path of BM_MeshQueryTreeMovingPoint, its axis along the path, warm-started.
+void BM_MeshSegmentQueryNearSurface(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  std::mt19937_64 rng(44);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::array<Vec3, 2>> segments;
+  for (const Vec3& mid : near_surface_points(4096)) {
+    const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+    segments.push_back({mid - 0.245 * dir, mid + 0.245 * dir});
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& s = segments[i++ % segments.size()];
+    benchmark::DoNotOptimize(q.nearest_to_segment(s[0], s[1]));
+  }
+}
+BENCHMARK(BM_MeshSegmentQueryNearSurface)->Arg(1000)->Arg(100000)->Arg(1000000);
+
+void BM_MeshSegmentQueryMovingHull(benchmark::State& state) {
+  const snookie::mesh::MeshQuery& q = query_for(state.range(0));
+  int hint = -1;
+  double t = 0;
+  auto at = [](double s) { return Vec3(1.4 * std::cos(s), 1.4 * std::sin(s), 0.3 * std::sin(3 * s)); };
+  for (auto _ : state) {
+    t += 1e-4;
+    const Vec3 mid = at(t), dir = (at(t + 1e-3) - at(t - 1e-3)).normalized();
+    const auto r = q.nearest_to_segment(mid - 0.245 * dir, mid + 0.245 * dir, hint);
+    hint = r.surface.triangle;
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_MeshSegmentQueryMovingHull)->Arg(1000)->Arg(100000)->Arg(1000000);
 
 // Every triangle's nearest point, the smallest distance kept: the cheapest brute force (no
 // sign).
