@@ -468,6 +468,7 @@ void MeshQuery::compute_normals() {
   // The triangles around each edge, found through the edges leaving each vertex: an edge
   // {i, j} is every i -> j and every j -> i.
   const OutgoingEdges out = outgoing_edges(m);
+  if (m.closed) find_vertex_fans(out);
   auto add_edges = [&](int from, int to, Vec3& sum) {
     for (int h = out.start[static_cast<std::size_t>(from)]; h < out.start[static_cast<std::size_t>(from) + 1]; ++h) {
       if (out.end[static_cast<std::size_t>(h)] == to) sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
@@ -484,6 +485,52 @@ void MeshQuery::compute_normals() {
       edge_normal_[static_cast<std::size_t>(t)][k] =
           s.squaredNorm() > 1e-24 ? Vec3(s.normalized()) : face_normal_[static_cast<std::size_t>(t)];
     }
+  }
+}
+
+// A closed mesh's vertex where parts meet at a point only (two cubes corner to corner) has its
+// triangles in more than one fan (triangles joined around it by shared edges); the fans'
+// normals can cancel in the vertex's sum. Such a vertex keeps each fan's angle-weighted normal.
+void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
+  const TriangleMesh& m = *mesh_;
+  std::vector<int> parent, fan;
+  for (std::size_t v = 0; v + 1 < out.start.size(); ++v) {
+    const int first = out.start[v], degree = out.start[v + 1] - first;
+    if (degree < 6) continue;  // two fans need three triangles each
+    parent.resize(static_cast<std::size_t>(degree));
+    for (int i = 0; i < degree; ++i) parent[static_cast<std::size_t>(i)] = i;
+    auto root = [&](int i) {
+      while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+      return i;
+    };
+    // The triangle of each edge v -> w is joined to the one of w -> v, which also has corner v.
+    for (int i = 0; i < degree; ++i) {
+      const auto w = static_cast<std::size_t>(out.end[static_cast<std::size_t>(first + i)]);
+      for (int r = out.start[w]; r < out.start[w + 1]; ++r) {
+        if (out.end[static_cast<std::size_t>(r)] != static_cast<int>(v)) continue;
+        const int t = out.tri[static_cast<std::size_t>(r)];
+        for (int j = 0; j < degree; ++j) {
+          if (out.tri[static_cast<std::size_t>(first + j)] == t) parent[static_cast<std::size_t>(root(i))] = root(j);
+        }
+      }
+    }
+    fan.assign(static_cast<std::size_t>(degree), -1);
+    std::vector<Vec3> normals;
+    for (int i = 0; i < degree; ++i) {
+      const int r = root(i);
+      if (fan[static_cast<std::size_t>(r)] < 0) {
+        fan[static_cast<std::size_t>(r)] = static_cast<int>(normals.size());
+        normals.push_back(Vec3::Zero());
+      }
+      const auto t = static_cast<std::size_t>(out.tri[static_cast<std::size_t>(first + i)]);
+      const auto& tri = m.triangles[t];
+      const int k = tri[0] == static_cast<int>(v) ? 0 : tri[1] == static_cast<int>(v) ? 1 : 2;
+      normals[static_cast<std::size_t>(fan[static_cast<std::size_t>(r)])] +=
+          corner_angle(corner(m, tri, k), corner(m, tri, (k + 1) % 3), corner(m, tri, (k + 2) % 3)) * face_normal_[t];
+    }
+    if (normals.size() < 2) continue;
+    for (Vec3& n : normals) n.normalize();
+    fan_normals_.emplace(static_cast<int>(v), std::move(normals));
   }
 }
 
@@ -776,10 +823,19 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
     } else if (tp.feature == Feature::kVertex) {
       pseudo = vertex_normal_[static_cast<std::size_t>(mesh_->triangles[ti][static_cast<std::size_t>(tp.index)])];
     }
+    // Where parts meet at this vertex only, p is inside when inside any of them.
+    bool inward = diff.dot(pseudo) < 0;
+    if (tp.feature == Feature::kVertex && !fan_normals_.empty()) {
+      const auto fans = fan_normals_.find(mesh_->triangles[ti][static_cast<std::size_t>(tp.index)]);
+      if (fans != fan_normals_.end()) {
+        pseudo = fans->second.front();
+        inward = std::any_of(fans->second.begin(), fans->second.end(), [&](const Vec3& f) { return diff.dot(f) < 0; });
+      }
+    }
     // Beyond the bounding sphere a point is outside whatever the rounding: there, squared
     // distances of 1e33 and more cannot tell a near face from a far one, and a far face's
     // pseudo-normal would say inside.
-    const bool inside = diff.dot(pseudo) < 0 && (p - center_).squaredNorm() <= radius_ * radius_;
+    const bool inside = inward && (p - center_).squaredNorm() <= radius_ * radius_;
     r.distance = inside ? -d : d;
     r.normal = d > 0 ? Vec3((inside ? -1.0 : 1.0) / d * diff) : pseudo;
   } else {
@@ -789,11 +845,17 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
   return r;
 }
 
+std::size_t MeshQuery::fan_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& [v, normals] : fan_normals_) bytes += sizeof(v) + normals.size() * sizeof(Vec3);
+  return bytes;
+}
+
 std::size_t MeshQuery::memory_bytes() const {
   return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) + tris_.size() * sizeof(Tri) +
          slot_of_.size() * sizeof(int) + face_normal_.size() * sizeof(Vec3) +
          edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3) +
-         grid_.size() * sizeof(grid_[0]);
+         fan_bytes() + grid_.size() * sizeof(grid_[0]);
 }
 
 NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }

@@ -14,6 +14,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "math/rotation.h"
@@ -134,6 +135,8 @@ class MeshQuery {
   struct Split;
   struct Range;
   void compute_normals();
+  void find_vertex_fans(const OutgoingEdges& out);
+  std::size_t fan_bytes() const;
   void build_tree();
   void fit_oriented_boxes();
   void build_bound_grid();
@@ -154,6 +157,8 @@ class MeshQuery {
   std::vector<math::Vec3> face_normal_;
   std::vector<std::array<math::Vec3, 3>> edge_normal_;
   std::vector<math::Vec3> vertex_normal_;
+  // A closed mesh's vertices where parts meet at a point only: each fan's normal.
+  std::unordered_map<int, std::vector<math::Vec3>> fan_normals_;
   Aabb bounds_;
   // The grid of distance_bound over bounds_: per cell, the nearest surface point of its
   // centre, relative to center_, in float; the largest rounding of those points.

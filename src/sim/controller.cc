@@ -44,7 +44,9 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
     }
     const world::SegmentDistance a = world::nearest_surface_to_segment(
         m.obstacles[i].shape, centre - half * axis, centre + half * axis, last.hint);
-    last.distance = a.distance, last.centre = centre, last.axis = axis;
+    // Exact unless the axis is inside an obstacle (where a mesh's is sampled): then no bound.
+    last.distance = a.distance > 0 ? a.distance : -std::numeric_limits<double>::infinity();
+    last.centre = centre, last.axis = axis;
     best = std::min(best, a.distance - v.params.radius);
   }
   return best;

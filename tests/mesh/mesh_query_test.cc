@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -266,6 +267,41 @@ TEST(MeshQuery, EqualsBruteForceAtTenThousandPointsInsideAndOutside) {
   }
   EXPECT_GT(inside, 1000);
   EXPECT_GT(outside, 1000);
+}
+
+// Two cubes meeting corner to corner, the corner welded: a closed mesh of two parts whose
+// vertex normals there cancel (the sum of the two fans' is zero, and the query at the corner
+// returned the normal (0, 0, 0)). Each fan now keeps its own normal, and a point whose nearest
+// feature is such a vertex is inside when inside either part. Exactly at the corner the
+// distance is 0 and the normal a unit vector; at 4 000 points near it, inside either cube and
+// outside both, the sign is the winding number's.
+TEST(MeshQuery, PartsMeetingAtACornerGiveTheSignOfEither) {
+  TriangleMesh m = box_mesh({1, 1, 1});
+  for (Vec3& v : m.vertices) v += Vec3(1, 1, 1);  // corner (0, 0, 0)
+  TriangleMesh other = box_mesh({1, 1, 1});
+  const int base = static_cast<int>(m.vertices.size());
+  for (const Vec3& v : other.vertices) m.vertices.push_back(v - Vec3(1, 1, 1));  // corner (0, 0, 0)
+  for (const auto& t : other.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  ASSERT_EQ(weld_vertices(m), 1U);
+  classify(m);
+  ASSERT_TRUE(m.closed);
+  const auto mesh = shared(m);
+  const MeshQuery q(mesh);
+  std::mt19937_64 rng(31);
+  int inside = 0, outside = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec3 p = uniform_in_box(rng, Vec3::Constant(-0.3), Vec3::Constant(0.3));
+    const NearestPoint got = q.nearest(p);
+    const bool in = winding_number(*mesh, p) > 0.5;
+    ASSERT_EQ(got.distance < 0, in) << p.transpose();
+    EXPECT_NEAR(std::abs(got.distance), std::sqrt(smallest_distance2_brute_force(*mesh, p)), 1e-12);
+    (in ? inside : outside)++;
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_GT(outside, 2000);
+  const NearestPoint at = q.nearest(Vec3::Zero());
+  EXPECT_EQ(at.distance, 0);
+  EXPECT_NEAR(at.normal.norm(), 1, 1e-12);
 }
 
 // Each face of `base` raised into a three-sided spike of `height` [m] along its normal: a
