@@ -228,7 +228,7 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
         mesh.vertices.reserve(mesh.vertices.size() + std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
         continue;
       case 'V': {
-        if (h.count > (1U << 20)) break;
+        if (h.count > (1U << 20) || mesh.vertices.size() + h.count > 3 * limits.max_triangles) break;
         buffer.resize(3 * h.count);
         if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
         for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);

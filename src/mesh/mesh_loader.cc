@@ -79,8 +79,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
              const MeshLimits& limits) {
   const aiMatrix4x4 to_root = parent * node.mTransformation;
   // A node that mirrors (a negative scale) turns its triangles inside out: their corners are
-  // taken in the other order, so that every part keeps its own orientation (classify() can
-  // only turn the whole mesh).
+  // taken in the other order, so that every part keeps the orientation its file gives it.
   const bool mirrored = to_root.Determinant() < 0;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     if (node.mMeshes[i] >= scene.mNumMeshes) throw ImportError("a node refers to a mesh that does not exist");
@@ -89,6 +88,13 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     if (out.triangles() + m.mNumFaces > limits.max_triangles) {
       throw ImportError("the mesh has more than " + std::to_string(limits.max_triangles) +
                         " triangles; expected at most that many");
+    }
+    // Triangles use at most three vertices each; more can only be unused, and a file that
+    // lists hundreds of millions would exhaust memory on the way.
+    if (out.vertices() + m.mNumVertices > 3 * limits.max_triangles) {
+      throw ImportError("the mesh has more than " + std::to_string(3 * limits.max_triangles) +
+                        " vertices; expected at most three per triangle allowed (" +
+                        std::to_string(limits.max_triangles) + ")");
     }
     const auto base = static_cast<long long>(out.vertices());
     out.begin_mesh(m.mNumVertices);
@@ -159,21 +165,35 @@ void import_with_assimp(MeshStreamWriter& out, const std::string& file, const Me
   if (scene->mRootNode) collect(*scene, *scene->mRootNode, aiMatrix4x4(), out, limits);
 }
 
-// assimp 5.2.5's PLY reader loops forever on a header without `end_header` (found by
-// fuzzing, tests/fuzz/mesh_fuzz.cc); such a file is refused before assimp sees it.
-void refuse_known_hangs(std::string_view head, const std::string& file) {
-  if (head.substr(0, 3) == "ply" && head.find("end_header") == std::string_view::npos) {
-    fail(file, "the PLY header has no end_header line; expected a PLY header closed by end_header");
+// Whether `word` occurs in the file, read in chunks that overlap by the word's length.
+bool file_contains(const fs::path& file, std::string_view word) {
+  std::ifstream in(file, std::ios::binary);
+  std::string chunk;
+  std::string buffer(64 * 1024, '\0');
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    chunk.append(buffer, 0, got);
+    if (chunk.find(word) != std::string::npos) return true;
+    chunk.erase(0, chunk.size() > word.size() ? chunk.size() - word.size() : 0);
   }
+  return false;
 }
 
-// The first bytes of a file, enough to hold any header refuse_known_hangs looks at.
-std::string file_head(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  return head;
+// assimp 5.2.5's PLY reader loops forever on a header without `end_header` (found by
+// fuzzing, tests/fuzz/mesh_fuzz.cc); such a file is refused before assimp sees it. The whole
+// file is searched if need be: comments can make a header long.
+void refuse_known_hangs(bool ply, bool has_end_header, const std::string& name) {
+  if (ply && !has_end_header) {
+    fail(name, "the PLY header has no end_header line; expected a PLY header closed by end_header");
+  }
+}
+void refuse_known_hangs(const fs::path& file, const std::string& name) {
+  char magic[3] = {};
+  std::ifstream(file, std::ios::binary).read(magic, 3);
+  const bool ply = std::string_view(magic, 3) == "ply";
+  refuse_known_hangs(ply, ply && file_contains(file, "end_header"), name);
 }
 
 // A file assimp would give its STL reader, which reads a binary STL exactly as read_binary_stl
@@ -201,7 +221,7 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
     fail(name, "cannot open the mesh file for reading; expected a file this user may read");
   }
   if (fs::file_size(file, ec) == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
-  refuse_known_hangs(file_head(file), name);
+  refuse_known_hangs(file, name);
   if (has_stl_extension(file)) {
     if (std::optional<TriangleMesh> stl = read_binary_stl(file, limits)) {
       return finish_mesh(std::move(*stl), name, placement, limits);
@@ -215,7 +235,8 @@ TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std
                                    const std::string& name, const MeshPlacement& placement,
                                    const MeshLimits& limits) {
   if (size == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
-  refuse_known_hangs(std::string_view(static_cast<const char*>(data), std::min<std::size_t>(size, 64 * 1024)), name);
+  const std::string_view all(static_cast<const char*>(data), size);
+  refuse_known_hangs(all.substr(0, 3) == "ply", all.find("end_header") != std::string_view::npos, name);
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = nullptr;

@@ -255,6 +255,27 @@ TEST(MeshLoader, MirroringNodesKeepEachPartsFacesOutwards) {
   }
 }
 
+// A PLY whose header runs past 64 KiB (a long block of comments) loads: the check for a header
+// without end_header (which makes assimp's reader loop) reads on until it finds the line. Before,
+// only the first 64 KiB were searched and such a file was refused.
+TEST(MeshLoader, APlyHeaderLongerThanSixtyFourKilobytesLoads) {
+  const fs::path dir = fs::temp_directory_path() / "snookie_long_ply_header";
+  fs::create_directories(dir);
+  const fs::path file = dir / "long_header.ply";
+  {
+    std::ofstream out(file);
+    out << "ply\nformat ascii 1.0\n";
+    for (int i = 0; i < 3000; ++i) out << "comment a long header line, number " << i << ", to pass 64 KiB\n";
+    out << "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        << "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        << "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  }
+  ASSERT_GT(fs::file_size(file), 64U * 1024);
+  const TriangleMesh m = load_mesh(file, {}, {});
+  EXPECT_EQ(m.triangles.size(), 1U);
+  fs::remove_all(dir);
+}
+
 TEST(MeshLoader, PolygonsAreTriangulated) {
   TempDir dir;
   // The cube as six quads.
