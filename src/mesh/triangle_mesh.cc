@@ -196,20 +196,22 @@ double signed_volume(const TriangleMesh& mesh) {
 
 namespace {
 
-// The solid angle of the triangles `tris` about p over 4π.
+// The solid angle triangle t subtends at p (Van Oosterom and Strackee: tan(Ω/2)).
+double solid_angle(const TriangleMesh& mesh, std::size_t t, const Vec3& p) {
+  const auto& tri = mesh.triangles[t];
+  const Vec3 a = mesh.vertices[static_cast<std::size_t>(tri[0])] - p;
+  const Vec3 b = mesh.vertices[static_cast<std::size_t>(tri[1])] - p;
+  const Vec3 c = mesh.vertices[static_cast<std::size_t>(tri[2])] - p;
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  const double num = a.dot(b.cross(c));
+  const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+  return 2 * std::atan2(num, den);
+}
+
+// The winding number of the triangles `tris` about p.
 double winding_number(const TriangleMesh& mesh, const std::vector<int>& tris, const Vec3& p) {
   double omega = 0;
-  for (const int t : tris) {
-    const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
-    const Vec3 a = mesh.vertices[static_cast<std::size_t>(tri[0])] - p;
-    const Vec3 b = mesh.vertices[static_cast<std::size_t>(tri[1])] - p;
-    const Vec3 c = mesh.vertices[static_cast<std::size_t>(tri[2])] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    // Van Oosterom and Strackee: tan(Ω/2) for the solid angle Ω the triangle subtends at p.
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    omega += 2 * std::atan2(num, den);
-  }
+  for (const int t : tris) omega += solid_angle(mesh, static_cast<std::size_t>(t), p);
   return omega / (4 * std::numbers::pi);
 }
 
@@ -313,9 +315,9 @@ void classify(TriangleMesh& mesh) {
 }
 
 double winding_number(const TriangleMesh& mesh, const Vec3& p) {
-  std::vector<int> all(mesh.triangles.size());
-  for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
-  return winding_number(mesh, all, p);
+  double omega = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) omega += solid_angle(mesh, t, p);
+  return omega / (4 * std::numbers::pi);
 }
 
 void validate(const TriangleMesh& mesh, const MeshLimits& limits) {
