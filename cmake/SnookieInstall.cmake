@@ -1,5 +1,6 @@
-# `cmake --install`: the public headers, the libraries, the `snookie` tool, the example worlds
-# and assets, a CMake package (find_package(snookie) gives snookie::snookie) and snookie.pc.
+# `cmake --install`: the public headers, the libraries, the `snookie` tool and the mesh importer,
+# the example worlds and assets, a CMake package (find_package(snookie) gives snookie::snookie)
+# and snookie.pc.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -12,6 +13,9 @@ set_target_properties(snookie_core PROPERTIES EXPORT_NAME core)
 install(TARGETS snookie_api snookie_core EXPORT snookieTargets
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS snookie RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Started by the library to read mesh files (src/mesh/import_child.h); found from a program in
+# bin/ at ../libexec/snookie, or at the configured prefix's.
+install(TARGETS snookie_mesh_import RUNTIME DESTINATION "${CMAKE_INSTALL_LIBEXECDIR}/snookie")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/worlds/" DESTINATION "${SNOOKIE_INSTALL_DATADIR}/worlds")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION "${SNOOKIE_INSTALL_DATADIR}/assets"
         PATTERN ".gitkeep" EXCLUDE)

@@ -18,6 +18,7 @@ target_compile_definitions(snookie PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_
 # Writes the meshes in assets/ (`make_assets assets` from the source folder).
 add_executable(make_assets make-assets/make_assets.cc)
 target_link_libraries(make_assets PRIVATE snookie_core)
+add_dependencies(make_assets snookie_mesh_import)  # it reads back what it wrote
 
 if(SNOOKIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -33,4 +34,7 @@ if(SNOOKIE_BUILD_BENCH)
   endif()
   add_executable(snookie_mesh_bench bench/mesh_bench.cc)
   target_link_libraries(snookie_mesh_bench PRIVATE snookie_core benchmark::benchmark)
+  # Both load meshes, which starts snookie-mesh-import.
+  add_dependencies(snookie_bench snookie_mesh_import)
+  add_dependencies(snookie_mesh_bench snookie_mesh_import)
 endif()

@@ -24,4 +24,6 @@ target_include_directories(snookie_api PUBLIC
 # The public headers need C++17 only; the library itself is built as C++20.
 target_compile_features(snookie_api PUBLIC cxx_std_17)
 target_link_libraries(snookie_api PRIVATE snookie_core $<BUILD_INTERFACE:snookie_flags>)
+# Loading a mesh starts snookie-mesh-import (src/CMakeLists.txt).
+add_dependencies(snookie_api snookie_mesh_import)
 set_target_properties(snookie_api PROPERTIES OUTPUT_NAME snookie EXPORT_NAME snookie)

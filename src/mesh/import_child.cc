@@ -3,19 +3,25 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <new>
 
 #include "mesh/fd_io.h"
+#include "mesh/importer_paths.h"  // generated: where this build's snookie-mesh-import is
 #include "world/input_error.h"
 
 namespace snookie::mesh {
@@ -75,33 +81,55 @@ bool limit_address_space(std::size_t extra) {
   return ::setrlimit(RLIMIT_AS, &limit) == 0;
 }
 
-// The child's whole life: run the importer, stream what it hands over, and leave through
-// _exit, which runs no atexit handlers or static destructors of the parent's copy.
-[[noreturn]] void child_main(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import) {
-  // A fault dies of its signal, for the parent to name: the handlers the parent installed (a
-  // crash reporter, a sanitizer's, a fuzzer's) must not run in the child.
-  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
-  const bool limited = !kSanitized && limit_address_space(limits.import_memory);
-  std::set_new_handler(note_out_of_memory);
-  std::string error;
-  try {
-    MeshStreamWriter out(fd);
-    import(out);
-    out.flush();
-    ::_exit(write_record(fd, 'D', 0, nullptr, 0) ? 0 : 3);
-  } catch (const ImportError& e) {
-    error = e.what();
-  } catch (const std::exception& e) {
-    error = std::string("cannot read the mesh: ") + e.what();
-  } catch (...) {
-    error = "cannot read the mesh: the importer threw an unknown exception";
+constexpr const char* kProtocol = "snookie-mesh-import/1";
+constexpr const char* kImporterName = "snookie-mesh-import";
+
+bool parse_number(const char* text, std::size_t& value) {
+  const char* end = text + std::strlen(text);
+  const auto [at, ec] = std::from_chars(text, end, value);
+  return ec == std::errc() && at == end;
+}
+
+bool is_executable_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+}
+
+// posix_spawn's attributes and file actions, released on every path out.
+struct SpawnSetup {
+  posix_spawnattr_t attr;
+  posix_spawn_file_actions_t actions;
+  SpawnSetup() {
+    posix_spawnattr_init(&attr);
+    posix_spawn_file_actions_init(&actions);
   }
-  if (out_of_memory && limited) {
-    error = fmt::format("the mesh importer (assimp) needed more than the {} MiB it may take for a file; expected "
-                        "a file it can read (a malformed file can make it ask for far more memory than its mesh needs)",
-                        limits.import_memory >> 20);
+  ~SpawnSetup() {
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
   }
-  ::_exit(write_record(fd, 'E', error.size(), error.data(), error.size()) ? 0 : 3);
+  SpawnSetup(const SpawnSetup&) = delete;
+  SpawnSetup& operator=(const SpawnSetup&) = delete;
+};
+
+// Starts `program` with `args` and the pipe's write end as its standard output, every signal
+// at its default and none blocked; the child's pid, or the error number.
+pid_t spawn_importer(const std::string& program, const std::vector<std::string>& args, int write_fd, int& error) {
+  SpawnSetup setup;
+  sigset_t all, none;
+  sigfillset(&all);
+  sigemptyset(&none);
+  posix_spawnattr_setsigdefault(&setup.attr, &all);
+  posix_spawnattr_setsigmask(&setup.attr, &none);
+  posix_spawnattr_setflags(&setup.attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  // dup2 clears close-on-exec on the copy; the pipe's own ends close at the exec.
+  posix_spawn_file_actions_adddup2(&setup.actions, write_fd, STDOUT_FILENO);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  error = ::posix_spawn(&pid, program.c_str(), &setup.actions, &setup.attr, argv.data(), environ);
+  return error == 0 ? pid : -1;
 }
 
 // The child and our end of its pipe; the child is killed and reaped if the parent leaves early
@@ -144,6 +172,75 @@ class Child {
 
 }  // namespace
 
+// The child's whole life: run the importer, stream what it hands over, and leave through
+// _exit, which runs no atexit handlers or static destructors (in a bare fork, the parent's).
+[[noreturn]] void serve_import(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import) {
+  // A fault dies of its signal, for the parent to name: handlers installed before (in a bare
+  // fork, the parent's: a crash reporter, a sanitizer's, a fuzzer's) must not run.
+  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
+  const bool limited = !kSanitized && limit_address_space(limits.import_memory);
+  std::set_new_handler(note_out_of_memory);
+  std::string error;
+  try {
+    MeshStreamWriter out(fd);
+    import(out);
+    out.flush();
+    ::_exit(write_record(fd, 'D', 0, nullptr, 0) ? 0 : 3);
+  } catch (const ImportError& e) {
+    error = e.what();
+  } catch (const std::exception& e) {
+    error = std::string("cannot read the mesh: ") + e.what();
+  } catch (...) {
+    error = "cannot read the mesh: the importer threw an unknown exception";
+  }
+  if (out_of_memory && limited) {
+    error = fmt::format("the mesh importer (assimp) needed more than the {} MiB it may take for a file; expected "
+                        "a file it can read (a malformed file can make it ask for far more memory than its mesh needs)",
+                        limits.import_memory >> 20);
+  }
+  ::_exit(write_record(fd, 'E', error.size(), error.data(), error.size()) ? 0 : 3);
+}
+
+std::vector<std::string> importer_arguments(const std::string& file, const MeshLimits& limits) {
+  // fmt's shortest form of a double reads back to the same double.
+  return {kProtocol, fmt::format("{}", limits.max_triangles), fmt::format("{}", limits.max_coordinate),
+          fmt::format("{}", limits.import_memory), file};
+}
+
+std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* const* argv) {
+  if (argc != 6 || std::strcmp(argv[1], kProtocol) != 0) return std::nullopt;
+  ImporterRequest r;
+  char* end = nullptr;
+  r.limits.max_coordinate = std::strtod(argv[3], &end);
+  if (*end != '\0' || !parse_number(argv[2], r.limits.max_triangles) ||
+      !parse_number(argv[4], r.limits.import_memory)) {
+    return std::nullopt;
+  }
+  r.file = argv[5];
+  return r;
+}
+
+const std::string& mesh_importer_program() {
+  static const std::string program = [] {
+    if (const char* chosen = std::getenv("SNOOKIE_MESH_IMPORTER"); chosen && *chosen) return std::string(chosen);
+    namespace fs = std::filesystem;
+    std::vector<std::string> candidates;
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      candidates.push_back((self.parent_path() / kImporterName).string());
+      candidates.push_back((self.parent_path() / ".." / "libexec" / "snookie" / kImporterName).lexically_normal().string());
+    }
+    candidates.emplace_back(kMeshImporterBuilt);
+    candidates.emplace_back(kMeshImporterInstalled);
+    for (const std::string& c : candidates) {
+      if (is_executable_file(c)) return c;
+    }
+    return std::string();
+  }();
+  return program;
+}
+
 MeshStreamWriter::MeshStreamWriter(int fd) : fd_(fd) {
   verts_.reserve(3 * kChunk);
   tris_.reserve(3 * kChunk);
@@ -180,17 +277,41 @@ void MeshStreamWriter::send(char tag, std::uint64_t count, const void* data, std
   if (!write_record(fd_, tag, count, data, size)) ::_exit(3);
 }
 
-TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
-                             const std::function<void(MeshStreamWriter&)>& import) {
+namespace {
+
+// The pipe's two ends, close-on-exec, its write end above the standard three descriptors so
+// that a spawn's dup2 onto the child's standard output always makes a copy.
+std::array<int, 2> open_pipe(const std::string& file) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) {
     fail(file, fmt::format("cannot start the mesh importer: pipe: {}", std::strerror(errno)));
+  }
+  if (fds[1] <= STDERR_FILENO) {
+    const int moved = ::fcntl(fds[1], F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    const int err = errno;
+    ::close(fds[1]);
+    if (moved < 0) {
+      ::close(fds[0]);
+      fail(file, fmt::format("cannot start the mesh importer: fcntl: {}", std::strerror(err)));
+    }
+    fds[1] = moved;
   }
   // A larger pipe means fewer switches between the two processes for a large mesh (Linux;
   // the default 64 KiB works too).
 #ifdef F_SETPIPE_SZ
   (void)::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
 #endif
+  return {fds[0], fds[1]};
+}
+
+// Reads the mesh the child `pid` streams into `read_fd` (see import_in_child).
+TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd);
+
+}  // namespace
+
+TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
+                             const std::function<void(MeshStreamWriter&)>& import) {
+  const auto fds = open_pipe(file);
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int err = errno;
@@ -200,10 +321,31 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(fds[1], limits, import);
+    serve_import(fds[1], limits, import);
   }
   ::close(fds[1]);
-  Child child(pid, fds[0]);
+  return receive(file, limits, pid, fds[0]);
+}
+
+TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits, const std::string& program,
+                               const std::vector<std::string>& args) {
+  const auto fds = open_pipe(file);
+  int err = 0;
+  const pid_t pid = spawn_importer(program, args, fds[1], err);
+  ::close(fds[1]);
+  if (pid < 0) {
+    ::close(fds[0]);
+    fail(file, fmt::format("cannot start the mesh importer {}: {}; expected the snookie-mesh-import program "
+                           "of this build (the environment variable SNOOKIE_MESH_IMPORTER names it, if set)",
+                           program, std::strerror(err)));
+  }
+  return receive(file, limits, pid, fds[0]);
+}
+
+namespace {
+
+TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd) {
+  Child child(pid, read_fd);
 
   // Every read waits at most until the import's deadline; a child that has not sent the whole
   // mesh by then is killed.
@@ -277,6 +419,8 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
   }
   fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
 }
+
+}  // namespace
 
 bool import_memory_is_limited() { return !kSanitized; }
 

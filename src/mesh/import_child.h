@@ -1,15 +1,24 @@
-// Reading a mesh file in a forked child process: assimp 5.2's importers abort() (an ai_assert
+// Reading a mesh file in a child process: assimp 5.2's importers abort() (an ai_assert
 // compiled in) or fault on some malformed files (found by fuzzing;
 // tests/data/malformed_meshes/ply_face_past_vertices.ply), which would take the whole
 // simulator down. The child runs the importer and streams the vertices and triangles back
 // through a pipe; a child that dies, fails or overruns its deadline becomes an InputError
 // naming the file. The importer itself is the caller's (mesh_loader.cc, behind assimp's wall).
+//
+// The child is a fresh program, snookie-mesh-import (mesh/import_main.cc), not a bare fork of
+// the caller: a fork copies only the calling thread, and a lock another thread held at that
+// moment stays held in the child for ever. The C++ library's locale lock is one that assimp's
+// streams take whenever the program has set a global locale: loads from a program whose other
+// threads were busy with streams hung until their deadline (the test
+// MeshLoader.LoadsWhileOtherThreadsUseTheGlobalLocale). Only when no snookie-mesh-import can be
+// found is the import run in a bare fork, which is safe in a program of one thread.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,9 +56,37 @@ class MeshStreamWriter {
 // The file's vertices (in file coordinates, not placed) and triangles as `import` streams them
 // in a child process; `import` throws ImportError (or any std::exception) when it cannot read
 // the file. The child is killed past limits.import_timeout, and cannot grow its address space
-// by more than limits.import_memory where import_memory_is_limited().
+// by more than limits.import_memory where import_memory_is_limited(). The child is a bare fork
+// of this process: safe only in a program of one thread (see above).
 TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
                              const std::function<void(MeshStreamWriter&)>& import);
+
+// The same with `program` (snookie-mesh-import) started with `args` as the child, streaming
+// into its standard output (serve_import there), its signals at their defaults. Its limits are
+// its own: limits.import_timeout is applied here.
+TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits, const std::string& program,
+                               const std::vector<std::string>& args);
+
+// The child's whole life: runs `import` with the importer's limits, streams what it hands over
+// to `fd`, and leaves through _exit (no atexit handlers, no static destructors).
+[[noreturn]] void serve_import(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import);
+
+// The arguments import_in_child passes to snookie-mesh-import after the program's name, and
+// their reading there: the protocol's version, the limits the child applies, and the file.
+std::vector<std::string> importer_arguments(const std::string& file, const MeshLimits& limits);
+// The file and limits from those arguments; nothing when they are not this version's.
+struct ImporterRequest {
+  std::string file;
+  MeshLimits limits;
+};
+std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* const* argv);
+
+// The snookie-mesh-import that import_in_child starts: the file named by the environment
+// variable SNOOKIE_MESH_IMPORTER if set (as it is: one that cannot be run is an error), else the
+// first that exists of: beside the running program, in ../libexec/snookie from it, in this
+// build's tree, in the install prefix it was configured for. Empty when there is none. Looked up
+// once.
+const std::string& mesh_importer_program();
 
 // False in a sanitizer build: its shadow memory already fills terabytes of address space, so
 // the child's memory limit (an RLIMIT_AS) cannot be set there.

@@ -227,8 +227,15 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
       return finish_mesh(std::move(*stl), name, placement, limits);
     }
   }
-  TriangleMesh mesh = import_in_child(name, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, name, limits); });
+  const std::string& importer = mesh_importer_program();
+  TriangleMesh mesh = importer.empty() ? import_in_child(name, limits, [&](MeshStreamWriter& out) {
+    import_with_assimp(out, name, limits);
+  }) : import_in_program(name, limits, importer, importer_arguments(name, limits));
   return finish_mesh(std::move(mesh), name, placement, limits);
+}
+
+void serve_mesh_import(int fd, const std::string& file, const MeshLimits& limits) {
+  serve_import(fd, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, file, limits); });
 }
 
 TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,

@@ -27,9 +27,10 @@ std::optional<double> unit_length(const std::string& units);
 // polygons triangulated; points and lines ignored), places it, and runs mesh::prepare.
 // Throws world::InputError naming the file for a missing or unreadable file, a file assimp
 // cannot parse, a file without triangles, or a mesh that fails validation. assimp runs in a
-// forked child process that streams the triangles back through a pipe, so that an importer
-// that aborts or faults on a malformed file (assimp 5.2 does, on some binary PLY) gives an
-// InputError naming the file and the signal rather than ending the program. A binary STL file
+// child process (snookie-mesh-import, mesh/import_child.h) that streams the triangles back
+// through a pipe, so that an importer that aborts or faults on a malformed file (assimp 5.2
+// does, on some binary PLY) gives an InputError naming the file and the signal rather than
+// ending the program. Safe to call from several threads at once. A binary STL file
 // (by its extension and size) is read directly instead, to the same mesh (mesh/binary_stl.h).
 TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},
                        const MeshLimits& limits = {});
@@ -40,5 +41,9 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& p
 TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
                                    const std::string& name, const MeshPlacement& placement = {},
                                    const MeshLimits& limits = {});
+
+// snookie-mesh-import's work: reads `file` with assimp and streams its triangles to `fd` as
+// load_mesh's child (mesh/import_child.h); does not return.
+[[noreturn]] void serve_mesh_import(int fd, const std::string& file, const MeshLimits& limits);
 
 }  // namespace snookie::mesh

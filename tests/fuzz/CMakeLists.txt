@@ -5,4 +5,5 @@ foreach(target world_fuzz mesh_fuzz)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${target} PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  add_dependencies(${target} snookie_mesh_import)  # a world's meshes are read by it
 endforeach()

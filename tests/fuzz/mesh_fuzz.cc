@@ -1,6 +1,6 @@
 // libFuzzer target: any bytes as a mesh file, loaded the way world files load meshes. The first
 // byte picks the file's extension (obj, stl, ply, off, gltf, glb), the rest is the file, written
-// to a scratch file and read by mesh::load_mesh, which runs assimp in a forked child. Loading
+// to a scratch file and read by mesh::load_mesh, which runs assimp in its child process. Loading
 // must end in a mesh or an InputError (an importer that aborts is one); a loaded mesh then gets
 // its tree built and a few queries, which must return finite distances equal to trying every
 // triangle.

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <functional>
@@ -116,6 +119,93 @@ TEST(ImportChild, AnImporterPastItsDeadlineIsKilled) {
   const std::string m = failure([](MeshStreamWriter&) { std::this_thread::sleep_for(std::chrono::seconds(60)); }, 0.2);
   EXPECT_NE(m.find("dir/rock.obj"), std::string::npos) << m;
   EXPECT_NE(m.find("did not finish the file within 0.2 s"), std::string::npos) << m;
+}
+
+// The message of the InputError that starting `program` with `args` as the importer raises.
+std::string program_failure(const std::string& program, const std::vector<std::string>& args, double timeout = 120) {
+  MeshLimits limits;
+  limits.import_timeout = timeout;
+  try {
+    (void)import_in_program("dir/rock.obj", limits, program, args);
+  } catch (const world::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The same outcomes when the child is a program of its own, as snookie-mesh-import is (here
+// shell commands): its crash, its failure, its overrun, its silence, and a program that cannot
+// be started each name the file. A signal this process ignores is at its default in the child,
+// so that it can still end it.
+TEST(ImportChild, AnImportingProgramsCrashFailureOverrunAndAbsenceNameTheFile) {
+  const std::string crash = program_failure("/bin/sh", {"-c", "kill -SEGV $$"});
+  EXPECT_NE(crash.find("dir/rock.obj"), std::string::npos) << crash;
+  EXPECT_NE(crash.find("killed by signal " + std::to_string(SIGSEGV) + " (SIGSEGV)"), std::string::npos) << crash;
+  const std::string exits = program_failure("/bin/sh", {"-c", "exit 7"});
+  EXPECT_NE(exits.find("exit status 7"), std::string::npos) << exits;
+  const std::string silent = program_failure("/bin/sh", {"-c", "true"});
+  EXPECT_NE(silent.find("ended without sending the mesh"), std::string::npos) << silent;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string late = program_failure("/bin/sh", {"-c", "exec sleep 60"}, 0.2);
+  EXPECT_NE(late.find("did not finish the file within 0.2 s"), std::string::npos) << late;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  const std::string absent = program_failure("/nonexistent/snookie-mesh-import", {});
+  EXPECT_NE(absent.find("dir/rock.obj"), std::string::npos) << absent;
+  EXPECT_NE(absent.find("cannot start the mesh importer /nonexistent/snookie-mesh-import: No such file"),
+            std::string::npos) << absent;
+
+  const auto previous = std::signal(SIGUSR1, SIG_IGN);
+  const std::string ignored = program_failure("/bin/sh", {"-c", "kill -USR1 $$"});
+  std::signal(SIGUSR1, previous);
+  EXPECT_NE(ignored.find("killed by signal " + std::to_string(SIGUSR1) + " (SIGUSR1)"), std::string::npos) << ignored;
+}
+
+// What import_in_program passes snookie-mesh-import reads back to the same file and limits;
+// arguments of another version, or malformed, read as nothing.
+TEST(ImportChild, TheImportersArgumentsCarryTheFileAndLimitsExactly) {
+  MeshLimits limits;
+  limits.max_triangles = 123'456'789;
+  limits.max_coordinate = std::nextafter(0.1, 1.0);
+  limits.import_memory = (std::size_t{6} << 30) + 1;
+  const std::string file = "dir with spaces/rock 'one'.obj";
+  std::vector<std::string> args = importer_arguments(file, limits);
+  auto parse = [](std::vector<std::string> a) {
+    a.insert(a.begin(), "snookie-mesh-import");
+    std::vector<const char*> argv;
+    for (const std::string& x : a) argv.push_back(x.c_str());
+    return parse_importer_arguments(static_cast<int>(argv.size()), argv.data());
+  };
+  const auto got = parse(args);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->file, file);
+  EXPECT_EQ(got->limits.max_triangles, limits.max_triangles);
+  EXPECT_EQ(got->limits.max_coordinate, limits.max_coordinate);
+  EXPECT_EQ(got->limits.import_memory, limits.import_memory);
+
+  auto changed = [&](std::size_t i, const std::string& to) {
+    std::vector<std::string> a = args;
+    a.at(i) = to;
+    return parse(a);
+  };
+  EXPECT_FALSE(changed(0, "snookie-mesh-import/0"));
+  EXPECT_FALSE(changed(1, "12x"));
+  EXPECT_FALSE(changed(1, "-1"));
+  EXPECT_FALSE(changed(2, "1e9m"));
+  EXPECT_FALSE(changed(3, ""));
+  EXPECT_FALSE(parse({args.begin(), args.end() - 1}));
+}
+
+// The build lays snookie-mesh-import out where the library finds it, and run by hand with
+// anything but its arguments it says what it is and exits 2, writing nothing to its output.
+TEST(ImportChild, TheBuildsImporterIsFoundAndRefusesForeignArguments) {
+  const std::string& program = mesh_importer_program();
+  ASSERT_FALSE(program.empty());
+  EXPECT_NE(program.find("snookie-mesh-import"), std::string::npos) << program;
+  const std::string cmd = "'" + program + "' --help 2>/dev/null | wc -c | grep -qx 0";
+  const int status = std::system(("'" + program + "' --help >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
 }  // namespace

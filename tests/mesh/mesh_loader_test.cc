@@ -6,14 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <locale>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mesh/import_child.h"
@@ -330,6 +333,41 @@ TEST(MeshLoader, AnImporterPastItsMemoryIsStoppedAndTheFileNamed) {
         << e.what();
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+}
+
+// A fork copies only the calling thread, and a lock another thread holds at that moment stays
+// held in the child. The C++ library's locale lock is one: it is taken whenever a stream or a
+// std::locale is made while the global locale is not the classic one, and assimp makes streams
+// as it reads. With the importer as a bare fork, loads from a program whose other threads were
+// busy with streams hung until their deadline (16 of 42 in a trial of four loading threads);
+// snookie-mesh-import is a fresh program.
+TEST(MeshLoader, LoadsWhileOtherThreadsUseTheGlobalLocale) {
+  TempDir dir;
+  const fs::path file = dir.path() / "ball.obj";
+  write_obj(icosphere(1.0, 2), file);
+  const std::locale before = std::locale::global(std::locale(std::locale::classic(), new std::numpunct<char>));
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> busy;
+  for (int t = 0; t < 2; ++t) {
+    busy.emplace_back([&stop] {
+      while (!stop) std::locale();
+    });
+  }
+  MeshLimits limits;
+  limits.import_timeout = 10;
+  int loaded = 0;
+  std::string error;
+  for (int i = 0; i < 40 && error.empty(); ++i) {
+    try {
+      loaded += load_mesh(file, {}, limits).triangles.size() == 320U;
+    } catch (const world::InputError& e) {
+      error = e.what();
+    }
+  }
+  stop = true;
+  for (std::thread& t : busy) t.join();
+  std::locale::global(before);
+  EXPECT_EQ(loaded, 40) << error;
 }
 
 TEST(MeshLoader, UnitNames) {

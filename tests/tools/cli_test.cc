@@ -68,10 +68,11 @@ class CliTest : public testing::Test {
     fs::remove_all(dir_, ec);
   }
 
-  // Runs `snookie <args>` (args already quoted) with stdout and stderr captured in files.
-  Result snookie(const std::string& args) const {
+  // Runs `snookie <args>` (args already quoted) with stdout and stderr captured in files, and
+  // with the environment's `env` ("NAME=value ...", quoted) added.
+  Result snookie(const std::string& args, const std::string& env = "") const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = quote(SNOOKIE_CLI) + " " + args + " >" + quote(out.string()) + " 2>" +
+    const std::string cmd = env + " " + quote(SNOOKIE_CLI) + " " + args + " >" + quote(out.string()) + " 2>" +
                             quote(err.string()) + " </dev/null";
     const int raw = std::system(cmd.c_str());
     Result r;
@@ -170,6 +171,21 @@ TEST_F(CliTest, MissingWorldFileExitsTwo) {
   EXPECT_NE(r.err.find(world.string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "o"));
   EXPECT_EQ(snookie("info " + quote(world.string())).status, 2);
+}
+
+// The world's meshes are read by the snookie-mesh-import of this build; one named by
+// SNOOKIE_MESH_IMPORTER that cannot be run is an input error naming the mesh, the program and
+// the variable.
+TEST_F(CliTest, AMeshImporterThatCannotBeStartedExitsTwoNamingIt) {
+  const std::string world = quote((kWorlds / "tank.yaml").string());
+  EXPECT_EQ(snookie("info " + world).status, 0);
+  const Result r = snookie("info " + world, "SNOOKIE_MESH_IMPORTER=" + quote((dir_ / "no-importer").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("tank.obj: cannot start the mesh importer " + (dir_ / "no-importer").string() +
+                       ": No such file or directory"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SNOOKIE_MESH_IMPORTER"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
 }
 
 TEST_F(CliTest, InfoPrintsTheModelAsJson) {
