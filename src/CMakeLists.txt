@@ -23,6 +23,7 @@ add_library(snookie_core STATIC
   mesh/import_child.cc
   mesh/mesh_loader.cc
   mesh/mesh_query.cc
+  mesh/ray_winding.cc
   mesh/segment_distance.cc
   mesh/mesh_writer.cc
   mesh/shapes.cc

@@ -27,6 +27,7 @@ add_executable(snookie_tests
   mesh/import_child_test.cc
   mesh/mesh_loader_test.cc
   mesh/mesh_query_test.cc
+  mesh/ray_winding_test.cc
   mesh/segment_distance_test.cc
   mesh/shapes_test.cc
   mesh/triangle_mesh_test.cc

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <numbers>
+#include <optional>
 
 #include "mesh/huge_pages.h"
+#include "mesh/ray_winding.h"
 #include "world/input_error.h"
 
 namespace snookie::mesh {
@@ -255,6 +258,79 @@ std::vector<Part> parts_of(const TriangleMesh& mesh, const OutgoingEdges& e) {
   return parts;
 }
 
+// The parts' boxes in a tree (median splits of their centres), for the parts whose boxes hold a
+// given box: a file of many small parts would otherwise compare every pair of them (a cloud of
+// 97 336 cubes took 16 s to classify).
+class PartBoxTree {
+ public:
+  explicit PartBoxTree(const std::vector<Part>& parts) : parts_(parts), order_(parts.size()) {
+    for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    nodes_.resize(1);
+    build(0, 0, order_.size());
+  }
+  // Calls f(j) for every part j whose box holds [lo, hi].
+  template <typename F>
+  void holding(const Vec3& lo, const Vec3& hi, F&& f) const {
+    std::vector<std::size_t> stack{0};
+    while (!stack.empty()) {
+      const Node& node = nodes_[stack.back()];
+      stack.pop_back();
+      if (!holds(node.lo, node.hi, lo, hi)) continue;
+      if (node.left == 0) {
+        for (std::size_t k = node.begin; k < node.end; ++k) {
+          const Part& part = parts_[order_[k]];
+          if (holds(part.lo, part.hi, lo, hi)) f(order_[k]);
+        }
+      } else {
+        stack.push_back(node.left);
+        stack.push_back(node.left + 1);
+      }
+    }
+  }
+
+ private:
+  static constexpr std::size_t kLeaf = 4;
+  struct Node {
+    Vec3 lo, hi;
+    std::size_t begin, end;  // a leaf's parts, order_[begin, end)
+    std::size_t left = 0;    // children left and left + 1; 0 for a leaf
+  };
+  static bool holds(const Vec3& olo, const Vec3& ohi, const Vec3& lo, const Vec3& hi) {
+    return (olo.array() <= lo.array()).all() && (ohi.array() >= hi.array()).all();
+  }
+  // Fills node `at` with the parts order_[begin, end), and its children after it.
+  void build(std::size_t at, std::size_t begin, std::size_t end) {
+    Vec3 lo = parts_[order_[begin]].lo, hi = parts_[order_[begin]].hi;
+    Vec3 clo = (lo + hi) / 2, chi = clo;  // box of the parts' centres
+    for (std::size_t k = begin; k < end; ++k) {
+      const Part& part = parts_[order_[k]];
+      lo = lo.cwiseMin(part.lo), hi = hi.cwiseMax(part.hi);
+      const Vec3 centre = (part.lo + part.hi) / 2;
+      clo = clo.cwiseMin(centre), chi = chi.cwiseMax(centre);
+    }
+    nodes_[at] = {lo, hi, begin, end, 0};
+    if (end - begin <= kLeaf) return;
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    const std::size_t mid = begin + (end - begin) / 2;
+    const auto first = order_.begin();
+    std::nth_element(first + static_cast<std::ptrdiff_t>(begin), first + static_cast<std::ptrdiff_t>(mid),
+                     first + static_cast<std::ptrdiff_t>(end), [&](std::size_t x, std::size_t y) {
+                       return parts_[x].lo[axis] + parts_[x].hi[axis] < parts_[y].lo[axis] + parts_[y].hi[axis];
+                     });
+    // The two children side by side, so that a node names only the first.
+    const std::size_t left = nodes_.size();
+    nodes_.resize(left + 2);
+    nodes_[at].left = left;
+    build(left, begin, mid);
+    build(left + 1, mid, end);
+  }
+
+  const std::vector<Part>& parts_;
+  std::vector<std::size_t> order_;
+  std::vector<Node> nodes_;
+};
+
 }  // namespace
 
 void classify(TriangleMesh& mesh) {
@@ -290,21 +366,28 @@ void classify(TriangleMesh& mesh) {
     part.volume = six_v / 6;
   }
   if (parts.size() > 1) {
-    for (Part& inner : parts) {
+    // Which parts hold which: a tree of the parts' boxes gives each part the few whose boxes
+    // hold its box, and the ray counts decide (their solid angles where no ray is certain).
+    const PartBoxTree boxes(parts);
+    std::vector<std::unique_ptr<RayWinding>> rays(parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      Part& inner = parts[i];
       // Up to eight corners spread over the part's triangles.
       std::vector<Vec3> probes;
       const std::size_t n = inner.tris.size(), step = std::max<std::size_t>(1, n / 8);
-      for (std::size_t i = 0; i < n && probes.size() < 8; i += step) {
-        probes.push_back(mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(inner.tris[i])][i % 3])]);
+      for (std::size_t k = 0; k < n && probes.size() < 8; k += step) {
+        probes.push_back(mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(inner.tris[k])][k % 3])]);
       }
-      for (const Part& outer : parts) {
-        if (&outer == &inner) continue;
-        if ((inner.lo.array() < outer.lo.array()).any() || (inner.hi.array() > outer.hi.array()).any()) continue;
+      boxes.holding(inner.lo, inner.hi, [&](std::size_t j) {
+        if (j == i) return;
+        const Part& outer = parts[j];
+        if (!rays[j]) rays[j] = std::make_unique<RayWinding>(mesh, outer.tris);
         const bool holds = std::all_of(probes.begin(), probes.end(), [&](const Vec3& p) {
-          return std::abs(winding_number(mesh, outer.tris, p)) > 0.5;
+          const std::optional<int> w = (*rays[j])(p);
+          return w ? *w != 0 : std::abs(winding_number(mesh, outer.tris, p)) > 0.5;
         });
         inner.depth += holds;
-      }
+      });
     }
   }
   for (const Part& part : parts) {

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "mesh/shapes.h"
 #include "world/input_error.h"
@@ -185,6 +187,51 @@ TEST(TriangleMesh, OverlappingPartsFaceOutwards) {
     EXPECT_NEAR(part_volume(m, a, 12), 8, 1e-12);
     EXPECT_NEAR(part_volume(m, b, 12), 8, 1e-12);
   }
+}
+
+// Many parts at once, each wound at random in the file: a solid ball (radius 10) with a
+// spherical hollow (radius 8) holding 343 small balls, 125 small hollows in the solid between
+// the two spheres' (no: in its wall, between radius 8 and 10), and a cloud of 1 000 cubes
+// outside. By construction the small balls in the hollow are held by two parts and face
+// outwards, the hollows in the wall by one and face into themselves, the cubes by none. The
+// small balls' corners lie on grid lines of the big spheres' projections only by chance; the
+// cubes are grid-aligned, so rays from their corners run through other cubes' edges.
+TEST(TriangleMesh, ManyPartsEachFindTheirHolders) {
+  std::mt19937_64 rng(11);
+  std::bernoulli_distribution flip(0.5);
+  TriangleMesh m;
+  struct Expect {
+    std::size_t first, count;
+    double volume;  // signed, after classify
+  };
+  std::vector<Expect> expect;
+  auto add = [&](const TriangleMesh& part, const Vec3& at, double volume) {
+    expect.push_back({append(m, part, at, flip(rng)), part.triangles.size(), volume});
+  };
+  const TriangleMesh big = icosphere(10, 4), hollow = icosphere(8, 4), small = icosphere(0.3, 1);
+  add(big, Vec3::Zero(), signed_volume(big));
+  add(hollow, Vec3::Zero(), -signed_volume(hollow));
+  for (int i = -3; i <= 3; ++i) {
+    for (int j = -3; j <= 3; ++j) {
+      for (int k = -3; k <= 3; ++k) add(small, Vec3(i, j, k) * 1.3 + Vec3(0.01, 0.02, 0.03), signed_volume(small));
+    }
+  }
+  for (int i = 0; i < 125; ++i) {  // on a sphere of radius 9, in the wall
+    const double z = -1 + (2 * i + 1) / 125.0, a = 2.39996 * i;
+    const Vec3 at = 9 * Vec3(std::sqrt(1 - z * z) * std::cos(a), std::sqrt(1 - z * z) * std::sin(a), z);
+    add(small, at, -signed_volume(small));
+  }
+  const TriangleMesh cube = box_mesh(Vec3::Constant(0.25));
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      for (int k = 0; k < 10; ++k) add(cube, Vec3(20 + i, j, k) * 1.0, 0.125);
+    }
+  }
+  classify(m);
+  ASSERT_TRUE(m.closed);
+  int wrong = 0;
+  for (const Expect& e : expect) wrong += std::abs(part_volume(m, e.first, e.count) - e.volume) > 1e-9 * std::abs(e.volume) + 1e-12;
+  EXPECT_EQ(wrong, 0) << "of " << expect.size() << " parts";
 }
 
 // A sheet welded to its back beside a closed cube: the sheet has no inside, so neither has the

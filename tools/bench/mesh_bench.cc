@@ -17,6 +17,8 @@
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
+#include "mesh/shapes.h"
+#include "mesh/triangle_mesh.h"
 
 namespace {
 
@@ -230,6 +232,65 @@ void BM_LoadBinaryStl(benchmark::State& state) {
   std::filesystem::remove(file);
 }
 BENCHMARK(BM_LoadBinaryStl)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Appends `part` moved by `at`.
+void append(TriangleMesh& to, const TriangleMesh& part, const snookie::math::Vec3& at) {
+  const int base = static_cast<int>(to.vertices.size());
+  for (const auto& v : part.vertices) to.vertices.push_back(v + at);
+  for (const auto& t : part.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+// Classifying a mesh of many parts (orienting each by how many others hold it): a cloud of
+// n³ cubes of 12 triangles (n = 46: 97 336 parts, 1.17M triangles), or n³ small balls of 320
+// triangles inside a ball of 81 920 (which holds them all).
+void BM_ClassifyCloudOfCubes(benchmark::State& state) {
+  TriangleMesh m;
+  const int n = static_cast<int>(state.range(0));
+  const TriangleMesh cube = snookie::mesh::box_mesh(snookie::math::Vec3::Constant(0.1));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) append(m, cube, snookie::math::Vec3(i, j, k));
+    }
+  }
+  for (auto _ : state) {
+    TriangleMesh copy = m;
+    snookie::mesh::classify(copy);
+    benchmark::DoNotOptimize(copy.closed);
+  }
+  state.counters["parts"] = n * n * n;
+}
+BENCHMARK(BM_ClassifyCloudOfCubes)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_ClassifyBallsInABall(benchmark::State& state) {
+  TriangleMesh m = snookie::mesh::icosphere(100, 6);
+  const int n = static_cast<int>(state.range(0));
+  const TriangleMesh ball = snookie::mesh::icosphere(0.5, 2);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) append(m, ball, snookie::math::Vec3(i - n / 2, j - n / 2, k - n / 2) * 3);
+    }
+  }
+  for (auto _ : state) {
+    TriangleMesh copy = m;
+    snookie::mesh::classify(copy);
+    benchmark::DoNotOptimize(copy.closed);
+  }
+  state.counters["parts"] = n * n * n + 1;
+}
+BENCHMARK(BM_ClassifyBallsInABall)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Loading an OBJ (assets/boulder.obj's size: 5 120 triangles) through assimp in the importer's
+// program, snookie-mesh-import: starting it, its parse, and the mesh's preparation.
+void BM_LoadObjThroughTheImporter(benchmark::State& state) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "snookie_bench_ball.obj";
+  snookie::mesh::write_obj(snookie::mesh::icosphere(1.0, 4), file);
+  for (auto _ : state) {
+    const TriangleMesh m = snookie::mesh::load_mesh(file);
+    benchmark::DoNotOptimize(m.closed);
+  }
+  std::filesystem::remove(file);
+}
+BENCHMARK(BM_LoadObjThroughTheImporter)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
