@@ -68,7 +68,11 @@ double corner_angle(const Vec3& at, const Vec3& u, const Vec3& v) {
 //   a few units of 2^-24 of |q|_1 plus the size of the box's coordinates (at most the
 //   bounding radius, as both are relative to the centre); the margin of 8·2^-24·(|q|_1 +
 //   scale) is taken off every per-axis distance before it is squared, and the squares' own
-//   rounding is within kShrink.
+//   rounding is within kShrink. That needs the squares to be normal floats: subnormal ones
+//   (below 2^-126) round by a fixed 2^-150 instead. So the boxes and q are in units of the
+//   mesh's size (box_scale_, a power of two: exact), where a square is subnormal only for a
+//   point within 1e-19 of the mesh's size of a box; in metres, a mesh 1e-18 to 1e-24 m across
+//   had up to 169 of 3 000 queries return a triangle farther than the nearest.
 // - Each per-axis distance is capped at 1e18 so that its square cannot overflow; a capped
 //   bound is still a bound, and an unused slot is masked out by its empty box.
 // - In double, the projections' rounding is covered by the intervals' padding near the mesh
@@ -550,6 +554,9 @@ void MeshQuery::build_tree() {
   for (const auto& tri : m.triangles) {
     for (int k = 0; k < 3; ++k) radius_ = std::max(radius_, (corner(m, tri, k) - center_).norm());
   }
+  // The float boxes' unit: the radius comes out in [1, 2).
+  box_scale_ = radius_ > 0 && std::isfinite(radius_) ? std::ldexp(1.0, -std::ilogb(radius_)) : 1.0;
+  box_scale2_ = box_scale_ * box_scale_;
 
   // The tree, over the triangles' boxes relative to the centre.
   std::vector<BuildItem> items;
@@ -557,7 +564,8 @@ void MeshQuery::build_tree() {
   items.resize(m.triangles.size());
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-    const Vec3 a = corner(m, tri, 0) - center_, b = corner(m, tri, 1) - center_, c = corner(m, tri, 2) - center_;
+    const Vec3 a = (corner(m, tri, 0) - center_) * box_scale_, b = (corner(m, tri, 1) - center_) * box_scale_,
+               c = (corner(m, tri, 2) - center_) * box_scale_;
     const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
     BuildItem& it = items[static_cast<std::size_t>(t)];
     for (int k = 0; k < 3; ++k) {
@@ -666,7 +674,7 @@ void MeshQuery::fit_oriented_boxes() {
   oriented_.resize(nn);
   // Rounding in the projections, here and in the query's double path, is a few units of 1e-16
   // of the distance from the centre; this padding covers it.
-  const double pad = 1e-12 * radius_;
+  const double pad = 1e-12 * radius_ * box_scale_;
 
   auto fit_node = [&](std::size_t n) {
     const Node& node = nodes_[n];
@@ -688,7 +696,7 @@ void MeshQuery::fit_oriented_boxes() {
       if (code < 0) {
         const Tri& t = tris_[static_cast<std::size_t>(~code)];
         for (const Vec3* v : {&t.a, &t.b, &t.c}) {
-          const Vec3 x = *v - center_;
+          const Vec3 x = (*v - center_) * box_scale_;
           total.sum += x;
           total.second.noalias() += x * x.transpose();
         }
@@ -720,7 +728,7 @@ void MeshQuery::fit_oriented_boxes() {
       for (int s = first; s < last; ++s) {
         const Tri& t = tris_[static_cast<std::size_t>(s)];
         for (const Vec3* v : {&t.a, &t.b, &t.c}) {
-          const Vec3 pr = a * (*v - center_);
+          const Vec3 pr = a * ((*v - center_) * box_scale_);
           lo = lo.cwiseMin(pr), hi = hi.cwiseMax(pr);
         }
       }
@@ -862,6 +870,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }
 
 NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   double best2 = kInf;
+  double box_best2 = kInf;  // best2 in the boxes' units
   int best_slot = -1;
   TrianglePoint best;
   auto try_slot = [&](int s) {
@@ -871,6 +880,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
     const double d2 = (p - tp.point).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
+      box_best2 = d2 * box_scale2_;
       best_slot = s;
       best = tp;
       // What finish() reads for the sign, which is most often this triangle's.
@@ -885,11 +895,12 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   } else {
     const double u = distance_bound(p);
     best2 = u * u;
+    box_best2 = best2 * box_scale2_;
   }
   auto walk = [&] {
     // Depth first, nearest child first: the first triangles reached give a tight bound that
     // prunes most of the tree. Each entry keeps its box distance so stale entries are skipped
-    // cheaply. The boxes are relative to the centre; so is q.
+    // cheaply. The boxes are relative to the centre, in box_scale_ units; so is q.
     struct Entry {
       int code;
       double d2;
@@ -897,11 +908,11 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
     Entry stack[kStackSize];
     int top = 0;
     stack[top++] = {0, 0.0};
-    const Vec3 q = p - center_;
-    const QueryPoint fq(q, 2 * radius_ + offset_slack_);
+    const Vec3 q = (p - center_) * box_scale_;
+    const QueryPoint fq(q, (2 * radius_ + offset_slack_) * box_scale_);
     while (top > 0) {
       const Entry e = stack[--top];
-      if (e.d2 >= best2) continue;
+      if (e.d2 >= box_best2) continue;
       if (e.code < 0) {
         try_slot(~e.code);
         continue;
@@ -912,7 +923,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
       // slot), in double from the float boxes, which convert exactly; and which of them are
       // nearer than the best.
       double d2[4];
-      const unsigned live = child_distances2(node, o, fq, best2, d2);
+      const unsigned live = child_distances2(node, o, fq, box_best2, d2);
       if (live == 0) continue;
       // Those children, pushed farthest first (an insertion sort of at most four, in place on
       // the stack) so that the nearest is popped next.
@@ -944,7 +955,7 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   // Should rounding ever have made the grid's bound too tight to admit any triangle, the walk
   // is repeated without it: the answer never depends on the grid.
   if (best_slot < 0) {
-    best2 = kInf;
+    best2 = box_best2 = kInf;
     walk();
   }
   return finish(p, best_slot, best);
@@ -952,24 +963,27 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
 
 MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Vec3& p1, int hint_triangle) const {
   double best2 = kInf;
+  double box_best2 = kInf;  // best2 in the boxes' units
   int best_slot = -1;
   SegmentTrianglePoint best;
   auto try_slot = [&](int s) {
     const Tri& tri = tris_[static_cast<std::size_t>(s)];
     const SegmentTrianglePoint sp = closest_segment_triangle(p0, p1, tri.a, tri.b, tri.c);
-    if (sp.distance2 < best2) best2 = sp.distance2, best_slot = s, best = sp;
+    if (sp.distance2 < best2) best2 = sp.distance2, box_best2 = best2 * box_scale2_, best_slot = s, best = sp;
   };
   if (hint_triangle >= 0 && static_cast<std::size_t>(hint_triangle) < slot_of_.size()) {
     try_slot(slot_of_[static_cast<std::size_t>(hint_triangle)]);
   } else {
     const double u = std::min(distance_bound(p0), distance_bound(p1));
     best2 = u * u;
+    box_best2 = best2 * box_scale2_;
   }
-  // The boxes are relative to the centre, in float rounded outwards; so are the segment's ends
-  // here, in double. Their rounding, and the box distance's, are far below this margin, taken
-  // off each box distance so that it stays a lower bound.
-  const Vec3 q0 = p0 - center_, q1 = p1 - center_;
-  const double margin = 1e-12 * (radius_ + q0.norm() + q1.norm()) + std::ldexp(center_.lpNorm<1>(), -50);
+  // The boxes are relative to the centre, in box_scale_ units, in float rounded outwards; so
+  // are the segment's ends here, in double. Their rounding, and the box distance's, are far
+  // below this margin, taken off each box distance so that it stays a lower bound.
+  const Vec3 q0 = (p0 - center_) * box_scale_, q1 = (p1 - center_) * box_scale_;
+  const double margin = (1e-12 * (radius_ + (p0 - center_).norm() + (p1 - center_).norm()) +
+                         std::ldexp(center_.lpNorm<1>(), -50)) * box_scale_;
   const Vec3 seg_lo = q0.cwiseMin(q1), seg_hi = q0.cwiseMax(q1);
   auto walk = [&] {
     struct Entry {
@@ -981,7 +995,7 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
     stack[top++] = {0, 0.0};
     while (top > 0) {
       const Entry e = stack[--top];
-      if (e.d2 >= best2) continue;
+      if (e.d2 >= box_best2) continue;
       if (e.code < 0) {
         try_slot(~e.code);
         continue;
@@ -995,9 +1009,9 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
         // The gap between the box and the segment's box first: cheap, and it settles most.
         const Vec3 gap = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0);
         const double coarse = std::max(0.0, gap.norm() - margin);
-        if (coarse * coarse >= best2) continue;
+        if (coarse * coarse >= box_best2) continue;
         double d = std::max(0.0, std::sqrt(segment_box_distance2(q0, q1, lo, hi)) - margin);
-        if (d * d >= best2) continue;
+        if (d * d >= box_best2) continue;
         // The oriented box, in its own axes: far tighter beside a curved patch. The float axes
         // are orthonormal to about 1e-7, so distances along them are shrunk by 1e-6.
         math::Mat3 axes;
@@ -1007,7 +1021,7 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
         const Vec3 olo(o.lo[0][i], o.lo[1][i], o.lo[2][i]), ohi(o.hi[0][i], o.hi[1][i], o.hi[2][i]);
         const double od = std::sqrt(segment_box_distance2(axes * q0, axes * q1, olo, ohi)) * (1 - 1e-6) - margin;
         d = std::max(d, od);
-        if (d * d >= best2) continue;
+        if (d * d >= box_best2) continue;
         int j = top++;
         for (; j > base && stack[j - 1].d2 < d * d; --j) stack[j] = stack[j - 1];
         stack[j] = {node.child[i], d * d};
@@ -1016,7 +1030,7 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
   };
   walk();
   if (best_slot < 0) {  // the grid's bound was too tight for rounding: as in nearest()
-    best2 = kInf;
+    best2 = box_best2 = kInf;
     walk();
   }
   SegmentNearest r;

@@ -101,8 +101,9 @@ class MeshQuery {
 
  private:
   // Four children per node, their boxes side by side so that one pass computes all four box
-  // distances. The boxes are in float, relative to center_ and rounded outwards, so they
-  // only ever underestimate a distance and prune safely; the triangle tests stay in double.
+  // distances. The boxes are in float, relative to center_ in box_scale_ units and rounded
+  // outwards, so they only ever underestimate a distance and prune safely; the triangle tests
+  // stay in double.
   // A child code >= 0 is a node index, < 0 the triangle slot ~code; an unused slot has an
   // empty box (lo = +inf, hi = -inf), which is infinitely far. A child node of at most four
   // triangles (whose children are all triangles, in consecutive slots) has its first slot in
@@ -168,6 +169,10 @@ class MeshQuery {
   math::Vec3 grid_scale_ = math::Vec3::Zero();  // cells per metre, per axis
   math::Vec3 center_ = math::Vec3::Zero();
   double radius_ = 0;
+  // The float boxes' unit, a power of two [1/m]: boxes are (x - center_) · box_scale_, in which
+  // the radius is in [1, 2), so that their squared distances are normal floats (see
+  // child_distances2 in the source).
+  double box_scale_ = 1, box_scale2_ = 1;
   // Added to the scale of a query's float margin: the rounding of every corner and query
   // point less center_ (2^-53 of |center_| per coordinate, twice), which the boxes, made from
   // those differences, do not hold. Negligible unless the mesh is far from the origin against

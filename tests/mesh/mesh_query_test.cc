@@ -570,7 +570,15 @@ TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
                         // At the loader's coordinate limit: the rounding of each corner less the
                         // mesh's centre (1e-7 m here) is as large as the triangles' spacing.
                         {"millimetre lumpy 1e9 m off", false, 1e-3, Vec3(1e9, -7e8, 3e8)},
-                        {"millimetre flat 1e9 m off", true, 1e-3, Vec3(-6e8, 1e9, 2e8)}};
+                        {"millimetre flat 1e9 m off", true, 1e-3, Vec3(-6e8, 1e9, 2e8)},
+                        // Meshes under 1e-17 m across, whose squared distances are subnormal
+                        // floats (rounded absolutely, not relatively): 1e-18 to 1e-24 failed
+                        // at 1 to 169 of their 3 000 points. At 1e-42 every bound is zero.
+                        {"lumpy 1e-18 m", false, 1e-18, Vec3::Zero()},
+                        {"lumpy 1e-21 m", false, 1e-21, Vec3::Zero()},
+                        {"lumpy 1e-24 m", false, 1e-24, Vec3::Zero()},
+                        {"flat 1e-22 m", true, 1e-22, Vec3::Zero()},
+                        {"lumpy 1e-42 m", false, 1e-42, Vec3::Zero()}};
   for (const Case& c : cases) {
     TriangleMesh m = c.flat ? flat_grid(24) : lumpy(3);
     for (Vec3& v : m.vertices) v = c.offset + c.scale * v;
