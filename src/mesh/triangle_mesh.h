@@ -31,7 +31,7 @@ struct MeshLimits {
   // Time the importer (assimp, in its child process) has to read the file and send the mesh
   // [s]: a malformed file can make it loop. A million-triangle OBJ takes a few seconds.
   double import_timeout = 120;
-  // Address space the importer's child may take beyond what it inherits [bytes]: a malformed
+  // Address space the importer's child may take beyond its size at start [bytes]: a malformed
   // file can make assimp ask for gigabytes (a 26 kB PLY found by fuzzing took 11 GB and 45 s
   // before it failed). A million-triangle OBJ takes about 0.85 GB, so the largest mesh
   // max_triangles allows fits. Not enforced in sanitizer builds, whose shadow memory is
