@@ -474,9 +474,8 @@ void MeshQuery::compute_normals() {
   const OutgoingEdges out = outgoing_edges(m);
   if (m.closed) find_vertex_fans(out);
   auto add_edges = [&](int from, int to, Vec3& sum) {
-    for (int h = out.start[static_cast<std::size_t>(from)]; h < out.start[static_cast<std::size_t>(from) + 1]; ++h) {
-      if (out.end[static_cast<std::size_t>(h)] == to) sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
-    }
+    const auto [first, last] = out.between(from, to);
+    for (int h = first; h < last; ++h) sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
   };
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
@@ -497,6 +496,7 @@ void MeshQuery::compute_normals() {
 // normals can cancel in the vertex's sum. Such a vertex keeps each fan's angle-weighted normal.
 void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
   const TriangleMesh& m = *mesh_;
+  auto corner_of = [](const std::array<int, 3>& tri, int v) { return tri[0] == v ? 0 : tri[1] == v ? 1 : 2; };
   std::vector<int> parent, fan;
   for (std::size_t v = 0; v + 1 < out.start.size(); ++v) {
     const int first = out.start[v], degree = out.start[v + 1] - first;
@@ -504,17 +504,22 @@ void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
     parent.resize(static_cast<std::size_t>(degree));
     for (int i = 0; i < degree; ++i) parent[static_cast<std::size_t>(i)] = i;
     auto root = [&](int i) {
-      while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+      while (parent[static_cast<std::size_t>(i)] != i) {
+        i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+      }
       return i;
     };
-    // The triangle of each edge v -> w is joined to the one of w -> v, which also has corner v.
+    // The triangle of each edge v -> w is joined to the one of w -> v, whose own edge leaving v
+    // runs to the corner after v in it.
     for (int i = 0; i < degree; ++i) {
-      const auto w = static_cast<std::size_t>(out.end[static_cast<std::size_t>(first + i)]);
-      for (int r = out.start[w]; r < out.start[w + 1]; ++r) {
-        if (out.end[static_cast<std::size_t>(r)] != static_cast<int>(v)) continue;
+      const int w = out.end[static_cast<std::size_t>(first + i)];
+      const auto [rf, rl] = out.between(w, static_cast<int>(v));
+      for (int r = rf; r < rl; ++r) {
         const int t = out.tri[static_cast<std::size_t>(r)];
-        for (int j = 0; j < degree; ++j) {
-          if (out.tri[static_cast<std::size_t>(first + j)] == t) parent[static_cast<std::size_t>(root(i))] = root(j);
+        const auto& tri = m.triangles[static_cast<std::size_t>(t)];
+        const auto [hf, hl] = out.between(static_cast<int>(v), tri[static_cast<std::size_t>((corner_of(tri, static_cast<int>(v)) + 1) % 3)]);
+        for (int h = hf; h < hl; ++h) {
+          if (out.tri[static_cast<std::size_t>(h)] == t) parent[static_cast<std::size_t>(root(i))] = root(h - first);
         }
       }
     }
@@ -528,7 +533,7 @@ void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
       }
       const auto t = static_cast<std::size_t>(out.tri[static_cast<std::size_t>(first + i)]);
       const auto& tri = m.triangles[t];
-      const int k = tri[0] == static_cast<int>(v) ? 0 : tri[1] == static_cast<int>(v) ? 1 : 2;
+      const int k = corner_of(tri, static_cast<int>(v));
       normals[static_cast<std::size_t>(fan[static_cast<std::size_t>(r)])] +=
           corner_angle(corner(m, tri, k), corner(m, tri, (k + 1) % 3), corner(m, tri, (k + 2) % 3)) * face_normal_[t];
     }

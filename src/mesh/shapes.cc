@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <unordered_map>
 
 namespace snookie::mesh {
@@ -71,6 +72,25 @@ TriangleMesh box_mesh(const Vec3& h) {
                  {2, 6, 7}, {2, 7, 3},   // +y
                  {0, 4, 6}, {0, 6, 2},   // -x
                  {1, 3, 7}, {1, 7, 5}};  // +x
+  m.closed = true;
+  return m;
+}
+
+TriangleMesh cylinder_mesh(double radius, double half_height, int sectors) {
+  TriangleMesh m;
+  m.vertices = {{0, 0, half_height}, {0, 0, -half_height}};
+  for (int i = 0; i < sectors; ++i) {
+    const double a = 2 * std::numbers::pi * i / sectors;
+    m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), half_height);
+    m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -half_height);
+  }
+  for (int i = 0; i < sectors; ++i) {
+    const int t0 = 2 + 2 * i, b0 = t0 + 1, t1 = 2 + 2 * ((i + 1) % sectors), b1 = t1 + 1;
+    m.triangles.push_back({0, t0, t1});
+    m.triangles.push_back({1, b1, b0});
+    m.triangles.push_back({b0, b1, t1});
+    m.triangles.push_back({b0, t1, t0});
+  }
   m.closed = true;
   return m;
 }

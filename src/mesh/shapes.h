@@ -24,4 +24,9 @@ SphereDeparture sphere_departure(const TriangleMesh& mesh, double radius);
 // The box [-h, h] (half extents [m]) as 12 triangles facing outwards.
 TriangleMesh box_mesh(const math::Vec3& half_extents);
 
+// The cylinder of `radius` about the z axis from -half_height to half_height [m] as a prism of
+// `sectors` sides, each cap a fan of triangles from its centre (long and thin for many
+// sectors; the centres have `sectors` triangles each): 4·sectors triangles facing outwards.
+TriangleMesh cylinder_mesh(double radius, double half_height, int sectors);
+
 }  // namespace snookie::mesh

@@ -143,7 +143,23 @@ OutgoingEdges outgoing_edges(const TriangleMesh& mesh) {
       e.tri[h] = static_cast<int>(t);
     }
   }
+  // Each vertex's edges by (end, tri), sorted as pairs.
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto first = static_cast<std::size_t>(e.start[v]), last = static_cast<std::size_t>(e.start[v + 1]);
+    edges.clear();
+    for (std::size_t h = first; h < last; ++h) edges.emplace_back(e.end[h], e.tri[h]);
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t h = first; h < last; ++h) e.end[h] = edges[h - first].first, e.tri[h] = edges[h - first].second;
+  }
   return e;
+}
+
+std::pair<int, int> OutgoingEdges::between(int from, int to) const {
+  const auto first = end.begin() + start[static_cast<std::size_t>(from)];
+  const auto last = end.begin() + start[static_cast<std::size_t>(from) + 1];
+  const auto [lo, hi] = std::equal_range(first, last, to);
+  return {static_cast<int>(lo - end.begin()), static_cast<int>(hi - end.begin())};
 }
 
 namespace {
@@ -163,8 +179,8 @@ bool indices_valid(const TriangleMesh& mesh) {
 // shares the edge; every directed edge needs its reverse exactly once.
 bool every_edge_has_one_reverse(const OutgoingEdges& e) {
   auto count = [&](int from, int to) {
-    return std::count(e.end.begin() + e.start[static_cast<std::size_t>(from)],
-                      e.end.begin() + e.start[static_cast<std::size_t>(from) + 1], to);
+    const auto [first, last] = e.between(from, to);
+    return last - first;
   };
   for (std::size_t v = 0; v + 1 < e.start.size(); ++v) {
     for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
@@ -240,9 +256,8 @@ std::vector<Part> parts_of(const TriangleMesh& mesh, const OutgoingEdges& e) {
   };
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
-      const auto to = static_cast<std::size_t>(e.end[static_cast<std::size_t>(h)]);
-      for (int r = e.start[to]; r < e.start[to + 1]; ++r) {
-        if (e.end[static_cast<std::size_t>(r)] != static_cast<int>(v)) continue;
+      const auto [first, last] = e.between(e.end[static_cast<std::size_t>(h)], static_cast<int>(v));
+      for (int r = first; r < last; ++r) {
         const int a = root(e.tri[static_cast<std::size_t>(h)]), b = root(e.tri[static_cast<std::size_t>(r)]);
         if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }

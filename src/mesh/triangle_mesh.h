@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "math/rotation.h"
@@ -49,10 +50,14 @@ std::size_t drop_degenerate_triangles(TriangleMesh& mesh);
 
 // The directed edges of the triangles (a -> b, b -> c, c -> a) grouped by the vertex they
 // leave, as a compressed table: vertex v's edges are h in [start[v], start[v + 1]), running to
-// end[h] in triangle tri[h]. The edges around one edge are a vertex's handful, not a search of
-// them all. Every index must be a valid vertex.
+// end[h] in triangle tri[h], in order of end (then of tri). The edges from one vertex to
+// another are found by a binary search of the first's, so that a vertex of thousands of
+// triangles (a cone's tip) costs a logarithm per lookup, not thousands. Every index must be a
+// valid vertex.
 struct OutgoingEdges {
   std::vector<int> start, end, tri;
+  // The edges from -> to: h in [first, second).
+  std::pair<int, int> between(int from, int to) const;
 };
 OutgoingEdges outgoing_edges(const TriangleMesh& mesh);
 

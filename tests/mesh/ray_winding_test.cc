@@ -53,26 +53,6 @@ TriangleMesh torus(int nu, int nv) {
   return outwards(m);
 }
 
-// A flat disc of n sectors: caps of triangles from the centre to the rim, each far longer than
-// wide, whose boxes cross many cells of a fine grid.
-TriangleMesh pie(int n) {
-  TriangleMesh m;
-  m.vertices = {{0, 0, 0.05}, {0, 0, -0.05}};
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n;
-    m.vertices.emplace_back(std::cos(a), std::sin(a), 0.05);
-    m.vertices.emplace_back(std::cos(a), std::sin(a), -0.05);
-  }
-  for (int i = 0; i < n; ++i) {
-    const int t0 = 2 + 2 * i, b0 = t0 + 1, t1 = 2 + 2 * ((i + 1) % n), b1 = t1 + 1;
-    m.triangles.push_back({0, t0, t1});
-    m.triangles.push_back({1, b1, b0});
-    m.triangles.push_back({b0, b1, t1});
-    m.triangles.push_back({b0, t1, t0});
-  }
-  return outwards(m);
-}
-
 struct Case {
   std::string name;
   TriangleMesh mesh;
@@ -81,7 +61,10 @@ std::vector<Case> cases() {
   TriangleMesh lumpy = icosphere(1.0, 3);
   for (Vec3& v : lumpy.vertices) v *= 1 + 0.25 * std::sin(3 * v.x()) * std::cos(4 * v.y()) + 0.15 * std::sin(5 * v.z());
   return {{"cube", box_mesh({1, 1, 1})}, {"icosphere", icosphere(1.0, 3)}, {"lumpy", lumpy},
-          {"torus", torus(48, 24)}, {"pie", pie(2000)}};
+          {"torus", torus(48, 24)},
+          // A flat disc: caps of triangles from the centre to the rim, each far longer than
+          // wide, whose boxes cross many cells of a fine grid.
+          {"pie", cylinder_mesh(1.0, 0.05, 2000)}};
 }
 
 // Points of four kinds: in the mesh's box and around it; 1e-9 off random vertices; with two

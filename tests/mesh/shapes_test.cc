@@ -33,5 +33,16 @@ TEST(Shapes, BoxHasEightCornersAndFacesOutwards) {
   EXPECT_NEAR(signed_volume(m), 8.0, 1e-12);
 }
 
+// Closed, facing outwards, and enclosing the prism's volume: n/2 · r² sin(2π/n) · height.
+TEST(Shapes, CylinderIsAClosedPrismOfItsSectors) {
+  for (const int n : {3, 16, 2000}) {
+    const TriangleMesh m = cylinder_mesh(0.5, 0.25, n);
+    EXPECT_EQ(m.triangles.size(), 4U * static_cast<unsigned>(n));
+    EXPECT_TRUE(is_closed(m));
+    const double area = n / 2.0 * 0.25 * std::sin(2 * std::numbers::pi / n);
+    EXPECT_NEAR(signed_volume(m), area * 0.5, 1e-12) << n;
+  }
+}
+
 }  // namespace
 }  // namespace snookie::mesh

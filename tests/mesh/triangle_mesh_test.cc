@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -111,6 +112,46 @@ TEST(TriangleMesh, AnUnusedVertexFarOffLeavesAClosedMeshClosed) {
     classify(m);
     EXPECT_TRUE(m.closed);
     EXPECT_NEAR(signed_volume(m), 8, 1e-9);
+  }
+}
+
+// The edges leaving a vertex, in order of where they run, and those between two vertices by a
+// search: every directed edge of an icosphere and of a disc whose centre has 300 triangles is
+// listed once under its first vertex, between() finds exactly the edges a scan finds, and none
+// where there is no edge.
+TEST(TriangleMesh, OutgoingEdgesListEachEdgeOnceAndFindThoseBetweenTwoVertices) {
+  TriangleMesh disc;
+  disc.vertices.emplace_back(0, 0, 0);
+  for (int i = 0; i < 300; ++i) disc.vertices.emplace_back(std::cos(i * 0.02), std::sin(i * 0.02), 0);
+  for (int i = 0; i < 300; ++i) disc.triangles.push_back({0, 1 + i, 1 + (i + 1) % 300});
+  for (const TriangleMesh& m : {icosphere(1.0, 2), disc}) {
+    const OutgoingEdges e = outgoing_edges(m);
+    ASSERT_EQ(e.end.size(), 3 * m.triangles.size());
+    std::size_t found = 0;
+    for (int v = 0; v < static_cast<int>(m.vertices.size()); ++v) {
+      const auto v_ = static_cast<std::size_t>(v);
+      EXPECT_TRUE(std::is_sorted(e.end.begin() + e.start[v_], e.end.begin() + e.start[v_ + 1]));
+      for (const int w : {0, 1, 2, 150, 299, v}) {
+        std::vector<int> scan;
+        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+          for (int k = 0; k < 3; ++k) {
+            if (m.triangles[t][static_cast<std::size_t>(k)] == v && m.triangles[t][static_cast<std::size_t>((k + 1) % 3)] == w) {
+              scan.push_back(static_cast<int>(t));
+            }
+          }
+        }
+        const auto [first, last] = e.between(v, w);
+        std::vector<int> got;
+        for (int h = first; h < last; ++h) {
+          EXPECT_EQ(e.end[static_cast<std::size_t>(h)], w);
+          got.push_back(e.tri[static_cast<std::size_t>(h)]);
+        }
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, scan) << "edges " << v << " -> " << w;
+        found += got.size();
+      }
+    }
+    EXPECT_GT(found, 0U);
   }
 }
 

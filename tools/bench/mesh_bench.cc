@@ -279,6 +279,20 @@ void BM_ClassifyBallsInABall(benchmark::State& state) {
 }
 BENCHMARK(BM_ClassifyBallsInABall)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Classifying a flat disc of n sectors and building its query: its two centres each have n
+// triangles, whose edges are looked up by a search among the centre's (a scan made this
+// quadratic: the build alone took 5.4 s at n = 40 000).
+void BM_ClassifyAndBuildDisc(benchmark::State& state) {
+  const TriangleMesh m = snookie::mesh::cylinder_mesh(1.0, 0.05, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    auto copy = std::make_shared<TriangleMesh>(m);
+    snookie::mesh::classify(*copy);
+    snookie::mesh::MeshQuery q(copy);
+    benchmark::DoNotOptimize(q.node_count());
+  }
+}
+BENCHMARK(BM_ClassifyAndBuildDisc)->Arg(40000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // Loading an OBJ (assets/boulder.obj's size: 5 120 triangles) through assimp in the importer's
 // program, snookie-mesh-import: starting it, its parse, and the mesh's preparation.
 void BM_LoadObjThroughTheImporter(benchmark::State& state) {
