@@ -170,6 +170,108 @@ class Child {
   int fd_;
 };
 
+// The pipe's two ends, close-on-exec, its write end above the standard three descriptors so
+// that a spawn's dup2 onto the child's standard output always makes a copy.
+std::array<int, 2> open_pipe(const std::string& file) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    fail(file, fmt::format("cannot start the mesh importer: pipe: {}", std::strerror(errno)));
+  }
+  if (fds[1] <= STDERR_FILENO) {
+    const int moved = ::fcntl(fds[1], F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    const int err = errno;
+    ::close(fds[1]);
+    if (moved < 0) {
+      ::close(fds[0]);
+      fail(file, fmt::format("cannot start the mesh importer: fcntl: {}", std::strerror(err)));
+    }
+    fds[1] = moved;
+  }
+  // A larger pipe means fewer switches between the two processes for a large mesh (Linux;
+  // the default 64 KiB works too).
+#ifdef F_SETPIPE_SZ
+  (void)::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
+#endif
+  return {fds[0], fds[1]};
+}
+
+// Reads the mesh the child `pid` streams into `read_fd` (see import_in_child).
+TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd) {
+  Child child(pid, read_fd);
+
+  // Every read waits at most until the import's deadline; a child that has not sent the whole
+  // mesh by then is killed.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limits.import_timeout));
+  bool timed_out = false;
+  auto read = [&](void* data, std::size_t size) {
+    const ReadStatus r = read_all_before(child.fd(), data, size, deadline);
+    timed_out = r == ReadStatus::kTimedOut;
+    return r == ReadStatus::kDone;
+  };
+  TriangleMesh mesh;
+  std::vector<float> buffer;
+  RecordHeader h{};
+  bool done = false;
+  std::string error;
+  while (!done && read(&h.tag, 1) && read(&h.count, sizeof h.count)) {
+    switch (h.tag) {
+      case 'M':
+        // A reservation only, never more than the limit allows.
+        mesh.vertices.reserve(mesh.vertices.size() + std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
+        continue;
+      case 'V': {
+        if (h.count > (1U << 20) || mesh.vertices.size() + h.count > 3 * limits.max_triangles) break;
+        buffer.resize(3 * h.count);
+        if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
+        for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
+        continue;
+      }
+      case 'T': {
+        if (h.count > (1U << 20) || mesh.triangles.size() + h.count > limits.max_triangles) break;
+        const std::size_t at = mesh.triangles.size();
+        mesh.triangles.resize(at + h.count);  // std::array<int, 3> is three packed ints
+        if (!read(mesh.triangles.data() + at, h.count * sizeof(mesh.triangles[0]))) break;
+        continue;
+      }
+      case 'E':
+        if (h.count > (1U << 16)) break;
+        error.resize(h.count);
+        if (!read(error.data(), error.size())) break;
+        fail(file, error);
+      case 'D':
+        done = true;
+        continue;
+      default:
+        break;
+    }
+    break;  // a record that makes no sense: treated like the child's end
+  }
+  if (timed_out) {
+    child.kill();
+    fail(file, fmt::format("the mesh importer (assimp) did not finish the file within {:g} s; "
+                           "expected a file it can read (a malformed file can make it loop)",
+                           limits.import_timeout));
+  }
+  child.close_pipe();
+  const int status = child.wait();
+  if (done) return mesh;
+  if (status >= 0 && WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    const char* abbrev = ::sigabbrev_np(sig);  // glibc: "ABRT" for SIGABRT
+    fail(file, fmt::format("the mesh importer (assimp) crashed on the file, killed by signal {} "
+                           "(SIG{}); expected a file it can read",
+                           sig, abbrev ? abbrev : "?"));
+  }
+  if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    fail(file, fmt::format("the mesh importer (assimp) failed on the file, exit status {}; "
+                           "expected a file it can read",
+                           WEXITSTATUS(status)));
+  }
+  fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
+}
+
 }  // namespace
 
 // The child's whole life: run the importer, stream what it hands over, and leave through
@@ -277,38 +379,6 @@ void MeshStreamWriter::send(char tag, std::uint64_t count, const void* data, std
   if (!write_record(fd_, tag, count, data, size)) ::_exit(3);
 }
 
-namespace {
-
-// The pipe's two ends, close-on-exec, its write end above the standard three descriptors so
-// that a spawn's dup2 onto the child's standard output always makes a copy.
-std::array<int, 2> open_pipe(const std::string& file) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    fail(file, fmt::format("cannot start the mesh importer: pipe: {}", std::strerror(errno)));
-  }
-  if (fds[1] <= STDERR_FILENO) {
-    const int moved = ::fcntl(fds[1], F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
-    const int err = errno;
-    ::close(fds[1]);
-    if (moved < 0) {
-      ::close(fds[0]);
-      fail(file, fmt::format("cannot start the mesh importer: fcntl: {}", std::strerror(err)));
-    }
-    fds[1] = moved;
-  }
-  // A larger pipe means fewer switches between the two processes for a large mesh (Linux;
-  // the default 64 KiB works too).
-#ifdef F_SETPIPE_SZ
-  (void)::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
-#endif
-  return {fds[0], fds[1]};
-}
-
-// Reads the mesh the child `pid` streams into `read_fd` (see import_in_child).
-TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd);
-
-}  // namespace
-
 TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
                              const std::function<void(MeshStreamWriter&)>& import) {
   const auto fds = open_pipe(file);
@@ -341,86 +411,6 @@ TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits
   }
   return receive(file, limits, pid, fds[0]);
 }
-
-namespace {
-
-TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd) {
-  Child child(pid, read_fd);
-
-  // Every read waits at most until the import's deadline; a child that has not sent the whole
-  // mesh by then is killed.
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(limits.import_timeout));
-  bool timed_out = false;
-  auto read = [&](void* data, std::size_t size) {
-    const ReadStatus r = read_all_before(child.fd(), data, size, deadline);
-    timed_out = r == ReadStatus::kTimedOut;
-    return r == ReadStatus::kDone;
-  };
-  TriangleMesh mesh;
-  std::vector<float> buffer;
-  RecordHeader h{};
-  bool done = false;
-  std::string error;
-  while (!done && read(&h.tag, 1) && read(&h.count, sizeof h.count)) {
-    switch (h.tag) {
-      case 'M':
-        // A reservation only, never more than the limit allows.
-        mesh.vertices.reserve(mesh.vertices.size() + std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
-        continue;
-      case 'V': {
-        if (h.count > (1U << 20) || mesh.vertices.size() + h.count > 3 * limits.max_triangles) break;
-        buffer.resize(3 * h.count);
-        if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
-        for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
-        continue;
-      }
-      case 'T': {
-        if (h.count > (1U << 20) || mesh.triangles.size() + h.count > limits.max_triangles) break;
-        const std::size_t at = mesh.triangles.size();
-        mesh.triangles.resize(at + h.count);  // std::array<int, 3> is three packed ints
-        if (!read(mesh.triangles.data() + at, h.count * sizeof(mesh.triangles[0]))) break;
-        continue;
-      }
-      case 'E':
-        if (h.count > (1U << 16)) break;
-        error.resize(h.count);
-        if (!read(error.data(), error.size())) break;
-        fail(file, error);
-      case 'D':
-        done = true;
-        continue;
-      default:
-        break;
-    }
-    break;  // a record that makes no sense: treated like the child's end
-  }
-  if (timed_out) {
-    child.kill();
-    fail(file, fmt::format("the mesh importer (assimp) did not finish the file within {:g} s; "
-                           "expected a file it can read (a malformed file can make it loop)",
-                           limits.import_timeout));
-  }
-  child.close_pipe();
-  const int status = child.wait();
-  if (done) return mesh;
-  if (status >= 0 && WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    const char* abbrev = ::sigabbrev_np(sig);  // glibc: "ABRT" for SIGABRT
-    fail(file, fmt::format("the mesh importer (assimp) crashed on the file, killed by signal {} "
-                           "(SIG{}); expected a file it can read",
-                           sig, abbrev ? abbrev : "?"));
-  }
-  if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-    fail(file, fmt::format("the mesh importer (assimp) failed on the file, exit status {}; "
-                           "expected a file it can read",
-                           WEXITSTATUS(status)));
-  }
-  fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
-}
-
-}  // namespace
 
 bool import_memory_is_limited() { return !kSanitized; }
 

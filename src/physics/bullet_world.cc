@@ -15,7 +15,6 @@ math::Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btQuaternion to_bt(const math::Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 math::Quat from_bt(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
-
 // A wall farther than this from the hull is not handed to Bullet's narrow phase: an infinite
 // plane overlaps every bounding box, so the broad phase cannot cull it. Far above Bullet's
 // contact-breaking threshold (0.02 m), so no stale contact point survives the skip.
