@@ -86,7 +86,8 @@ Camera side_camera(const Bounds& b_in, double aspect, double margin) {
   return c;
 }
 
-Camera perspective_camera(const Bounds& b, double aspect, double azimuth_deg, double elevation_deg) {
+Camera perspective_camera(const Bounds& b, double aspect, double azimuth_deg,
+                          double elevation_deg) {
   Camera c;
   c.target = b.centre();
   const double radius = std::max(0.5, b.size().norm() / 2);
@@ -102,7 +103,8 @@ Camera perspective_camera(const Bounds& b, double aspect, double azimuth_deg, do
 Camera follow_camera(const math::Vec3& target, double heading, double distance) {
   Camera c;
   c.target = target;
-  c.eye = target + distance * math::Vec3(-std::cos(heading) * 0.85, -std::sin(heading) * 0.85, 0.53);
+  c.eye =
+      target + distance * math::Vec3(-std::cos(heading) * 0.85, -std::sin(heading) * 0.85, 0.53);
   return c;
 }
 

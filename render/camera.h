@@ -14,8 +14,8 @@ struct Camera {
   math::Vec3 target = math::Vec3::Zero();
   math::Vec3 up = math::Vec3::UnitZ();
   bool orthographic = false;
-  double fov_y_deg = 40;       // perspective: vertical field of view [deg]
-  double half_height = 1;      // orthographic: half the visible height [m]
+  double fov_y_deg = 40;                    // perspective: vertical field of view [deg]
+  double half_height = 1;                   // orthographic: half the visible height [m]
   double near_clip = 0.02, far_clip = 500;  // [m]
 
   Eigen::Matrix4d view() const;
@@ -28,7 +28,10 @@ struct Camera {
 // An axis-aligned box of world points.
 struct Bounds {
   math::Vec3 lo = math::Vec3::Constant(1e300), hi = math::Vec3::Constant(-1e300);
-  void add(const math::Vec3& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  void add(const math::Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
   bool valid() const { return (hi.array() >= lo.array()).all(); }
   math::Vec3 centre() const { return (lo + hi) / 2; }
   math::Vec3 size() const { return hi - lo; }

@@ -17,14 +17,17 @@ Canvas::Canvas(Image& image, const Font& font) : image_(image), font_(font) {}
 
 void Canvas::blend(int x, int y, Rgba c, double coverage) {
   if (!image_.contains(x, y)) return;
-  if (has_clip_ && (x + 0.5 < clip_.x0 || x + 0.5 > clip_.x1 || y + 0.5 < clip_.y0 || y + 0.5 > clip_.y1)) return;
+  if (has_clip_ &&
+      (x + 0.5 < clip_.x0 || x + 0.5 > clip_.x1 || y + 0.5 < clip_.y0 || y + 0.5 > clip_.y1))
+    return;
   const double alpha = std::clamp(coverage, 0.0, 1.0) * c.a / 255.0;
   if (alpha <= 0) return;
   Rgba& p = image_.at(x, y);
   auto m = [alpha](std::uint8_t dst, std::uint8_t src) {
     return static_cast<std::uint8_t>(std::lround(dst + (src - dst) * alpha));
   };
-  p = {m(p.r, c.r), m(p.g, c.g), m(p.b, c.b), static_cast<std::uint8_t>(std::max<int>(p.a, std::lround(255 * alpha)))};
+  p = {m(p.r, c.r), m(p.g, c.g), m(p.b, c.b),
+       static_cast<std::uint8_t>(std::max<int>(p.a, std::lround(255 * alpha)))};
 }
 
 void Canvas::fill(Rgba c) {
@@ -104,12 +107,16 @@ void Canvas::text(std::string_view utf8, Vec2 at, int pixel_height, Rgba c, Anch
     const int pen_px = static_cast<int>(std::lround(pen));
     for (int gy = 0; gy < g.height; ++gy) {
       for (int gx = 0; gx < g.width; ++gx) {
-        const unsigned char cov = g.coverage[static_cast<size_t>(gy) * static_cast<size_t>(g.width) + static_cast<size_t>(gx)];
+        const unsigned char cov =
+            g.coverage[static_cast<size_t>(gy) * static_cast<size_t>(g.width) +
+                       static_cast<size_t>(gx)];
         if (cov == 0) continue;
         const int u = pen_px + g.x_offset + gx;  // along the text
         const int v = g.y_offset + gy;           // below the baseline
-        const int x = vertical ? static_cast<int>(std::lround(at.x)) + v : static_cast<int>(std::lround(at.x)) + u;
-        const int y = vertical ? static_cast<int>(std::lround(at.y)) - u : static_cast<int>(std::lround(at.y)) + v;
+        const int x = vertical ? static_cast<int>(std::lround(at.x)) + v
+                               : static_cast<int>(std::lround(at.x)) + u;
+        const int y = vertical ? static_cast<int>(std::lround(at.y)) - u
+                               : static_cast<int>(std::lround(at.y)) + v;
         blend(x, y, c, cov / 255.0);
       }
     }

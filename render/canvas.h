@@ -41,7 +41,10 @@ class Canvas {
             bool vertical = false);
   double text_width(std::string_view utf8, int pixel_height) const;
 
-  void set_clip(const Rect& r) { clip_ = r; has_clip_ = true; }
+  void set_clip(const Rect& r) {
+    clip_ = r;
+    has_clip_ = true;
+  }
   void clear_clip() { has_clip_ = false; }
 
   // Alpha-blends c into one pixel with the given coverage in [0, 1].

@@ -74,7 +74,8 @@ std::vector<TimeSeries> time_series(const RunRecord& run) {
   return s;
 }
 
-Layout layout(const RunRecord& run, const DashboardOptions& o, const std::vector<TimeSeries>& series) {
+Layout layout(const RunRecord& run, const DashboardOptions& o,
+              const std::vector<TimeSeries>& series) {
   Layout l;
   const double top = std::max(30.0, o.height * 0.05);
   l.title = {0, 0, static_cast<double>(o.width), top};
@@ -98,16 +99,20 @@ Layout layout(const RunRecord& run, const DashboardOptions& o, const std::vector
     const Rect cell{col * cw, top + row * ch, (col + 1) * cw, top + (row + 1) * ch};
     std::vector<const std::vector<double>*> vs;
     for (const auto& v : series[k].values) vs.push_back(&v);
-    l.panels.push_back({Plot::inner_area(cell, font), {t.front(), t.back()}, nice_range(vs, 5, series[k].min_span)});
+    l.panels.push_back({Plot::inner_area(cell, font),
+                        {t.front(), t.back()},
+                        nice_range(vs, 5, series[k].min_span)});
   }
   return l;
 }
 
-void draw_axes(Image& img, const RunRecord& run, const Layout& l, const std::vector<TimeSeries>& series, int font) {
+void draw_axes(Image& img, const RunRecord& run, const Layout& l,
+               const std::vector<TimeSeries>& series, int font) {
   Canvas c(img);
   const math::Vec3 start = run.position(0);
   for (int p = 0; p < 3; ++p) {
-    Plot plot(c, l.panels[static_cast<size_t>(p)].area, l.panels[static_cast<size_t>(p)].x, l.panels[static_cast<size_t>(p)].y);
+    Plot plot(c, l.panels[static_cast<size_t>(p)].area, l.panels[static_cast<size_t>(p)].x,
+              l.panels[static_cast<size_t>(p)].y);
     const char* names[3] = {"top view (x-y)", "side view (x-z)", "front view (y-z)"};
     plot.axes(names[p], kPlaneNames[kPlanes[p][0]], kPlaneNames[kPlanes[p][1]], font);
     shade_obstacle_sections(c, plot, run.model, kPlanes[p][0], kPlanes[p][1], start);
@@ -123,25 +128,28 @@ void draw_axes(Image& img, const RunRecord& run, const Layout& l, const std::vec
 }  // namespace
 
 Rgba series_color(size_t i) {
-  const Rgba palette[] = {{31, 119, 180, 255}, {255, 127, 14, 255}, {44, 160, 44, 255}, {214, 39, 40, 255},
-                          {148, 103, 189, 255}, {140, 86, 75, 255}, {227, 119, 194, 255}, {90, 90, 90, 255},
-                          {188, 189, 34, 255}, {23, 190, 207, 255}};
+  const Rgba palette[] = {{31, 119, 180, 255},  {255, 127, 14, 255},  {44, 160, 44, 255},
+                          {214, 39, 40, 255},   {148, 103, 189, 255}, {140, 86, 75, 255},
+                          {227, 119, 194, 255}, {90, 90, 90, 255},    {188, 189, 34, 255},
+                          {23, 190, 207, 255}};
   return palette[i % 10];
 }
 
-void shade_obstacle_sections(Canvas& canvas, const Plot& plot, const model::Model& model, int h, int v,
-                             const math::Vec3& through) {
+void shade_obstacle_sections(Canvas& canvas, const Plot& plot, const model::Model& model, int h,
+                             int v, const math::Vec3& through) {
   if (model.obstacles.empty()) return;
   const Rect a = plot.area();
   const Range xr = plot.x_range(), yr = plot.y_range();
   for (int py = static_cast<int>(std::floor(a.y0)); py < static_cast<int>(std::ceil(a.y1)); ++py) {
-    for (int px = static_cast<int>(std::floor(a.x0)); px < static_cast<int>(std::ceil(a.x1)); ++px) {
+    for (int px = static_cast<int>(std::floor(a.x0)); px < static_cast<int>(std::ceil(a.x1));
+         ++px) {
       math::Vec3 p = through;
       p[h] = xr.lo + (px + 0.5 - a.x0) / a.width() * (xr.hi - xr.lo);
       p[v] = yr.lo + (a.y1 - (py + 0.5)) / a.height() * (yr.hi - yr.lo);
       // Signed distance in pixels: a one-pixel antialiased edge.
       double d = std::numeric_limits<double>::infinity();
-      for (const world::Obstacle& o : model.obstacles) d = std::min(d, world::nearest_surface(o.shape, p).distance);
+      for (const world::Obstacle& o : model.obstacles)
+        d = std::min(d, world::nearest_surface(o.shape, p).distance);
       const double pixel = (xr.hi - xr.lo) / a.width();
       const double cover = std::clamp(0.5 - d / pixel, 0.0, 1.0);
       if (cover > 0) canvas.blend(px, py, kObstacle, cover);
@@ -178,7 +186,8 @@ Image DashboardAnimator::frame(double t_until) const {
   const Layout& l = parts_->layout;
   const size_t n = run_.index_at(t_until) + 1;
   const std::vector<double> t = head(run_.trajectory.column("t_s"), n);
-  const std::vector<Rgba> colors(parts_->colors.begin(), parts_->colors.begin() + static_cast<long>(n));
+  const std::vector<Rgba> colors(parts_->colors.begin(),
+                                 parts_->colors.begin() + static_cast<long>(n));
   for (int p = 0; p < 3; ++p) {
     const Panel& pn = l.panels[static_cast<size_t>(p)];
     Plot plot(c, pn.area, pn.x, pn.y);
@@ -199,9 +208,10 @@ Image DashboardAnimator::frame(double t_until) const {
     if (!legend.empty() && legend.size() <= 8) plot.legend(legend, 11);
   }
   const int font = std::clamp(options_.height / 50, 12, 22);
-  c.text(fmt::format("{}   t = {:.2f} s   {}   outcome: {}", run_.name, t.back(),
-                     phase_label(run_.phase(n - 1)), run_.summary.value("outcome", std::string("?"))),
-         {16, l.title.y1 * 0.7}, font, kText);
+  c.text(
+      fmt::format("{}   t = {:.2f} s   {}   outcome: {}", run_.name, t.back(),
+                  phase_label(run_.phase(n - 1)), run_.summary.value("outcome", std::string("?"))),
+      {16, l.title.y1 * 0.7}, font, kText);
   return img;
 }
 
@@ -218,7 +228,8 @@ Image path_plot(const RunRecord& run, int width, int height) {
   xr = {xr.lo - 0.5, xr.hi + 0.5};
   yr = {yr.lo - 0.5, yr.hi + 0.5};
   const int font = std::clamp(height / 55, 11, 18);
-  const Rect area = Plot::inner_area({0, 0, static_cast<double>(width), static_cast<double>(height)}, font);
+  const Rect area =
+      Plot::inner_area({0, 0, static_cast<double>(width), static_cast<double>(height)}, font);
   Plot::equal_aspect(area, xr, yr);
   Plot plot(c, area, xr, yr);
   plot.axes(run.name + ": path seen from above", "x [m]", "y [m]", font);
@@ -228,10 +239,14 @@ Image path_plot(const RunRecord& run, int width, int height) {
   plot.series(x, y, colors, 2.5);
   const Rgba start_color{150, 150, 150, 255};
   plot.marker(x.front(), y.front(), start_color, 5);
-  std::vector<LegendEntry> legend = {{"cruise", phase_color(0)}, {"reverse", phase_color(1)}, {"turn", phase_color(2)},
+  std::vector<LegendEntry> legend = {{"cruise", phase_color(0)},
+                                     {"reverse", phase_color(1)},
+                                     {"turn", phase_color(2)},
                                      {"start", start_color}};
   const nlohmann::json& s = run.summary;
-  auto at = [](const nlohmann::json& a, int i) { return a.at(static_cast<size_t>(i)).get<double>(); };
+  auto at = [](const nlohmann::json& a, int i) {
+    return a.at(static_cast<size_t>(i)).get<double>();
+  };
   if (s.contains("avoidance")) {
     bool any = false;
     for (const nlohmann::json& e : s["avoidance"]["events"]) {
@@ -242,12 +257,16 @@ Image path_plot(const RunRecord& run, int width, int height) {
       if (e.contains("estimated_direction")) {
         const nlohmann::json& d = e["estimated_direction"];
         const double n = std::hypot(at(d, 0), at(d, 1));
-        if (n > 0) plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n, {230, 170, 0, 255}, 2.5);
+        if (n > 0)
+          plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n,
+                       {230, 170, 0, 255}, 2.5);
       }
       if (e.contains("true_direction")) {
         const nlohmann::json& d = e["true_direction"];
         const double n = std::hypot(at(d, 0), at(d, 1));
-        if (n > 0) plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n, {30, 160, 60, 255}, 2.5);
+        if (n > 0)
+          plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n,
+                       {30, 160, 60, 255}, 2.5);
       }
       plot.marker(at(p, 0), at(p, 1), {230, 170, 0, 255}, 5);
     }
@@ -271,13 +290,15 @@ Image path_plot(const RunRecord& run, int width, int height) {
 }
 
 Image trace_plot(const std::string& title, const std::string& y_label, const std::vector<double>& t,
-                 const std::vector<Trace>& traces, const std::string& marker_label, int width, int height) {
+                 const std::vector<Trace>& traces, const std::string& marker_label, int width,
+                 int height) {
   Image img(width, height, {246, 247, 249, 255});
   Canvas c(img);
   std::vector<const std::vector<double>*> vs;
   for (const Trace& tr : traces) vs.push_back(tr.values);
   const int font = std::clamp(height / 45, 11, 18);
-  const Rect area = Plot::inner_area({0, 0, static_cast<double>(width), static_cast<double>(height)}, font);
+  const Rect area =
+      Plot::inner_area({0, 0, static_cast<double>(width), static_cast<double>(height)}, font);
   Plot plot(c, area, {t.front(), t.back()}, nice_range(vs));
   plot.axes(title, "t [s]", y_label, font);
   plot.vline(0, {120, 120, 120, 255}, marker_label);

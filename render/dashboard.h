@@ -53,8 +53,8 @@ struct Trace {
 };
 // Time traces with a vertical marker at t = 0 (the closest approach of the drag-rig figures).
 Image trace_plot(const std::string& title, const std::string& y_label, const std::vector<double>& t,
-                 const std::vector<Trace>& traces, const std::string& marker_label, int width = 1200,
-                 int height = 700);
+                 const std::vector<Trace>& traces, const std::string& marker_label,
+                 int width = 1200, int height = 700);
 
 // A palette of distinguishable line colours.
 Rgba series_color(size_t i);

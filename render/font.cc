@@ -18,15 +18,20 @@ namespace snookie::render {
 struct Font::Impl {
   std::vector<unsigned char> data;
   stbtt_fontinfo info{};
-  float scale(int pixel_height) const { return stbtt_ScaleForPixelHeight(&info, static_cast<float>(pixel_height)); }
+  float scale(int pixel_height) const {
+    return stbtt_ScaleForPixelHeight(&info, static_cast<float>(pixel_height));
+  }
 };
 
 Font::Font(const std::filesystem::path& ttf_file) : impl_(std::make_unique<Impl>()) {
   std::ifstream in(ttf_file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read font '" + ttf_file.string() + "' (install fonts-dejavu-core, or set SNOOKIE_FONT)");
+  if (!in)
+    throw std::runtime_error("cannot read font '" + ttf_file.string() +
+                             "' (install fonts-dejavu-core, or set SNOOKIE_FONT)");
   impl_->data.assign(std::istreambuf_iterator<char>(in), {});
   const int offset = stbtt_GetFontOffsetForIndex(impl_->data.data(), 0);
-  if (impl_->data.size() < 12 || offset < 0 || !stbtt_InitFont(&impl_->info, impl_->data.data(), offset)) {
+  if (impl_->data.size() < 12 || offset < 0 ||
+      !stbtt_InitFont(&impl_->info, impl_->data.data(), offset)) {
     throw std::runtime_error("'" + ttf_file.string() + "' is not a TrueType font");
   }
 }
@@ -54,7 +59,8 @@ const Glyph& Font::glyph(char32_t codepoint, int pixel_height) const {
   unsigned char* bitmap = stbtt_GetCodepointBitmap(&impl_->info, 0, s, cp, &g.width, &g.height,
                                                    &g.x_offset, &g.y_offset);
   if (bitmap) {
-    g.coverage.assign(bitmap, bitmap + static_cast<size_t>(g.width) * static_cast<size_t>(g.height));
+    g.coverage.assign(bitmap,
+                      bitmap + static_cast<size_t>(g.width) * static_cast<size_t>(g.height));
     stbtt_FreeBitmap(bitmap, nullptr);
   } else {
     g.width = g.height = 0;
@@ -63,8 +69,9 @@ const Glyph& Font::glyph(char32_t codepoint, int pixel_height) const {
 }
 
 double Font::kerning(char32_t left, char32_t right, int pixel_height) const {
-  return impl_->scale(pixel_height) *
-         stbtt_GetCodepointKernAdvance(&impl_->info, static_cast<int>(left), static_cast<int>(right));
+  return impl_->scale(pixel_height) * stbtt_GetCodepointKernAdvance(&impl_->info,
+                                                                    static_cast<int>(left),
+                                                                    static_cast<int>(right));
 }
 
 double Font::ascent(int pixel_height) const {
@@ -87,7 +94,11 @@ std::vector<char32_t> decode_utf8(std::string_view s) {
   std::vector<char32_t> out;
   for (size_t i = 0; i < s.size();) {
     const auto c = static_cast<unsigned char>(s[i]);
-    const int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+    const int extra = c < 0x80         ? 0
+                      : (c >> 5) == 6  ? 1
+                      : (c >> 4) == 14 ? 2
+                      : (c >> 3) == 30 ? 3
+                                       : -1;
     char32_t cp = extra <= 0 ? c : c & (0x3F >> extra);
     bool ok = extra >= 0;
     for (int k = 1; ok && k <= extra; ++k) {

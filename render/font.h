@@ -11,9 +11,9 @@
 namespace snookie::render {
 
 struct Glyph {
-  int width = 0, height = 0;  // bitmap size [px]
+  int width = 0, height = 0;       // bitmap size [px]
   int x_offset = 0, y_offset = 0;  // bitmap's top-left relative to the pen on the baseline [px]
-  double advance = 0;         // pen advance [px]
+  double advance = 0;              // pen advance [px]
   std::vector<unsigned char> coverage;  // row-major, 0..255
 };
 
@@ -30,8 +30,8 @@ class Font {
 
   const Glyph& glyph(char32_t codepoint, int pixel_height) const;
   double kerning(char32_t left, char32_t right, int pixel_height) const;  // [px]
-  double ascent(int pixel_height) const;  // above the baseline [px]
-  double text_width(std::string_view utf8, int pixel_height) const;  // [px]
+  double ascent(int pixel_height) const;                                  // above the baseline [px]
+  double text_width(std::string_view utf8, int pixel_height) const;       // [px]
 
  private:
   struct Impl;

@@ -38,7 +38,8 @@ void Image::flip_rows() {
 }
 
 void write_png(const Image& image, const std::filesystem::path& file) {
-  if (image.empty()) throw std::runtime_error("cannot write an empty image to '" + file.string() + "'");
+  if (image.empty())
+    throw std::runtime_error("cannot write an empty image to '" + file.string() + "'");
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   const std::filesystem::path tmp =
       file.parent_path() / ("." + file.filename().string() + ".tmp" + std::to_string(::getpid()));

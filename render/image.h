@@ -21,10 +21,16 @@ class Image {
   int width() const { return width_; }
   int height() const { return height_; }
   bool empty() const { return pixels_.empty(); }
-  Rgba& at(int x, int y) { return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)]; }
-  const Rgba& at(int x, int y) const { return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)]; }
+  Rgba& at(int x, int y) {
+    return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  }
+  const Rgba& at(int x, int y) const {
+    return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  }
   bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
-  const std::uint8_t* bytes() const { return reinterpret_cast<const std::uint8_t*>(pixels_.data()); }
+  const std::uint8_t* bytes() const {
+    return reinterpret_cast<const std::uint8_t*>(pixels_.data());
+  }
   std::uint8_t* bytes() { return reinterpret_cast<std::uint8_t*>(pixels_.data()); }
 
   // Copies `src` with its top-left corner at (x, y), clipped to this image.

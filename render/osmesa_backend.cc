@@ -6,9 +6,9 @@
 // surfaces are culled; geometry shared through Scene::base stays in GPU buffers; and the image
 // is rendered top row first with alpha kept at 1, so that reading it back is one copy.
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #include <malloc.h>
 #include <stdlib.h>
 
@@ -149,7 +149,8 @@ void set_attributes(bool triangles) {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(normal));
   }
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(color));
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                        reinterpret_cast<const void*>(color));
 }
 
 template <class T>
@@ -227,7 +228,8 @@ class GpuGeometry {
       glBindVertexArray(vao_[1]);
       if (closed_indices_) {
         glEnable(GL_CULL_FACE);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(closed_indices_), GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(closed_indices_), GL_UNSIGNED_INT,
+                       nullptr);
       }
       if (open_indices_) {
         glDisable(GL_CULL_FACE);
@@ -294,8 +296,10 @@ class OsmesaBackend final : public Backend {
     glUseProgram(mesh_program_);
     set_matrix(mesh_program_, "view", view);
     set_matrix(mesh_program_, "projection", proj);
-    glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f, bg.b / 255.f);
-    glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"), scene.fog && !camera.orthographic ? 0.035f : 0.f);
+    glUniform3f(glGetUniformLocation(mesh_program_, "fog_color"), bg.r / 255.f, bg.g / 255.f,
+                bg.b / 255.f);
+    glUniform1f(glGetUniformLocation(mesh_program_, "fog_density"),
+                scene.fog && !camera.orthographic ? 0.035f : 0.f);
     for (const GpuGeometry* g : layers) g->draw_triangles();
 
     glDisable(GL_CULL_FACE);
@@ -311,7 +315,8 @@ class OsmesaBackend final : public Backend {
     if (samples_ > 1) {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-      glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
     Image image(o.width, o.height);
@@ -329,7 +334,8 @@ class OsmesaBackend final : public Backend {
   // are kept (a video's static scene, an image's three views); holding the pointer keeps the
   // scene alive, so its address cannot come back as another scene.
   const GpuGeometry& resident(const std::shared_ptr<const Scene>& base) {
-    auto it = std::find_if(resident_.begin(), resident_.end(), [&](const Resident& r) { return r.scene == base; });
+    auto it = std::find_if(resident_.begin(), resident_.end(),
+                           [&](const Resident& r) { return r.scene == base; });
     if (it == resident_.end()) {
       if (resident_.size() >= kResidentScenes) resident_.erase(resident_.begin());
       resident_.push_back({base, std::make_unique<GpuGeometry>()});
@@ -341,9 +347,17 @@ class OsmesaBackend final : public Backend {
 
   void ensure_context() {
     if (!context_) {
-      const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                             OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                             OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+      const int attribs[] = {OSMESA_FORMAT,
+                             OSMESA_RGBA,
+                             OSMESA_DEPTH_BITS,
+                             24,
+                             OSMESA_PROFILE,
+                             OSMESA_CORE_PROFILE,
+                             OSMESA_CONTEXT_MAJOR_VERSION,
+                             3,
+                             OSMESA_CONTEXT_MINOR_VERSION,
+                             3,
+                             0};
       context_ = OSMesaCreateContextAttribs(attribs, nullptr);
       if (!context_) throw std::runtime_error("OSMesa cannot create an OpenGL 3.3 core context");
     }
@@ -353,9 +367,11 @@ class OsmesaBackend final : public Backend {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
     if (!mesh_program_) {
-      mesh_program_ = link({compile(GL_VERTEX_SHADER, kMeshVertex), compile(GL_FRAGMENT_SHADER, kMeshFragment)});
-      line_program_ = link({compile(GL_VERTEX_SHADER, kLineVertex), compile(GL_GEOMETRY_SHADER, kLineGeometry),
-                            compile(GL_FRAGMENT_SHADER, kLineFragment)});
+      mesh_program_ = link(
+          {compile(GL_VERTEX_SHADER, kMeshVertex), compile(GL_FRAGMENT_SHADER, kMeshFragment)});
+      line_program_ =
+          link({compile(GL_VERTEX_SHADER, kLineVertex), compile(GL_GEOMETRY_SHADER, kLineGeometry),
+                compile(GL_FRAGMENT_SHADER, kLineFragment)});
       moving_ = std::make_unique<GpuGeometry>();
       glGetIntegerv(GL_MAX_SAMPLES, &max_samples_);
       max_samples_ = std::max(1, max_samples_);
@@ -366,7 +382,8 @@ class OsmesaBackend final : public Backend {
       glGetIntegerv(GL_MAJOR_VERSION, &major);
       glGetIntegerv(GL_MINOR_VERSION, &minor);
       // libOSMesa does not export this entry point: look it up.
-      const auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
+      const auto clip_control =
+          reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
       if (clip_control && (major > 4 || (major == 4 && minor >= 5))) {
         clip_control(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
         top_row_first_ = glGetError() == GL_NO_ERROR;
@@ -388,7 +405,8 @@ class OsmesaBackend final : public Backend {
     glBindRenderbuffer(GL_RENDERBUFFER, resolve_depth_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_color_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, resolve_depth_);
     check_complete("resolve");
     if (samples > 1) {
@@ -398,7 +416,8 @@ class OsmesaBackend final : public Backend {
       glBindRenderbuffer(GL_RENDERBUFFER, ms_color_);
       glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
       glBindRenderbuffer(GL_RENDERBUFFER, ms_depth_);
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
+                                       height);
       glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color_);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth_);

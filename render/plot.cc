@@ -36,7 +36,8 @@ std::vector<double> nice_ticks(const Range& r, int target) {
   return ticks;
 }
 
-Range nice_range(const std::vector<const std::vector<double>*>& values, int target, double min_span) {
+Range nice_range(const std::vector<const std::vector<double>*>& values, int target,
+                 double min_span) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto* v : values) {
     for (double x : *v) {

@@ -41,7 +41,8 @@ Table read_csv(const std::filesystem::path& file) {
     while (pos <= line.size()) {
       const size_t end = std::min(line.find(',', pos), line.size());
       if (col >= t.names.size()) {
-        throw std::runtime_error(file.string() + ":" + std::to_string(line_no) + ": more cells than the header's " +
+        throw std::runtime_error(file.string() + ":" + std::to_string(line_no) +
+                                 ": more cells than the header's " +
                                  std::to_string(t.names.size()));
       }
       const std::string cell = line.substr(pos, end - pos);
@@ -55,8 +56,9 @@ Table read_csv(const std::filesystem::path& file) {
       pos = end + 1;
     }
     if (col != t.names.size()) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(line_no) + ": " + std::to_string(col) +
-                               " cells, the header has " + std::to_string(t.names.size()));
+      throw std::runtime_error(file.string() + ":" + std::to_string(line_no) + ": " +
+                               std::to_string(col) + " cells, the header has " +
+                               std::to_string(t.names.size()));
     }
   }
   return t;
@@ -67,8 +69,8 @@ math::Vec3 RunRecord::position(size_t i) const {
 }
 
 math::Quat RunRecord::orientation(size_t i) const {
-  return math::Quat(trajectory.column("qw")[i], trajectory.column("qx")[i], trajectory.column("qy")[i],
-                    trajectory.column("qz")[i])
+  return math::Quat(trajectory.column("qw")[i], trajectory.column("qx")[i],
+                    trajectory.column("qy")[i], trajectory.column("qz")[i])
       .normalized();
 }
 
@@ -92,7 +94,8 @@ size_t RunRecord::index_at(double t) const {
 
 RunRecord load_run(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) {
-    throw std::runtime_error("'" + dir.string() + "' is not a run folder (expected the folder `snookie run` wrote)");
+    throw std::runtime_error("'" + dir.string() +
+                             "' is not a run folder (expected the folder `snookie run` wrote)");
   }
   for (const char* f : {"world.resolved.yaml", "trajectory.csv", "summary.json"}) {
     if (!std::filesystem::is_regular_file(dir / f)) {
@@ -105,10 +108,12 @@ RunRecord load_run(const std::filesystem::path& dir) {
   r.name = std::filesystem::absolute(dir / "").lexically_normal().parent_path().filename().string();
   r.model = world::load_world(dir / "world.resolved.yaml");
   r.trajectory = read_csv(dir / "trajectory.csv");
-  for (const char* c : {"t_s", "x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "u_m_s", "v_m_s", "w_m_s"}) {
+  for (const char* c :
+       {"t_s", "x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "u_m_s", "v_m_s", "w_m_s"}) {
     r.trajectory.column(c);  // throws naming the missing column
   }
-  if (r.samples() == 0) throw std::runtime_error("'" + (dir / "trajectory.csv").string() + "' has no samples");
+  if (r.samples() == 0)
+    throw std::runtime_error("'" + (dir / "trajectory.csv").string() + "' has no samples");
   std::ifstream in(dir / "summary.json");
   try {
     r.summary = nlohmann::json::parse(in);

@@ -36,8 +36,8 @@ struct RunRecord {
   math::Vec3 position(size_t i) const;
   math::Quat orientation(size_t i) const;
   double time(size_t i) const;
-  int phase(size_t i) const;                     // 0 cruise, 1 reverse, 2 turn
-  double speed(size_t i) const;                  // |v_B| [m/s]
+  int phase(size_t i) const;     // 0 cruise, 1 reverse, 2 turn
+  double speed(size_t i) const;  // |v_B| [m/s]
   // The sample at or just before time t.
   size_t index_at(double t) const;
 };

@@ -1,9 +1,9 @@
 #include "scene.h"
 
-#include "canvas.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "canvas.h"
 
 namespace snookie::render {
 namespace {
@@ -19,12 +19,14 @@ SceneVertex vertex(const Vec3& p, const Vec3& n, Rgba c) {
 // A triangle of a closed surface, counter-clockwise seen from outside.
 void add_smooth(Scene& s, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb,
                 const Vec3& c, const Vec3& nc, Rgba color) {
-  s.triangles.insert(s.triangles.end(), {vertex(a, na, color), vertex(b, nb, color), vertex(c, nc, color)});
+  s.triangles.insert(s.triangles.end(),
+                     {vertex(a, na, color), vertex(b, nb, color), vertex(c, nc, color)});
 }
 
 // A triangle of an open surface, seen from both sides.
 void add_open(Scene& s, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n, Rgba color) {
-  s.open_triangles.insert(s.open_triangles.end(), {vertex(a, n, color), vertex(b, n, color), vertex(c, n, color)});
+  s.open_triangles.insert(s.open_triangles.end(),
+                          {vertex(a, n, color), vertex(b, n, color), vertex(c, n, color)});
 }
 
 // Two unit vectors completing `axis` to a right-handed frame.
@@ -66,12 +68,14 @@ void add_sphere(Scene& s, const Vec3& centre, double radius, Rgba color, int rin
   for (int i = 0; i < rings; ++i) {
     for (int j = 0; j < segs; ++j) {
       if (i > 0) s.indices.insert(s.indices.end(), {at(i, j), at(i + 1, j), at(i, j + 1)});
-      if (i < rings - 1) s.indices.insert(s.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      if (i < rings - 1)
+        s.indices.insert(s.indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
     }
   }
 }
 
-void add_box(Scene& s, const Vec3& centre, const math::Quat& rotation, const Vec3& half, Rgba color) {
+void add_box(Scene& s, const Vec3& centre, const math::Quat& rotation, const Vec3& half,
+             Rgba color) {
   const math::Mat3 R = rotation.toRotationMatrix();
   for (int axis = 0; axis < 3; ++axis) {
     for (int sign : {-1, 1}) {
@@ -142,7 +146,8 @@ void add_capsule(Scene& s, const Vec3& centre, const math::Quat& rotation, doubl
   }
 }
 
-void add_plane_patch(Scene& s, const Vec3& point, const Vec3& normal_in, double half_size, Rgba color) {
+void add_plane_patch(Scene& s, const Vec3& point, const Vec3& normal_in, double half_size,
+                     Rgba color) {
   const Vec3 n = normal_in.normalized();
   Vec3 u, v;
   basis(n, u, v);
@@ -152,8 +157,8 @@ void add_plane_patch(Scene& s, const Vec3& point, const Vec3& normal_in, double 
   add_open(s, point - u - v, point + u + v, point - u + v, n, color);
 }
 
-void add_plane_in_box(Scene& s, const Vec3& point, const Vec3& normal_in, const Vec3& lo, const Vec3& hi,
-                      Rgba color) {
+void add_plane_in_box(Scene& s, const Vec3& point, const Vec3& normal_in, const Vec3& lo,
+                      const Vec3& hi, Rgba color) {
   const Vec3 n = normal_in.normalized();
   // Where the plane crosses the twelve edges of the box.
   std::vector<Vec3> hits;
@@ -203,7 +208,8 @@ void add_arrow(Scene& s, const Vec3& from, const Vec3& direction, double length,
     const Vec3 r0 = std::cos(a0) * u + std::sin(a0) * v, r1 = std::cos(a1) * u + std::sin(a1) * v;
     const double slope = 2.5 * radius / head;
     const Vec3 n0 = (r0 + slope * d).normalized(), n1 = (r1 + slope * d).normalized();
-    add_smooth(s, base + 2.5 * radius * r0, n0, base + 2.5 * radius * r1, n1, tip, (n0 + n1).normalized(), color);
+    add_smooth(s, base + 2.5 * radius * r0, n0, base + 2.5 * radius * r1, n1, tip,
+               (n0 + n1).normalized(), color);
     add_smooth(s, base, -d, base + 2.5 * radius * r1, -d, base + 2.5 * radius * r0, -d, color);
   }
 }
@@ -226,11 +232,15 @@ void add_mesh(Scene& s, const mesh::TriangleMesh& m, Rgba color) {
   }
 }
 
-void add_line(Scene& s, const Vec3& a, const Vec3& b, Rgba color) { add_line(s, a, b, color, color); }
+void add_line(Scene& s, const Vec3& a, const Vec3& b, Rgba color) {
+  add_line(s, a, b, color, color);
+}
 
 void add_line(Scene& s, const Vec3& a, const Vec3& b, Rgba ca, Rgba cb) {
-  s.lines.push_back({{static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(a.z())}, ca});
-  s.lines.push_back({{static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())}, cb});
+  s.lines.push_back(
+      {{static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(a.z())}, ca});
+  s.lines.push_back(
+      {{static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())}, cb});
 }
 
 }  // namespace snookie::render

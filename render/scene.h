@@ -39,14 +39,14 @@ struct Scene {
   // video frame that does not move (see freeze). A backend keeps it in GPU buffers for as long as
   // the same object is shared, so a copy with the moving parts added uploads only those.
   std::shared_ptr<const Scene> base;
-  float line_width_px = 3;             // width of every line [px]
-  Rgba background{18, 52, 74, 255};    // water
-  bool fog = true;                     // tint with distance to the water colour (perspective)
-  bool lines_on_top = false;           // lines ignore depth (orthographic maps of the path)
+  float line_width_px = 3;           // width of every line [px]
+  Rgba background{18, 52, 74, 255};  // water
+  bool fog = true;                   // tint with distance to the water colour (perspective)
+  bool lines_on_top = false;         // lines ignore depth (orthographic maps of the path)
 
   size_t triangle_count() const {
-    return (triangles.size() + open_triangles.size()) / 3 + (indices.size() + open_indices.size()) / 3 +
-           (base ? base->triangle_count() : 0);
+    return (triangles.size() + open_triangles.size()) / 3 +
+           (indices.size() + open_indices.size()) / 3 + (base ? base->triangle_count() : 0);
   }
 };
 
@@ -56,7 +56,8 @@ Scene freeze(Scene s);
 
 // Tessellated primitives appended to a scene.
 // A lone triangle is open: seen from both sides.
-void add_triangle(Scene& s, const math::Vec3& a, const math::Vec3& b, const math::Vec3& c, Rgba color);
+void add_triangle(Scene& s, const math::Vec3& a, const math::Vec3& b, const math::Vec3& c,
+                  Rgba color);
 void add_sphere(Scene& s, const math::Vec3& centre, double radius, Rgba color, int rings = 24);
 void add_box(Scene& s, const math::Vec3& centre, const math::Quat& rotation,
              const math::Vec3& half_extents, Rgba color);

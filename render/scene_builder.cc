@@ -35,7 +35,8 @@ double max_speed(const RunRecord& run) {
 void add_obstacle(Scene& s, const world::Shape& shape, const Bounds& frame) {
   if (const auto* w = std::get_if<world::Wall>(&shape)) {
     // The infinite wall where it crosses the framed region (grown by a metre).
-    add_plane_in_box(s, w->point, w->normal, frame.lo - Vec3::Constant(1), frame.hi + Vec3::Constant(1), kWall);
+    add_plane_in_box(s, w->point, w->normal, frame.lo - Vec3::Constant(1),
+                     frame.hi + Vec3::Constant(1), kWall);
   } else if (const auto* b = std::get_if<world::Box>(&shape)) {
     add_box(s, b->center, b->rotation, b->half_extents, kRock);
   } else if (const auto* c = std::get_if<world::Cylinder>(&shape)) {
@@ -51,9 +52,12 @@ void add_obstacle(Scene& s, const world::Shape& shape, const Bounds& frame) {
 
 Rgba phase_color(int phase) {
   switch (phase) {
-    case 1: return {255, 140, 30, 255};   // reverse
-    case 2: return {230, 80, 230, 255};   // turn
-    default: return {90, 200, 255, 255};  // cruise
+    case 1:
+      return {255, 140, 30, 255};  // reverse
+    case 2:
+      return {230, 80, 230, 255};  // turn
+    default:
+      return {90, 200, 255, 255};  // cruise
   }
 }
 
@@ -65,7 +69,8 @@ const char* phase_label(int phase) {
 Rgba speed_color(double f) {
   // Dark blue -> cyan -> yellow -> red.
   f = std::clamp(f, 0.0, 1.0);
-  const Rgba stops[] = {{40, 40, 160, 255}, {40, 200, 230, 255}, {250, 230, 40, 255}, {230, 40, 30, 255}};
+  const Rgba stops[] = {
+      {40, 40, 160, 255}, {40, 200, 230, 255}, {250, 230, 40, 255}, {230, 40, 30, 255}};
   const double x = f * 3;
   const int i = std::min(2, static_cast<int>(x));
   return mix(stops[i], stops[i + 1], x - i);
@@ -73,7 +78,8 @@ Rgba speed_color(double f) {
 
 Rgba diverging_color(double f) {
   f = std::clamp(f, -1.0, 1.0);
-  return f < 0 ? mix({245, 245, 245, 255}, {40, 90, 230, 255}, -f) : mix({245, 245, 245, 255}, {230, 40, 40, 255}, f);
+  return f < 0 ? mix({245, 245, 245, 255}, {40, 90, 230, 255}, -f)
+               : mix({245, 245, 245, 255}, {230, 40, 40, 255}, f);
 }
 
 Bounds run_bounds(const RunRecord& run) {
@@ -102,10 +108,14 @@ Scene build_static_scene(const RunRecord& run) {
   // Floor grid one metre below the lowest point, 0.5 m spacing.
   const double z_floor = frame.lo.z() - 0.5;
   const double step = 0.5;
-  const double x0 = std::floor((frame.lo.x() - 1) / step) * step, x1 = std::ceil((frame.hi.x() + 1) / step) * step;
-  const double y0 = std::floor((frame.lo.y() - 1) / step) * step, y1 = std::ceil((frame.hi.y() + 1) / step) * step;
-  for (double x = x0; x <= x1 + 1e-9; x += step) add_line(s, {x, y0, z_floor}, {x, y1, z_floor}, kGrid);
-  for (double y = y0; y <= y1 + 1e-9; y += step) add_line(s, {x0, y, z_floor}, {x1, y, z_floor}, kGrid);
+  const double x0 = std::floor((frame.lo.x() - 1) / step) * step,
+               x1 = std::ceil((frame.hi.x() + 1) / step) * step;
+  const double y0 = std::floor((frame.lo.y() - 1) / step) * step,
+               y1 = std::ceil((frame.hi.y() + 1) / step) * step;
+  for (double x = x0; x <= x1 + 1e-9; x += step)
+    add_line(s, {x, y0, z_floor}, {x, y1, z_floor}, kGrid);
+  for (double y = y0; y <= y1 + 1e-9; y += step)
+    add_line(s, {x0, y, z_floor}, {x1, y, z_floor}, kGrid);
 
   for (const world::Obstacle& ob : run.model.obstacles) add_obstacle(s, ob.shape, frame);
   // Shared by every frame's copy: a backend uploads it once per video.
@@ -151,15 +161,19 @@ void add_moment(Scene& s, const RunRecord& run, size_t index, const SceneOptions
 
   // Events of the avoidance manoeuvre that have happened by now.
   const nlohmann::json& sum = run.summary;
-  auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+  auto vec = [](const nlohmann::json& a) {
+    return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+  };
   if (sum.contains("avoidance") && sum["avoidance"].contains("events")) {
     for (const nlohmann::json& e : sum["avoidance"]["events"]) {
       if (e.at("time_s").get<double>() > t_now + 1e-9 || e.at("phase") != "reverse") continue;
       // Marker and arrows at the vehicle's position at detection.
       const Vec3 at = vec(e.at("position_m"));
       add_sphere(s, at, 0.035, kDetect, 12);
-      if (e.contains("estimated_direction")) add_arrow(s, at, vec(e["estimated_direction"]), 0.6, 0.012, kDetect);
-      if (e.contains("true_direction")) add_arrow(s, at, vec(e["true_direction"]), 0.6, 0.012, kTrue);
+      if (e.contains("estimated_direction"))
+        add_arrow(s, at, vec(e["estimated_direction"]), 0.6, 0.012, kDetect);
+      if (e.contains("true_direction"))
+        add_arrow(s, at, vec(e["true_direction"]), 0.6, 0.012, kTrue);
     }
     if (sum["avoidance"].contains("stop_point_m") && sum["avoidance"]["stop_point_m"].is_array()) {
       // The stop happens after the detection; show it once the path has passed it.
@@ -168,14 +182,18 @@ void add_moment(Scene& s, const RunRecord& run, size_t index, const SceneOptions
       size_t at = 0;
       for (size_t i = 0; i < run.samples(); ++i) {
         const double d = (run.position(i) - stop).norm();
-        if (d < closest) { closest = d; at = i; }
+        if (d < closest) {
+          closest = d;
+          at = i;
+        }
       }
       if (at <= index) add_sphere(s, stop, 0.035, kStop, 12);
     }
   }
   if (sum.contains("first_contact") && sum["first_contact"].is_object()) {
     const nlohmann::json& c = sum["first_contact"];
-    if (c.at("time_s").get<double>() <= t_now + 1e-9) add_sphere(s, vec(c.at("point_m")), 0.04, kContact, 12);
+    if (c.at("time_s").get<double>() <= t_now + 1e-9)
+      add_sphere(s, vec(c.at("point_m")), 0.04, kContact, 12);
   }
 }
 

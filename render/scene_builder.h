@@ -31,8 +31,8 @@ Scene build_scene(const RunRecord& run, size_t index, const SceneOptions& option
 
 // Colours shared with the 2-D plots.
 Rgba phase_color(int phase);
-Rgba speed_color(double fraction);        // 0 slow .. 1 fast
-Rgba diverging_color(double fraction);    // -1 blue .. 0 white .. +1 red
+Rgba speed_color(double fraction);      // 0 slow .. 1 fast
+Rgba diverging_color(double fraction);  // -1 blue .. 0 white .. +1 red
 const char* phase_label(int phase);
 
 }  // namespace snookie::render

@@ -13,14 +13,18 @@ namespace snookie::render {
 VideoEncoder::VideoEncoder(const std::filesystem::path& file, const VideoOptions& o)
     : file_(file), options_(o) {
   if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2) {
-    throw std::runtime_error(fmt::format("video size {}x{}: width and height must be positive and even", o.width, o.height));
+    throw std::runtime_error(fmt::format(
+        "video size {}x{}: width and height must be positive and even", o.width, o.height));
   }
-  if (!(o.fps > 0 && o.fps <= 240)) throw std::runtime_error(fmt::format("video fps {}: expected 0 < fps <= 240", o.fps));
+  if (!(o.fps > 0 && o.fps <= 240))
+    throw std::runtime_error(fmt::format("video fps {}: expected 0 < fps <= 240", o.fps));
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-    throw std::runtime_error("ffmpeg not found on PATH (install the ffmpeg package) to write '" + file.string() + "'");
+    throw std::runtime_error("ffmpeg not found on PATH (install the ffmpeg package) to write '" +
+                             file.string() + "'");
   }
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  partial_ = file.parent_path() / ("." + file.stem().string() + ".partial" + std::to_string(::getpid()) + ".mp4");
+  partial_ = file.parent_path() /
+             ("." + file.stem().string() + ".partial" + std::to_string(::getpid()) + ".mp4");
   // A write to a dead ffmpeg must fail with an error, not kill the program.
   ::signal(SIGPIPE, SIG_IGN);
   const std::string cmd = fmt::format(
@@ -42,8 +46,8 @@ VideoEncoder::~VideoEncoder() {
 void VideoEncoder::add(const Image& frame) {
   if (!pipe_) throw std::runtime_error("video already finished");
   if (frame.width() != options_.width || frame.height() != options_.height) {
-    throw std::runtime_error(fmt::format("frame {}x{} in a {}x{} video", frame.width(), frame.height(),
-                                         options_.width, options_.height));
+    throw std::runtime_error(fmt::format("frame {}x{} in a {}x{} video", frame.width(),
+                                         frame.height(), options_.width, options_.height));
   }
   const size_t bytes = static_cast<size_t>(frame.width()) * static_cast<size_t>(frame.height()) * 4;
   if (std::fwrite(frame.bytes(), 1, bytes, pipe_) != bytes) {
@@ -59,7 +63,8 @@ void VideoEncoder::finish() {
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || frames_ == 0) {
     std::error_code ec;
     std::filesystem::remove(partial_, ec);
-    throw std::runtime_error(fmt::format("ffmpeg failed writing '{}' (status {}, {} frames)", file_.string(), status, frames_));
+    throw std::runtime_error(fmt::format("ffmpeg failed writing '{}' (status {}, {} frames)",
+                                         file_.string(), status, frames_));
   }
   std::filesystem::rename(partial_, file_);
 }
@@ -80,7 +85,8 @@ void Progress::update(long done) {
     return;
   }
   const int width = 30, filled = percent * width / 100;
-  fmt::print(stderr, "\r{} [{}{}] {:3d}%  {}/{}", label_, std::string(static_cast<size_t>(filled), '#'),
+  fmt::print(stderr, "\r{} [{}{}] {:3d}%  {}/{}", label_,
+             std::string(static_cast<size_t>(filled), '#'),
              std::string(static_cast<size_t>(width - filled), '.'), percent, done, total_);
   std::fflush(stderr);
 }

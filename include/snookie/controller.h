@@ -11,10 +11,10 @@ namespace snookie {
 
 // The IMU reading (paper §V-D: exact unless noise is configured).
 struct Imu {
-  double depth = 0;  // depth of the centre of gravity below the surface, -z [m]
-  double roll = 0;   // about body x [rad], (-π, π]
-  double pitch = 0;  // about body y (left), positive nose down [rad], [-π/2, π/2]
-  double yaw = 0;    // heading from world +x towards +y [rad], (-π, π]
+  double depth = 0;            // depth of the centre of gravity below the surface, -z [m]
+  double roll = 0;             // about body x [rad], (-π, π]
+  double pitch = 0;            // about body y (left), positive nose down [rad], [-π/2, π/2]
+  double yaw = 0;              // heading from world +x towards +y [rad], (-π, π]
   double p = 0, q = 0, r = 0;  // body angular velocity about x, y, z [rad/s]
 };
 // Angles compose as R_WB = Rz(yaw) Ry(pitch) Rx(roll).

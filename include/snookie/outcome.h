@@ -22,10 +22,10 @@ enum class Phase { kCruise, kReverse, kTurn };
 const char* phase_name(Phase p);  // "cruise", "reverse", "turn"
 
 struct Contact {
-  std::string obstacle;   // the obstacle's name
-  double time = 0;        // [s]
-  Vec3 point{};           // contact point on the obstacle, world frame [m]
-  double depth = 0;       // penetration [m], >= 0
+  std::string obstacle;  // the obstacle's name
+  double time = 0;       // [s]
+  Vec3 point{};          // contact point on the obstacle, world frame [m]
+  double depth = 0;      // penetration [m], >= 0
 };
 
 // A transition of the avoidance state machine. The first kReverse is the wall detection.

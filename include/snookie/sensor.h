@@ -46,14 +46,14 @@ struct RigSensor {
 
 // Fig. 6: a sphere dragged at constant speed along +x past a vertical cylinder on its +y side.
 struct DragRig {
-  double sphere_radius = 0.075;    // [m] (Fig. 6: diameter 15 cm)
-  double speed = 0.1;              // [m/s]
-  double cylinder_radius = 0.045;  // [m] (diameter 9 cm)
-  double cylinder_offset = 0.135;  // cylinder axis to the sphere centre's path [m]
-  double half_window = 5;          // simulated from t = -half_window to +half_window [s]
-  double dt = 1e-3;                // [s]
+  double sphere_radius = 0.075;       // [m] (Fig. 6: diameter 15 cm)
+  double speed = 0.1;                 // [m/s]
+  double cylinder_radius = 0.045;     // [m] (diameter 9 cm)
+  double cylinder_offset = 0.135;     // cylinder axis to the sphere centre's path [m]
+  double half_window = 5;             // simulated from t = -half_window to +half_window [s]
+  double dt = 1e-3;                   // [s]
   double water_temperature = 293.15;  // [K]
-  bool paper_integrator = false;   // the paper's 0.01 ms Euler steps instead of the default
+  bool paper_integrator = false;      // the paper's 0.01 ms Euler steps instead of the default
   std::vector<RigSensor> sensors;
 };
 

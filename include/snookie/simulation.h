@@ -15,23 +15,23 @@ namespace snookie {
 
 // The state of the body frame B (centre of gravity).
 struct State {
-  double time = 0;              // [s]
-  Vec3 position{};              // world frame [m]
-  Quat orientation{1, 0, 0, 0}; // body to world
+  double time = 0;                      // [s]
+  Vec3 position{};                      // world frame [m]
+  Quat orientation{1, 0, 0, 0};         // body to world
   double roll = 0, pitch = 0, yaw = 0;  // of the orientation [rad], as Imu
-  Vec3 velocity{};              // body frame [m/s]
-  Vec3 angular_velocity{};      // body frame [rad/s]
+  Vec3 velocity{};                      // body frame [m/s]
+  Vec3 angular_velocity{};              // body frame [rad/s]
 };
 
 // One recorded row of the trajectory (the rows of trajectory.csv), at the record interval.
 struct Sample {
-  double time = 0;              // [s]
-  Vec3 position{};              // centre of gravity, world frame [m]
-  Quat orientation{1, 0, 0, 0}; // body to world
+  double time = 0;                      // [s]
+  Vec3 position{};                      // centre of gravity, world frame [m]
+  Quat orientation{1, 0, 0, 0};         // body to world
   double roll = 0, pitch = 0, yaw = 0;  // [rad]
-  Vec3 velocity{};              // body frame [m/s]
-  Vec3 angular_velocity{};      // body frame [rad/s]
-  std::vector<double> thrust;   // per thruster [N]
+  Vec3 velocity{};                      // body frame [m/s]
+  Vec3 angular_velocity{};              // body frame [rad/s]
+  std::vector<double> thrust;           // per thruster [N]
   // Per sensor, in voltage order: flow speed along the preferred direction v_s [m/s],
   // thermistor temperature [K], voltage U [V], distance to the nearest obstacle's tangent
   // plane [m] (infinity when none is in range), and the high-pass filtered voltage [V] (empty
@@ -48,11 +48,11 @@ enum class SensorIntegrator {
 
 // Overrides of the vehicle's parameters; unset members keep the world's.
 struct VehicleOverrides {
-  std::optional<double> mass;       // [kg]
-  std::optional<Vec3> cg_offset;    // centre of gravity minus centre of buoyancy [m]
-  std::optional<double> c_forward;  // forward drag coefficient c_fd, eq (15) [-]
-  std::optional<double> c_side;     // sideward drag coefficient c_sd, eq (16) [-]
-  std::optional<double> max_thrust; // every thruster's force limit [N]
+  std::optional<double> mass;        // [kg]
+  std::optional<Vec3> cg_offset;     // centre of gravity minus centre of buoyancy [m]
+  std::optional<double> c_forward;   // forward drag coefficient c_fd, eq (15) [-]
+  std::optional<double> c_side;      // sideward drag coefficient c_sd, eq (16) [-]
+  std::optional<double> max_thrust;  // every thruster's force limit [N]
 };
 
 // Overrides of the mission; unset members keep the world's.

@@ -13,38 +13,38 @@ namespace snookie {
 
 // An infinite plane through `point`; `normal` points into the water (need not be unit).
 struct Wall {
-  Vec3 point{};            // [m]
-  Vec3 normal{1, 0, 0};    // [-]
+  Vec3 point{};          // [m]
+  Vec3 normal{1, 0, 0};  // [-]
 };
 
 // A box of edge lengths `size`, rotated by roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
 struct Box {
-  Vec3 center{};           // [m]
-  Vec3 size{1, 1, 1};      // edge lengths [m]
-  Vec3 rotation{};         // roll, pitch, yaw [rad]
+  Vec3 center{};       // [m]
+  Vec3 size{1, 1, 1};  // edge lengths [m]
+  Vec3 rotation{};     // roll, pitch, yaw [rad]
 };
 
 // A finite cylinder with flat caps around `axis` (need not be unit) through `center`.
 struct Cylinder {
-  Vec3 center{};           // [m]
-  Vec3 axis{0, 0, 1};      // [-]
-  double radius = 0.045;   // [m]
-  double length = 1;       // [m]
+  Vec3 center{};          // [m]
+  Vec3 axis{0, 0, 1};     // [-]
+  double radius = 0.045;  // [m]
+  double length = 1;      // [m]
 };
 
 struct Sphere {
-  Vec3 center{};           // [m]
-  double radius = 1;       // [m]
+  Vec3 center{};      // [m]
+  double radius = 1;  // [m]
 };
 
 // A triangle mesh from a file (OBJ, STL, PLY, glTF/GLB, OFF), placed as
 // p_W = position + R·(scale ∘ (unit·p)) with R = Rz(yaw) Ry(pitch) Rx(roll).
 struct Mesh {
-  std::string file;          // relative paths start from the current folder
-  Vec3 position{};           // [m]
-  Vec3 rotation{};           // roll, pitch, yaw [rad]
-  Vec3 scale{1, 1, 1};       // per axis [-]
-  std::string units = "m";   // of the file's coordinates: m, cm or mm
+  std::string file;         // relative paths start from the current folder
+  Vec3 position{};          // [m]
+  Vec3 rotation{};          // roll, pitch, yaw [rad]
+  Vec3 scale{1, 1, 1};      // per axis [-]
+  std::string units = "m";  // of the file's coordinates: m, cm or mm
 };
 
 using Shape = std::variant<Wall, Box, Cylinder, Sphere, Mesh>;
@@ -56,40 +56,40 @@ struct Obstacle {
 
 // Where the run starts.
 struct Start {
-  Vec3 position{};          // centre of gravity, world frame [m]
+  Vec3 position{};                          // centre of gravity, world frame [m]
   double roll = 0, pitch = 0, heading = 0;  // [rad]; pitch positive nose down
-  Vec3 velocity{};          // body frame [m/s]
-  Vec3 angular_velocity{};  // body frame [rad/s]
+  Vec3 velocity{};                          // body frame [m/s]
+  Vec3 angular_velocity{};                  // body frame [rad/s]
 };
 
 // Lamb's added-mass coefficients of the prolate spheroid with semi-axes b = L/2 and a (§V-B).
 struct LambCoefficients {
   double eccentricity = 0, alpha0 = 0, beta0 = 0;
-  double k1 = 0;        // surge: m11 = k1 ρV
-  double k2 = 0;        // sway, heave: m22 = m33 = k2 ρV
-  double k_prime = 0;   // pitch, yaw: m55 = m66 = k' ρV (a² + b²)/5
+  double k1 = 0;       // surge: m11 = k1 ρV
+  double k2 = 0;       // sway, heave: m22 = m33 = k2 ρV
+  double k_prime = 0;  // pitch, yaw: m55 = m66 = k' ρV (a² + b²)/5
 };
 
 // What a test needs to know about the vehicle to predict its motion (paper §II, §V). Mass
 // matrices are about the centre of gravity G in body axes, ordered (u, v, w, p, q, r).
 struct VehicleInfo {
   std::string name;
-  double radius = 0;        // hull and nose radius a [m]
-  double length = 0;        // overall length L [m]
-  double mass = 0;          // [kg]
-  double volume = 0;        // displaced volume of the hull [m³]
-  Vec3 nose_center{};       // centre of the nose sphere from the centre of gravity, body [m]
-  Vec3 buoyancy_center{};   // centre of buoyancy from the centre of gravity, body [m]
-  Mat3 inertia{};           // rigid-body inertia about G [kg m²]
-  Mat6 added_mass{};        // M_A (Lamb's coefficients of the spheroid L/2, a) [kg, kg m, kg m²]
-  Mat6 virtual_mass{};      // μ = M_RB + M_A, eq (14)
+  double radius = 0;       // hull and nose radius a [m]
+  double length = 0;       // overall length L [m]
+  double mass = 0;         // [kg]
+  double volume = 0;       // displaced volume of the hull [m³]
+  Vec3 nose_center{};      // centre of the nose sphere from the centre of gravity, body [m]
+  Vec3 buoyancy_center{};  // centre of buoyancy from the centre of gravity, body [m]
+  Mat3 inertia{};          // rigid-body inertia about G [kg m²]
+  Mat6 added_mass{};       // M_A (Lamb's coefficients of the spheroid L/2, a) [kg, kg m, kg m²]
+  Mat6 virtual_mass{};     // μ = M_RB + M_A, eq (14)
   LambCoefficients lamb;
-  double c_forward = 0, c_side = 0;    // drag coefficients c_fd, c_sd, eqs (15)-(16) [-]
+  double c_forward = 0, c_side = 0;        // drag coefficients c_fd, c_sd, eqs (15)-(16) [-]
   double area_forward = 0, area_side = 0;  // their reference areas [m²]
-  std::vector<std::string> thrusters;     // in command order
-  std::vector<double> max_thrust;         // per thruster [N]
-  std::vector<Wrench> thruster_wrench;    // per thruster: its wrench about G at 1 N [-, m]
-  std::vector<std::string> sensors;       // in voltage order
+  std::vector<std::string> thrusters;      // in command order
+  std::vector<double> max_thrust;          // per thruster [N]
+  std::vector<Wrench> thruster_wrench;     // per thruster: its wrench about G at 1 N [-, m]
+  std::vector<std::string> sensors;        // in voltage order
 };
 
 // A value set over a world file's: `key` is a key path as error messages print it ("mission.speed",
@@ -103,10 +103,10 @@ struct Override {
 
 // The autopilot's set points (paper §V-D).
 struct SetPoints {
-  double speed = 0.1;   // forward speed [m/s]
-  double depth = 0;     // [m]
-  double bearing = 0;   // heading [rad]
-  double pitch = 0;     // [rad]
+  double speed = 0.1;  // forward speed [m/s]
+  double depth = 0;    // [m]
+  double bearing = 0;  // heading [rad]
+  double pitch = 0;    // [rad]
 };
 
 // The world file's `mission`, after defaults.
@@ -143,8 +143,8 @@ class World {
   World& add_wall(const std::string& name, const Vec3& point, const Vec3& normal);
   World& add_box(const std::string& name, const Vec3& center, const Vec3& size,
                  const Vec3& rotation = {});
-  World& add_cylinder(const std::string& name, const Vec3& center, const Vec3& axis,
-                      double radius, double length);
+  World& add_cylinder(const std::string& name, const Vec3& center, const Vec3& axis, double radius,
+                      double length);
   World& add_sphere(const std::string& name, const Vec3& center, double radius);
   World& add_mesh(const std::string& name, const Mesh& mesh);
   // Adds one obstacle written as a world file's `obstacles` entry, read by the world-file loader
@@ -160,9 +160,9 @@ class World {
   Start start() const;
   VehicleInfo vehicle() const;
   MissionInfo mission() const;
-  double duration() const;  // [s]
-  double dt() const;        // physics step [s]
-  std::string file() const;  // the world file; empty when built in code
+  double duration() const;           // [s]
+  double dt() const;                 // physics step [s]
+  std::string file() const;          // the world file; empty when built in code
   std::string vehicle_file() const;  // empty for the built-in or an inline vehicle
   // The world as a world file with every value resolved and the vehicle inline; loading it
   // gives the same world.

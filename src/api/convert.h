@@ -2,9 +2,9 @@
 #pragma once
 
 #include "math/rotation.h"
+#include "snookie/error.h"
 #include "snookie/types.h"
 #include "world/input_error.h"
-#include "snookie/error.h"
 
 namespace snookie::api {
 

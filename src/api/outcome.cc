@@ -4,18 +4,24 @@ namespace snookie {
 
 const char* result_name(Result r) {
   switch (r) {
-    case Result::kOk: return "ok";
-    case Result::kCollision: return "collision";
-    case Result::kDiverged: return "diverged";
+    case Result::kOk:
+      return "ok";
+    case Result::kCollision:
+      return "collision";
+    case Result::kDiverged:
+      return "diverged";
   }
   return "?";
 }
 
 const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::kCruise: return "cruise";
-    case Phase::kReverse: return "reverse";
-    case Phase::kTurn: return "turn";
+    case Phase::kCruise:
+      return "cruise";
+    case Phase::kReverse:
+      return "reverse";
+    case Phase::kTurn:
+      return "turn";
   }
   return "?";
 }

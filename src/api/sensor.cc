@@ -33,7 +33,8 @@ sensors::ThermistorParams checked(const Thermistor& t, const std::string& source
 SteadyState thermistor_steady_state(const Thermistor& t, double speed, double water_temperature) {
   const sensors::ThermistorParams p = checked(t, "<thermistor>");
   if (!positive(water_temperature)) {
-    throw Error("<thermistor>", 0, 0, "water_temperature", "expected a positive finite temperature [K]");
+    throw Error("<thermistor>", 0, 0, "water_temperature",
+                "expected a positive finite temperature [K]");
   }
   if (!(speed >= 0) || !std::isfinite(speed)) {
     throw Error("<thermistor>", 0, 0, "speed", "expected a finite speed >= 0 [m/s]");
@@ -61,9 +62,11 @@ DragRigTrace run_drag_rig(const DragRig& rig) {
            rig.cylinder_offset > rig.sphere_radius + rig.cylinder_radius,
        "cylinder_offset", "expected the cylinder clear of the sphere's path [m]");
   need(positive(rig.half_window), "half_window", "expected a positive finite time [s]");
-  need(positive(rig.dt) && rig.dt <= rig.half_window, "dt", "expected a positive step within the window [s]");
+  need(positive(rig.dt) && rig.dt <= rig.half_window, "dt",
+       "expected a positive step within the window [s]");
   need(2 * rig.half_window / rig.dt <= 1e8, "dt", "expected at most 1e8 steps");
-  need(positive(rig.water_temperature), "water_temperature", "expected a positive finite temperature [K]");
+  need(positive(rig.water_temperature), "water_temperature",
+       "expected a positive finite temperature [K]");
 
   sim::DragRig r;
   r.sphere_radius = rig.sphere_radius;

@@ -1,10 +1,9 @@
 #include "snookie/simulation.h"
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
-
-#include <filesystem>
 
 #include "api/access.h"
 #include "api/convert.h"
@@ -23,7 +22,7 @@ struct Simulation::Impl {
   sim::Data data;
   long total_steps = 0;
   std::shared_ptr<Controller> controller;
-  ControllerInput input;   // reused at every tick
+  ControllerInput input;  // reused at every tick
   Outcome outcome;
   long outcome_step = -1;  // step_count at which `outcome` was last filled
 
@@ -51,9 +50,8 @@ void check_start_clearance(const model::Model& m) {
     const double c = world::hull_clearance(m.vehicle, o.shape, m.start.p_WB, m.start.q_WB);
     if (c > kTouching) continue;
     throw Error("<world>", 0, 0, "start.position",
-                "the vehicle starts inside or touching obstacle '" + o.name +
-                    "' (hull clearance " + std::to_string(c) +
-                    " m); expected the hull clear of every obstacle");
+                "the vehicle starts inside or touching obstacle '" + o.name + "' (hull clearance " +
+                    std::to_string(c) + " m); expected the hull clear of every obstacle");
   }
 }
 
@@ -69,7 +67,8 @@ model::Model apply(const World& world, const SimulationOptions& o) {
   if (o.stop_on_contact) m.sim.stop_on_contact = *o.stop_on_contact;
   if (o.record_interval) {
     const double r = *o.record_interval;
-    if (!(r >= 0) || !std::isfinite(r)) bad_option("record_interval", "expected a finite number >= 0 [s]");
+    if (!(r >= 0) || !std::isfinite(r))
+      bad_option("record_interval", "expected a finite number >= 0 [s]");
     m.sim.record_interval = r;
   }
   if (o.sensor_integrator) {
@@ -91,7 +90,8 @@ model::Model apply(const World& world, const SimulationOptions& o) {
     m.mission.avoidance.enabled = *mo.avoidance;
     if (*mo.avoidance) m.mission.enabled = true;
   }
-  if (mo.control_rate) m.mission.control_rate = checked_positive("mission.control_rate", *mo.control_rate);
+  if (mo.control_rate)
+    m.mission.control_rate = checked_positive("mission.control_rate", *mo.control_rate);
   if (m.mission.control_rate * m.sim.dt > 1) {
     bad_option("mission.control_rate", "expected at most one controller tick per physics step");
   }
@@ -220,9 +220,12 @@ namespace {
 
 Phase to_public(control::Phase p) {
   switch (p) {
-    case control::Phase::kCruise: return Phase::kCruise;
-    case control::Phase::kReverse: return Phase::kReverse;
-    case control::Phase::kTurn: return Phase::kTurn;
+    case control::Phase::kCruise:
+      return Phase::kCruise;
+    case control::Phase::kReverse:
+      return Phase::kReverse;
+    case control::Phase::kTurn:
+      return Phase::kTurn;
   }
   return Phase::kCruise;
 }
@@ -250,9 +253,9 @@ const Outcome& Simulation::outcome() const {
   const sim::Data& d = s.data;
   if (s.outcome_step == d.step_count) return s.outcome;
   Outcome& o = s.outcome;
-  o.result = d.outcome == sim::Outcome::kCollision ? Result::kCollision
+  o.result = d.outcome == sim::Outcome::kCollision  ? Result::kCollision
              : d.outcome == sim::Outcome::kDiverged ? Result::kDiverged
-                                                     : Result::kOk;
+                                                    : Result::kOk;
   o.first_contact.reset();
   if (d.first_contact) {
     const sim::Contact& c = *d.first_contact;
@@ -263,10 +266,9 @@ const Outcome& Simulation::outcome() const {
   o.min_clearance = d.min_clearance;
   o.events.clear();
   for (const sim::AvoidanceEvent& e : d.events) {
-    o.events.push_back(AvoidanceEvent{e.time, to_public(e.phase), api::to_public(e.p_WB),
-                                      api::to_public(e.estimated_direction),
-                                      api::to_public(e.true_direction), e.angle_error,
-                                      e.desired_bearing});
+    o.events.push_back(AvoidanceEvent{
+        e.time, to_public(e.phase), api::to_public(e.p_WB), api::to_public(e.estimated_direction),
+        api::to_public(e.true_direction), e.angle_error, e.desired_bearing});
   }
   o.stop_point.reset();
   if (d.stop_point) o.stop_point = api::to_public(*d.stop_point);
@@ -313,7 +315,8 @@ void Simulation::write_run_folder(const std::string& folder, double wall_seconds
   std::filesystem::create_directories(dir);
   io::write_trajectory_csv(dir / "trajectory.csv", s.model, s.data);
   io::write_text(dir / "world.resolved.yaml", world::resolved_world_yaml(s.model));
-  io::write_text(dir / "summary.json", io::run_summary(s.model, s.data, wall_seconds).dump(2) + "\n");
+  io::write_text(dir / "summary.json",
+                 io::run_summary(s.model, s.data, wall_seconds).dump(2) + "\n");
 }
 
 const model::Model& Access::model(const Simulation& s) { return s.impl_->model; }

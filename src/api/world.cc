@@ -31,8 +31,8 @@ std::string indent_continuation(const std::string& text, int spaces) {
 
 // A world file's text around the built-in vehicle: the loader checks what is added to it.
 std::string with_default_vehicle(const std::string& rest) {
-  return rest + "vehicle:\n  definition:\n    " +
-         indent_continuation(api::kDefaultVehicleYaml, 4) + "\n";
+  return rest + "vehicle:\n  definition:\n    " + indent_continuation(api::kDefaultVehicleYaml, 4) +
+         "\n";
 }
 
 model::Model load_text(const std::string& yaml, const std::string& name,
@@ -226,9 +226,9 @@ World& World::add_yaml(const std::string& obstacle, const std::string& base_dir)
   // The entry becomes the obstacle list of a world around the built-in vehicle, so that the
   // loader reads it with every check a world file gets (messages count the entry from line 2).
   const std::string name = "<obstacle>";
-  const model::Model m = load_text(
-      with_default_vehicle("obstacles:\n  - " + indent_continuation(obstacle, 4) + "\n"), name,
-      base_dir);
+  const model::Model m =
+      load_text(with_default_vehicle("obstacles:\n  - " + indent_continuation(obstacle, 4) + "\n"),
+                name, base_dir);
   if (m.obstacles.size() != 1) throw Error(name, 0, 0, "obstacles", "expected one obstacle");
   add_obstacle(impl_->model, m.obstacles.front(), name, 1, 0);
   return *this;
@@ -298,7 +298,7 @@ VehicleInfo World::vehicle() const {
     }
   }
   info.lamb = LambCoefficients{v.lamb.eccentricity, v.lamb.alpha0, v.lamb.beta0,
-                               v.lamb.k1, v.lamb.k2, v.lamb.k_prime};
+                               v.lamb.k1,           v.lamb.k2,     v.lamb.k_prime};
   info.c_forward = v.drag.c_forward;
   info.c_side = v.drag.c_side;
   info.area_forward = v.drag.area_forward;
@@ -307,7 +307,8 @@ VehicleInfo World::vehicle() const {
     info.thrusters.push_back(v.params.thrusters[k].name);
     info.max_thrust.push_back(v.params.thrusters[k].max_force);
     Wrench w{};
-    for (int i = 0; i < 6; ++i) w[static_cast<size_t>(i)] = v.thruster_matrix(i, static_cast<Eigen::Index>(k));
+    for (int i = 0; i < 6; ++i)
+      w[static_cast<size_t>(i)] = v.thruster_matrix(i, static_cast<Eigen::Index>(k));
     info.thruster_wrench.push_back(w);
   }
   for (const model::Sensor& s : v.sensors) info.sensors.push_back(s.name);
@@ -316,9 +317,9 @@ VehicleInfo World::vehicle() const {
 
 MissionInfo World::mission() const {
   const model::Mission& m = impl_->model.mission;
-  return MissionInfo{m.enabled,
-                     SetPoints{m.initial.speed, m.initial.depth, m.initial.bearing, m.initial.pitch},
-                     m.control_rate, m.avoidance.enabled};
+  return MissionInfo{
+      m.enabled, SetPoints{m.initial.speed, m.initial.depth, m.initial.bearing, m.initial.pitch},
+      m.control_rate, m.avoidance.enabled};
 }
 
 double World::duration() const { return impl_->model.sim.duration; }

@@ -17,7 +17,7 @@ math::Vec6 autopilot(const AutopilotGains& g, const SetPoints& sp, const ImuRead
          pd(sp.speed - forward_speed, -accel, g.speed);
   // Depth grows downwards and body z points up: a positive output pushes down.
   w[2] = -pd(sp.depth - imu.depth, -depth_rate, g.depth);
-  w[3] = pd(-imu.roll, -imu.p, g.roll);                       // keep the hull upright
+  w[3] = pd(-imu.roll, -imu.p, g.roll);                            // keep the hull upright
   w[4] = pd(heading_error(sp.pitch, imu.pitch), -imu.q, g.pitch);  // +M turns the nose down
   w[5] = pd(heading_error(sp.bearing, imu.yaw), -imu.r, g.yaw);    // shortest way round
   return w;

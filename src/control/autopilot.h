@@ -13,7 +13,7 @@ namespace snookie::control {
 // Gains from the vehicle file. Outputs: moments [N m] for roll, pitch, yaw; forces [N] for
 // depth (heave) and speed (surge).
 struct AutopilotGains {
-  PdGains roll{1.0, 0.5, 2.0};      // [N m/rad], [N m s/rad], limit [N m]
+  PdGains roll{1.0, 0.5, 2.0};  // [N m/rad], [N m s/rad], limit [N m]
   PdGains pitch{2.0, 2.5, 3.0};
   PdGains yaw{2.0, 2.5, 3.0};
   PdGains depth{20.0, 40.0, 12.0};  // [N/m], [N s/m], limit [N]
@@ -21,10 +21,10 @@ struct AutopilotGains {
 };
 
 struct SetPoints {
-  double speed = 0.1;    // forward speed V1 [m/s] (§V-E: 0.1 m/s for obstacle avoidance)
-  double depth = 0;      // [m]
-  double bearing = 0;    // desired yaw [rad]
-  double pitch = 0;      // [rad]
+  double speed = 0.1;  // forward speed V1 [m/s] (§V-E: 0.1 m/s for obstacle avoidance)
+  double depth = 0;    // [m]
+  double bearing = 0;  // desired yaw [rad]
+  double pitch = 0;    // [rad]
 };
 
 // What the controller remembers between its ticks: the previous depth and speed, whose

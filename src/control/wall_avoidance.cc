@@ -6,9 +6,12 @@ namespace snookie::control {
 
 const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::kCruise: return "cruise";
-    case Phase::kReverse: return "reverse";
-    case Phase::kTurn: return "turn";
+    case Phase::kCruise:
+      return "cruise";
+    case Phase::kReverse:
+      return "reverse";
+    case Phase::kTurn:
+      return "turn";
   }
   return "?";
 }

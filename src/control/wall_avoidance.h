@@ -18,16 +18,16 @@ const char* criterion_name(DetectionCriterion c);  // "both", "norm"
 
 struct AvoidanceParams {
   bool enabled = false;
-  double filter_tau = 2.0;          // high-pass time constant [s]
+  double filter_tau = 2.0;  // high-pass time constant [s]
   DetectionCriterion criterion = DetectionCriterion::kBoth;
   double difference_threshold = 1e-3;  // largest pairwise filtered difference must exceed [V]
-  double norm_threshold = 1e-3;     // Euclidean norm of the filtered voltages must exceed [V]
+  double norm_threshold = 1e-3;        // Euclidean norm of the filtered voltages must exceed [V]
   // Backward speed at which the reverse ends and the turn begins [m/s]. The paper says 0.5 m/s;
   // a tenth of it may be meant (see docs/control.md).
   double reverse_speed = 0.5;
   double bearing_tolerance = 5.0 * M_PI / 180;  // the turn ends within this of the bearing [rad]
-  double rate_tolerance = 0.05;     // ... and with |r| below this [rad/s]
-  double cruise_speed = 0.1;        // speed after the manoeuvre [m/s]
+  double rate_tolerance = 0.05;                 // ... and with |r| below this [rad/s]
+  double cruise_speed = 0.1;                    // speed after the manoeuvre [m/s]
   // Detection is re-armed this long after the turn ends [s]: the speed-up back to cruise moves
   // every voltage by hundreds of millivolts, which the filter must first forget.
   double rearm_delay = 6.0;

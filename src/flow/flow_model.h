@@ -20,9 +20,9 @@ struct Nose {
 
 // An obstacle near the nose, replaced by its tangent plane at the surface point nearest N.
 struct TangentPlane {
-  int obstacle = -1;                         // index into Model::obstacles
-  math::Vec3 point = math::Vec3::Zero();     // nearest surface point [m]
-  math::Vec3 normal = math::Vec3::UnitX();   // outward unit normal, towards N [-]
+  int obstacle = -1;                        // index into Model::obstacles
+  math::Vec3 point = math::Vec3::Zero();    // nearest surface point [m]
+  math::Vec3 normal = math::Vec3::UnitX();  // outward unit normal, towards N [-]
 };
 
 class FlowModel {

@@ -6,10 +6,10 @@
 namespace snookie::hydro {
 
 struct DragParams {
-  double c_forward = 0.3;  // c_fd [-]
-  double c_side = 0.3;     // c_sd [-]
-  double area_forward = 0; // A_f = πa² [m²]
-  double area_side = 0;    // A_s = πa² + 2a(L - 2a) [m²]
+  double c_forward = 0.3;   // c_fd [-]
+  double c_side = 0.3;      // c_sd [-]
+  double area_forward = 0;  // A_f = πa² [m²]
+  double area_side = 0;     // A_s = πa² + 2a(L - 2a) [m²]
 };
 
 // Drag force in the body frame [N] for the body-frame velocity v_B [m/s] of the hull centre:

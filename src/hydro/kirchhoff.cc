@@ -17,8 +17,6 @@ math::Vec6 body_acceleration(const math::Mat6& mu, const math::Mat6& mu_inv, con
   return mu_inv * (tau - kirchhoff_bias(mu, nu));
 }
 
-double kinetic_energy(const math::Mat6& mu, const math::Vec6& nu) {
-  return 0.5 * nu.dot(mu * nu);
-}
+double kinetic_energy(const math::Mat6& mu, const math::Vec6& nu) { return 0.5 * nu.dot(mu * nu); }
 
 }  // namespace snookie::hydro

@@ -20,8 +20,8 @@ std::string staging_prefix(const fs::path& target) {
 
 OutputDir::OutputDir(fs::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();
-  if (fs::exists(target_) && (!fs::is_directory(target_) || (!fs::is_empty(target_) &&
-                                                             !fs::exists(target_ / "summary.json")))) {
+  if (fs::exists(target_) && (!fs::is_directory(target_) ||
+                              (!fs::is_empty(target_) && !fs::exists(target_ / "summary.json")))) {
     throw std::runtime_error("output folder '" + target_.string() +
                              "' exists and is not a snookie run folder; choose another -o");
   }

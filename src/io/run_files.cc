@@ -78,8 +78,8 @@ nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wal
   if (m.mission.enabled && m.mission.avoidance.enabled) {
     json events = json::array();
     for (const sim::AvoidanceEvent& e : d.events) {
-      json ev = {{"time_s", e.time}, {"phase", control::phase_name(e.phase)},
-                 {"position_m", vec(e.p_WB)}};
+      json ev = {
+          {"time_s", e.time}, {"phase", control::phase_name(e.phase)}, {"position_m", vec(e.p_WB)}};
       if (e.phase == control::Phase::kReverse) {  // a detection
         ev["estimated_direction"] = vec(e.estimated_direction);
         ev["true_direction"] = vec(e.true_direction);

@@ -19,8 +19,8 @@
 namespace snookie::mesh {
 namespace {
 
-constexpr std::size_t kHeader = 84;   // 80 bytes of text, then the count
-constexpr std::size_t kRecord = 50;   // normal, three corners, attribute byte count
+constexpr std::size_t kHeader = 84;  // 80 bytes of text, then the count
+constexpr std::size_t kRecord = 50;  // normal, three corners, attribute byte count
 // Triangles read per system call: large enough that the calls cost nothing, small enough that
 // the buffer stays in cache while its corners are converted.
 constexpr std::size_t kChunk = 1 << 14;
@@ -31,7 +31,8 @@ constexpr std::size_t kChunk = 1 << 14;
 
 class File {
  public:
-  explicit File(const std::filesystem::path& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {}
+  explicit File(const std::filesystem::path& path)
+      : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {}
   File(const File&) = delete;
   File& operator=(const File&) = delete;
   ~File() {
@@ -63,9 +64,11 @@ std::optional<TriangleMesh> read_binary_stl(const std::filesystem::path& file,
   if (size < kHeader || !read_all(in.fd(), header, kHeader)) return std::nullopt;
   std::uint32_t count;
   std::memcpy(&count, header + 80, sizeof count);
-  if (count == 0 || size != kHeader + kRecord * static_cast<std::uint64_t>(count)) return std::nullopt;
+  if (count == 0 || size != kHeader + kRecord * static_cast<std::uint64_t>(count))
+    return std::nullopt;
   // Corner indices are ints; a count past that is far over any limit, and assimp says so.
-  if (3 * static_cast<std::uint64_t>(count) > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+  if (3 * static_cast<std::uint64_t>(count) >
+      static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
     return std::nullopt;
   }
   if (count > limits.max_triangles) {
@@ -82,7 +85,9 @@ std::optional<TriangleMesh> read_binary_stl(const std::filesystem::path& file,
   for (std::size_t first = 0; first < count; first += kChunk) {
     const std::size_t n = std::min<std::size_t>(kChunk, count - first);
     if (!read_all(in.fd(), buffer.data(), n * kRecord)) {
-      fail(file, fmt::format("cannot read the mesh: the file ended or failed to read at triangle {}", first));
+      fail(file,
+           fmt::format("cannot read the mesh: the file ended or failed to read at triangle {}",
+                       first));
     }
     for (std::size_t i = 0; i < n; ++i) {
       const unsigned char* record = buffer.data() + i * kRecord + 12;  // past the normal
@@ -91,7 +96,8 @@ std::optional<TriangleMesh> read_binary_stl(const std::filesystem::path& file,
         const float x = float_at(record + 12 * k), y = float_at(record + 12 * k + 4),
                     z = float_at(record + 12 * k + 8);
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-          fail(file, fmt::format("vertex {} is ({}, {}, {}); expected finite coordinates", 3 * t + k, x, y, z));
+          fail(file, fmt::format("vertex {} is ({}, {}, {}); expected finite coordinates",
+                                 3 * t + k, x, y, z));
         }
         mesh.vertices[3 * t + k] = math::Vec3(x, y, z);
       }

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-
 #include <cerrno>
 
 namespace snookie::mesh {
@@ -13,7 +12,8 @@ ReadStatus read_all_before(int fd, void* data, std::size_t size,
                            std::chrono::steady_clock::time_point deadline) {
   char* p = static_cast<char*>(data);
   while (size > 0) {
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return ReadStatus::kTimedOut;
     pollfd pfd{fd, POLLIN, 0};
     const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)));
@@ -30,7 +30,8 @@ ReadStatus read_all_before(int fd, void* data, std::size_t size,
 }
 
 bool read_all(int fd, void* data, std::size_t size) {
-  return read_all_before(fd, data, size, std::chrono::steady_clock::time_point::max()) == ReadStatus::kDone;
+  return read_all_before(fd, data, size, std::chrono::steady_clock::time_point::max()) ==
+         ReadStatus::kDone;
 }
 
 bool write_all(int fd, const void* data, std::size_t size) {

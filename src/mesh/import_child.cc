@@ -53,7 +53,8 @@ constexpr std::size_t kChunk = 1 << 15;  // vertices or triangles per record
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool kSanitized = true;
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
 constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;
@@ -113,7 +114,8 @@ struct SpawnSetup {
 
 // Starts `program` with `args` and the pipe's write end as its standard output, every signal
 // at its default and none blocked; the child's pid, or the error number.
-pid_t spawn_importer(const std::string& program, const std::vector<std::string>& args, int write_fd, int& error) {
+pid_t spawn_importer(const std::string& program, const std::vector<std::string>& args, int write_fd,
+                     int& error) {
   SpawnSetup setup;
   sigset_t all, none;
   sigfillset(&all);
@@ -219,13 +221,16 @@ TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pi
     switch (h.tag) {
       case 'M':
         // A reservation only, never more than the limit allows.
-        mesh.vertices.reserve(mesh.vertices.size() + std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
+        mesh.vertices.reserve(mesh.vertices.size() +
+                              std::min<std::uint64_t>(h.count, 3 * limits.max_triangles));
         continue;
       case 'V': {
-        if (h.count > (1U << 20) || mesh.vertices.size() + h.count > 3 * limits.max_triangles) break;
+        if (h.count > (1U << 20) || mesh.vertices.size() + h.count > 3 * limits.max_triangles)
+          break;
         buffer.resize(3 * h.count);
         if (!read(buffer.data(), buffer.size() * sizeof(float))) break;
-        for (std::size_t i = 0; i < buffer.size(); i += 3) mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
+        for (std::size_t i = 0; i < buffer.size(); i += 3)
+          mesh.vertices.emplace_back(buffer[i], buffer[i + 1], buffer[i + 2]);
         continue;
       }
       case 'T': {
@@ -269,14 +274,16 @@ TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pi
                            "expected a file it can read",
                            WEXITSTATUS(status)));
   }
-  fail(file, "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
+  fail(file,
+       "the mesh importer (assimp) ended without sending the mesh; expected a file it can read");
 }
 
 }  // namespace
 
 // The child's whole life: run the importer, stream what it hands over, and leave through
 // _exit, which runs no atexit handlers or static destructors (in a bare fork, the parent's).
-[[noreturn]] void serve_import(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import) {
+[[noreturn]] void serve_import(int fd, const MeshLimits& limits,
+                               const std::function<void(MeshStreamWriter&)>& import) {
   // A fault dies of its signal, for the parent to name: handlers installed before (in a bare
   // fork, the parent's: a crash reporter, a sanitizer's, a fuzzer's) must not run.
   for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(sig, SIG_DFL);
@@ -296,17 +303,19 @@ TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pi
     error = "cannot read the mesh: the importer threw an unknown exception";
   }
   if (out_of_memory && limited) {
-    error = fmt::format("the mesh importer (assimp) needed more than the {} MiB it may take for a file; expected "
-                        "a file it can read (a malformed file can make it ask for far more memory than its mesh needs)",
-                        limits.import_memory >> 20);
+    error = fmt::format(
+        "the mesh importer (assimp) needed more than the {} MiB it may take for a file; expected "
+        "a file it can read (a malformed file can make it ask for far more memory than its mesh "
+        "needs)",
+        limits.import_memory >> 20);
   }
   ::_exit(write_record(fd, 'E', error.size(), error.data(), error.size()) ? 0 : 3);
 }
 
 std::vector<std::string> importer_arguments(const std::string& file, const MeshLimits& limits) {
   // fmt's shortest form of a double reads back to the same double.
-  return {kProtocol, fmt::format("{}", limits.max_triangles), fmt::format("{}", limits.max_coordinate),
-          fmt::format("{}", limits.import_memory), file};
+  return {kProtocol, fmt::format("{}", limits.max_triangles),
+          fmt::format("{}", limits.max_coordinate), fmt::format("{}", limits.import_memory), file};
 }
 
 std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* const* argv) {
@@ -324,14 +333,17 @@ std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* co
 
 const std::string& mesh_importer_program() {
   static const std::string program = [] {
-    if (const char* chosen = std::getenv("SNOOKIE_MESH_IMPORTER"); chosen && *chosen) return std::string(chosen);
+    if (const char* chosen = std::getenv("SNOOKIE_MESH_IMPORTER"); chosen && *chosen)
+      return std::string(chosen);
     namespace fs = std::filesystem;
     std::vector<std::string> candidates;
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
       candidates.push_back((self.parent_path() / kImporterName).string());
-      candidates.push_back((self.parent_path() / ".." / "libexec" / "snookie" / kImporterName).lexically_normal().string());
+      candidates.push_back((self.parent_path() / ".." / "libexec" / "snookie" / kImporterName)
+                               .lexically_normal()
+                               .string());
     }
     candidates.emplace_back(kMeshImporterBuilt);
     candidates.emplace_back(kMeshImporterInstalled);
@@ -369,7 +381,8 @@ void MeshStreamWriter::triangle(const std::array<int, 3>& t) {
 
 void MeshStreamWriter::flush() {
   if (!verts_.empty()) send('V', verts_.size() / 3, verts_.data(), verts_.size() * sizeof(float));
-  if (!tris_.empty()) send('T', tris_.size() / 3, tris_.data(), tris_.size() * sizeof(std::int32_t));
+  if (!tris_.empty())
+    send('T', tris_.size() / 3, tris_.data(), tris_.size() * sizeof(std::int32_t));
   verts_.clear();
   tris_.clear();
 }
@@ -397,17 +410,19 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
   return receive(file, limits, pid, fds[0]);
 }
 
-TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits, const std::string& program,
-                               const std::vector<std::string>& args) {
+TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits,
+                               const std::string& program, const std::vector<std::string>& args) {
   const auto fds = open_pipe(file);
   int err = 0;
   const pid_t pid = spawn_importer(program, args, fds[1], err);
   ::close(fds[1]);
   if (pid < 0) {
     ::close(fds[0]);
-    fail(file, fmt::format("cannot start the mesh importer {}: {}; expected the snookie-mesh-import program "
-                           "of this build (the environment variable SNOOKIE_MESH_IMPORTER names it, if set)",
-                           program, std::strerror(err)));
+    fail(file,
+         fmt::format(
+             "cannot start the mesh importer {}: {}; expected the snookie-mesh-import program "
+             "of this build (the environment variable SNOOKIE_MESH_IMPORTER names it, if set)",
+             program, std::strerror(err)));
   }
   return receive(file, limits, pid, fds[0]);
 }

@@ -64,12 +64,13 @@ TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
 // The same with `program` (snookie-mesh-import) started with `args` as the child, streaming
 // into its standard output (serve_import there), its signals at their defaults. Its limits are
 // its own: limits.import_timeout is applied here.
-TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits, const std::string& program,
-                               const std::vector<std::string>& args);
+TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits,
+                               const std::string& program, const std::vector<std::string>& args);
 
 // The child's whole life: runs `import` with the importer's limits, streams what it hands over
 // to `fd`, and leaves through _exit (no atexit handlers, no static destructors).
-[[noreturn]] void serve_import(int fd, const MeshLimits& limits, const std::function<void(MeshStreamWriter&)>& import);
+[[noreturn]] void serve_import(int fd, const MeshLimits& limits,
+                               const std::function<void(MeshStreamWriter&)>& import);
 
 // The arguments import_in_child passes to snookie-mesh-import after the program's name, and
 // their reading there: the protocol's version, the limits the child applies, and the file.

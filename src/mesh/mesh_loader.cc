@@ -30,11 +30,12 @@ using math::Vec3;
 // (indices in range). Vertices are welded afterwards by position alone: assimp's
 // JoinIdenticalVertices also compares normals and texture coordinates, which keeps the corners
 // of a faceted mesh apart and the mesh open.
-constexpr unsigned kFlags = aiProcess_Triangulate | aiProcess_SortByPType |
-                            aiProcess_ValidateDataStructure;
+constexpr unsigned kFlags =
+    aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
 
 void configure(Assimp::Importer& importer) {
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
 }
 
 // A file name's extension or a format hint (".STL", "obj", ...) in lower case, without the dot.
@@ -49,15 +50,16 @@ std::string format_of(const std::string& extension) {
 // An error assimp reported while reading a file with this extension ("obj", ".STL", ...), as
 // the message of the error to throw: its words, and what the file should have been.
 std::string read_failure(std::string why, const std::string& extension) {
-  while (!why.empty() && (why.back() == '.' || why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  while (!why.empty() && (why.back() == '.' || why.back() == '\n' || why.back() == ' '))
+    why.pop_back();
   std::string format = format_of(extension);
   if (format == "gltf" || format == "glb") {
     format = "glTF/GLB";
   } else {
     for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   }
-  return "cannot read the mesh: " + why + "; expected a well-formed " + (format.empty() ? "mesh" : format) +
-         " file with at least one triangle";
+  return "cannot read the mesh: " + why + "; expected a well-formed " +
+         (format.empty() ? "mesh" : format) + " file with at least one triangle";
 }
 
 // Why assimp returned no scene, as the message of the error to throw.
@@ -82,7 +84,8 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   // taken in the other order, so that every part keeps the orientation its file gives it.
   const bool mirrored = to_root.Determinant() < 0;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-    if (node.mMeshes[i] >= scene.mNumMeshes) throw ImportError("a node refers to a mesh that does not exist");
+    if (node.mMeshes[i] >= scene.mNumMeshes)
+      throw ImportError("a node refers to a mesh that does not exist");
     const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
     if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     if (out.triangles() + m.mNumFaces > limits.max_triangles) {
@@ -198,7 +201,9 @@ void refuse_known_hangs(const fs::path& file, const std::string& name) {
 
 // A file assimp would give its STL reader, which reads a binary STL exactly as read_binary_stl
 // does: by its extension.
-bool has_stl_extension(const fs::path& file) { return format_of(file.extension().string()) == "stl"; }
+bool has_stl_extension(const fs::path& file) {
+  return format_of(file.extension().string()) == "stl";
+}
 
 }  // namespace
 
@@ -214,8 +219,9 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
   const std::string name = file.string();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) {
-    fail(name, "cannot open the mesh file (no such file); expected an existing file (a world file's "
-               "paths are relative to the world file)");
+    fail(name,
+         "cannot open the mesh file (no such file); expected an existing file (a world file's "
+         "paths are relative to the world file)");
   }
   if (!std::ifstream(file, std::ios::binary)) {
     fail(name, "cannot open the mesh file for reading; expected a file this user may read");
@@ -228,9 +234,11 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
     }
   }
   const std::string& importer = mesh_importer_program();
-  TriangleMesh mesh = importer.empty() ? import_in_child(name, limits, [&](MeshStreamWriter& out) {
-    import_with_assimp(out, name, limits);
-  }) : import_in_program(name, limits, importer, importer_arguments(name, limits));
+  TriangleMesh mesh =
+      importer.empty()
+          ? import_in_child(name, limits,
+                            [&](MeshStreamWriter& out) { import_with_assimp(out, name, limits); })
+          : import_in_program(name, limits, importer, importer_arguments(name, limits));
   return finish_mesh(std::move(mesh), name, placement, limits);
 }
 
@@ -238,12 +246,13 @@ void serve_mesh_import(int fd, const std::string& file, const MeshLimits& limits
   serve_import(fd, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, file, limits); });
 }
 
-TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
-                                   const std::string& name, const MeshPlacement& placement,
-                                   const MeshLimits& limits) {
+TriangleMesh load_mesh_from_memory(const void* data, std::size_t size,
+                                   const std::string& format_hint, const std::string& name,
+                                   const MeshPlacement& placement, const MeshLimits& limits) {
   if (size == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
   const std::string_view all(static_cast<const char*>(data), size);
-  refuse_known_hangs(all.substr(0, 3) == "ply", all.find("end_header") != std::string_view::npos, name);
+  refuse_known_hangs(all.substr(0, 3) == "ply", all.find("end_header") != std::string_view::npos,
+                     name);
   Assimp::Importer importer;
   configure(importer);
   const aiScene* scene = nullptr;

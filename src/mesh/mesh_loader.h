@@ -14,10 +14,10 @@ namespace snookie::mesh {
 
 // From file coordinates to world coordinates: p_W = position + rotation · (scale ∘ (unit · p)).
 struct MeshPlacement {
-  double unit = 1;                                 // metres per file unit [m]
-  math::Vec3 scale = math::Vec3::Ones();           // per axis, positive [-]
-  math::Quat rotation = math::Quat::Identity();    // R_W,mesh
-  math::Vec3 position = math::Vec3::Zero();        // [m]
+  double unit = 1;                               // metres per file unit [m]
+  math::Vec3 scale = math::Vec3::Ones();         // per axis, positive [-]
+  math::Quat rotation = math::Quat::Identity();  // R_W,mesh
+  math::Vec3 position = math::Vec3::Zero();      // [m]
 };
 
 // Metres per unit for "m", "cm", "mm"; nothing for another name.
@@ -38,8 +38,9 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& p
 // The same from bytes in memory; `format_hint` is the file extension ("stl", "obj", ...),
 // `name` stands for the file in messages. assimp runs in this process (the fuzz target needs
 // its crashes and coverage), so an importer crash here ends the program.
-TriangleMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
-                                   const std::string& name, const MeshPlacement& placement = {},
+TriangleMesh load_mesh_from_memory(const void* data, std::size_t size,
+                                   const std::string& format_hint, const std::string& name,
+                                   const MeshPlacement& placement = {},
                                    const MeshLimits& limits = {});
 
 // snookie-mesh-import's work: reads `file` with assimp and streams its triangles to `fd` as

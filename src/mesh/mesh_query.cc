@@ -88,7 +88,8 @@ struct QueryPoint {
   }
 };
 template <typename Node, typename Oriented>
-unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound, double* d2) {
+unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound,
+                          double* d2) {
   const __m128 zero = _mm_setzero_ps(), cap = _mm_set1_ps(1e18f);
   // The distance beyond an interval [lo, hi] of a coordinate x, less the margin, in [0, cap].
   auto beyond = [&](__m128 x, const float* lo, const float* hi) {
@@ -106,7 +107,8 @@ unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint&
     oriented = _mm_add_ps(oriented, _mm_mul_ps(e, e));
   }
   const __m128 used = _mm_cmple_ps(_mm_load_ps(node.lo[0]), _mm_load_ps(node.hi[0]));
-  const __m128 sum = _mm_mul_ps(_mm_max_ps(box, oriented), _mm_set1_ps(static_cast<float>(kShrink)));
+  const __m128 sum =
+      _mm_mul_ps(_mm_max_ps(box, oriented), _mm_set1_ps(static_cast<float>(kShrink)));
   const __m128d s01 = _mm_cvtps_pd(sum), s23 = _mm_cvtps_pd(_mm_movehl_ps(sum, sum));
   _mm_storeu_pd(d2, s01);
   _mm_storeu_pd(d2 + 2, s23);
@@ -121,7 +123,8 @@ struct QueryPoint {
   QueryPoint(const Vec3& p, double /*scale*/) : q(p) {}
 };
 template <typename Node, typename Oriented>
-unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound, double* d2) {
+unsigned child_distances2(const Node& node, const Oriented& o, const QueryPoint& f, double bound,
+                          double* d2) {
   const Vec3& q = f.q;
   unsigned live = 0;
   for (int i = 0; i < 4; ++i) {
@@ -193,7 +196,8 @@ TrianglePoint closest_point_by_regions(const Vec3& p, const Vec3& a, const Vec3&
   return {a + ab * (vb * denom) + ac * (vc * denom), Feature::kFace, 0};
 }
 
-TrianglePoint closest_point_by_candidates(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+TrianglePoint closest_point_by_candidates(const Vec3& p, const Vec3& a, const Vec3& b,
+                                          const Vec3& c) {
   const Vec3* corners[3] = {&a, &b, &c};
   TrianglePoint best;
   double best2 = kInf;
@@ -206,13 +210,15 @@ TrianglePoint closest_point_by_candidates(const Vec3& p, const Vec3& a, const Ve
     const double d2 = (p - q).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
-      best = t == 0 ? TrianglePoint{from, Feature::kVertex, k}
-                    : t == 1 ? TrianglePoint{to, Feature::kVertex, (k + 1) % 3} : TrianglePoint{q, Feature::kEdge, k};
+      best = t == 0   ? TrianglePoint{from, Feature::kVertex, k}
+             : t == 1 ? TrianglePoint{to, Feature::kVertex, (k + 1) % 3}
+                      : TrianglePoint{q, Feature::kEdge, k};
     }
   }
   const Vec3 n = (b - a).cross(c - a);
   const Vec3 q = p - ((p - a).dot(n) / n.squaredNorm()) * n;
-  const bool inside = n.dot((b - a).cross(q - a)) > 0 && n.dot((c - b).cross(q - b)) > 0 && n.dot((a - c).cross(q - c)) > 0;
+  const bool inside = n.dot((b - a).cross(q - a)) > 0 && n.dot((c - b).cross(q - b)) > 0 &&
+                      n.dot((a - c).cross(q - c)) > 0;
   if (inside && (p - q).squaredNorm() < best2) best = {q, Feature::kFace, 0};
   return best;
 }
@@ -222,13 +228,15 @@ bool is_sliver(const Vec3& a, const Vec3& b, const Vec3& c) {
   return (b - a).cross(c - a).squaredNorm() < 1e-6 * l2 * l2;
 }
 
-TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  return is_sliver(a, b, c) ? closest_point_by_candidates(p, a, b, c) : closest_point_by_regions(p, a, b, c);
+TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                        const Vec3& c) {
+  return is_sliver(a, b, c) ? closest_point_by_candidates(p, a, b, c)
+                            : closest_point_by_regions(p, a, b, c);
 }
 
 struct MeshQuery::BuildItem {
-  Box box;       // the triangle's, relative to center_
-  float c[3];    // the box's centre, which the splits sort by
+  Box box;     // the triangle's, relative to center_
+  float c[3];  // the box's centre, which the splits sort by
   int triangle;
 };
 
@@ -284,7 +292,8 @@ Split split_range(std::vector<Item>& items, int first, int count, const Box& cbo
       b[k].grow(it->box);
       cb[k].grow(it->c);
     }
-    // Sweeps from both ends: the cost of a plane before bin k is A(left)·N(left) + A(right)·N(right).
+    // Sweeps from both ends: the cost of a plane before bin k is A(left)·N(left) +
+    // A(right)·N(right).
     float right_cost[kBins] = {};
     Box acc;
     int m = 0;
@@ -308,7 +317,8 @@ Split split_range(std::vector<Item>& items, int first, int count, const Box& cbo
     // its cost is infinite when the areas overflow the float range (a part wider than about
     // 1e19), and then no plane is taken: the part is halved by count below instead.
     if (best > 0) {
-      out.left = static_cast<int>(std::partition(begin, end, [&](const Item& it) { return bin_of(it) < best; }) - begin);
+      out.left = static_cast<int>(
+          std::partition(begin, end, [&](const Item& it) { return bin_of(it) < best; }) - begin);
       for (int k = 0; k < kBins; ++k) {
         out.box[k < best ? 0 : 1].grow(b[k]);
         out.cbox[k < best ? 0 : 1].grow(cb[k]);
@@ -418,13 +428,15 @@ void MeshQuery::build_bound_grid() {
 }
 
 std::size_t MeshQuery::grid_cell(int x, int y, int z) const {
-  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid_cells_[1]) + static_cast<std::size_t>(y)) *
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(grid_cells_[1]) +
+          static_cast<std::size_t>(y)) *
              static_cast<std::size_t>(grid_cells_[0]) +
          static_cast<std::size_t>(x);
 }
 
 Vec3 MeshQuery::grid_center(int x, int y, int z) const {
-  return bounds_.lo + Vec3((x + 0.5) / grid_scale_[0], (y + 0.5) / grid_scale_[1], (z + 0.5) / grid_scale_[2]);
+  return bounds_.lo +
+         Vec3((x + 0.5) / grid_scale_[0], (y + 0.5) / grid_scale_[1], (z + 0.5) / grid_scale_[2]);
 }
 
 double MeshQuery::distance_bound(const Vec3& p) const {
@@ -440,7 +452,8 @@ double MeshQuery::distance_bound(const Vec3& p) const {
   // p - center_ and a little more, so that rounding cannot put the nearest triangle on or
   // beyond the bound.
   const auto& f = grid_[grid_cell(i[0], i[1], i[2])];
-  const double rounding = 1e-15 * (p.cwiseAbs().maxCoeff() + center_.cwiseAbs().maxCoeff()) + 1e-12 * radius_;
+  const double rounding =
+      1e-15 * (p.cwiseAbs().maxCoeff() + center_.cwiseAbs().maxCoeff()) + 1e-12 * radius_;
   return ((p - center_) - Vec3(f[0], f[1], f[2])).norm() * (1 + 1e-9) + grid_slack_ + rounding;
 }
 
@@ -475,7 +488,8 @@ void MeshQuery::compute_normals() {
   if (m.closed) find_vertex_fans(out);
   auto add_edges = [&](int from, int to, Vec3& sum) {
     const auto [first, last] = out.between(from, to);
-    for (int h = first; h < last; ++h) sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
+    for (int h = first; h < last; ++h)
+      sum += face_normal_[static_cast<std::size_t>(out.tri[static_cast<std::size_t>(h)])];
   };
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
@@ -486,7 +500,8 @@ void MeshQuery::compute_normals() {
       add_edges(std::max(i, j), std::min(i, j), s);
       // Folded-over faces of an open mesh can cancel; the face's own normal is then as good.
       edge_normal_[static_cast<std::size_t>(t)][k] =
-          s.squaredNorm() > 1e-24 ? Vec3(s.normalized()) : face_normal_[static_cast<std::size_t>(t)];
+          s.squaredNorm() > 1e-24 ? Vec3(s.normalized())
+                                  : face_normal_[static_cast<std::size_t>(t)];
     }
   }
 }
@@ -496,7 +511,9 @@ void MeshQuery::compute_normals() {
 // normals can cancel in the vertex's sum. Such a vertex keeps each fan's angle-weighted normal.
 void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
   const TriangleMesh& m = *mesh_;
-  auto corner_of = [](const std::array<int, 3>& tri, int v) { return tri[0] == v ? 0 : tri[1] == v ? 1 : 2; };
+  auto corner_of = [](const std::array<int, 3>& tri, int v) {
+    return tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+  };
   std::vector<int> parent, fan;
   for (std::size_t v = 0; v + 1 < out.start.size(); ++v) {
     const int first = out.start[v], degree = out.start[v + 1] - first;
@@ -505,7 +522,8 @@ void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
     for (int i = 0; i < degree; ++i) parent[static_cast<std::size_t>(i)] = i;
     auto root = [&](int i) {
       while (parent[static_cast<std::size_t>(i)] != i) {
-        i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+        i = parent[static_cast<std::size_t>(i)] =
+            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
       }
       return i;
     };
@@ -517,9 +535,12 @@ void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
       for (int r = rf; r < rl; ++r) {
         const int t = out.tri[static_cast<std::size_t>(r)];
         const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-        const auto [hf, hl] = out.between(static_cast<int>(v), tri[static_cast<std::size_t>((corner_of(tri, static_cast<int>(v)) + 1) % 3)]);
+        const auto [hf, hl] = out.between(
+            static_cast<int>(v),
+            tri[static_cast<std::size_t>((corner_of(tri, static_cast<int>(v)) + 1) % 3)]);
         for (int h = hf; h < hl; ++h) {
-          if (out.tri[static_cast<std::size_t>(h)] == t) parent[static_cast<std::size_t>(root(i))] = root(h - first);
+          if (out.tri[static_cast<std::size_t>(h)] == t)
+            parent[static_cast<std::size_t>(root(i))] = root(h - first);
         }
       }
     }
@@ -535,7 +556,9 @@ void MeshQuery::find_vertex_fans(const OutgoingEdges& out) {
       const auto& tri = m.triangles[t];
       const int k = corner_of(tri, static_cast<int>(v));
       normals[static_cast<std::size_t>(fan[static_cast<std::size_t>(r)])] +=
-          corner_angle(corner(m, tri, k), corner(m, tri, (k + 1) % 3), corner(m, tri, (k + 2) % 3)) * face_normal_[t];
+          corner_angle(corner(m, tri, k), corner(m, tri, (k + 1) % 3),
+                       corner(m, tri, (k + 2) % 3)) *
+          face_normal_[t];
     }
     if (normals.size() < 2) continue;
     for (Vec3& n : normals) n.normalize();
@@ -569,7 +592,8 @@ void MeshQuery::build_tree() {
   items.resize(m.triangles.size());
   for (int t = 0; t < n; ++t) {
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-    const Vec3 a = (corner(m, tri, 0) - center_) * box_scale_, b = (corner(m, tri, 1) - center_) * box_scale_,
+    const Vec3 a = (corner(m, tri, 0) - center_) * box_scale_,
+               b = (corner(m, tri, 1) - center_) * box_scale_,
                c = (corner(m, tri, 2) - center_) * box_scale_;
     const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
     BuildItem& it = items[static_cast<std::size_t>(t)];
@@ -592,7 +616,8 @@ void MeshQuery::build_tree() {
     Range parts[4];
     const int nr = split_node(items, whole, parts);
     int split = nr, in_first = 0;
-    for (int i = 0; i < nr && 2 * (in_first + parts[i].count) <= n; ++i) in_first += parts[i].count, split = i + 1;
+    for (int i = 0; i < nr && 2 * (in_first + parts[i].count) <= n; ++i)
+      in_first += parts[i].count, split = i + 1;
     split = std::clamp(split, 1, nr);
     int child[4] = {0, 0, 0, 0};
     // Index 0 stays unused, so that a node of the second array never has the code 0.
@@ -601,7 +626,8 @@ void MeshQuery::build_tree() {
     int later_levels = 0;
     auto build_later = [&] {
       for (int i = split; i < nr; ++i) {
-        child[i] = parts[i].count == 1 ? ~parts[i].first : build(later, later_levels, items, parts[i], 1);
+        child[i] =
+            parts[i].count == 1 ? ~parts[i].first : build(later, later_levels, items, parts[i], 1);
       }
     };
     std::future<void> second;
@@ -635,8 +661,9 @@ void MeshQuery::build_tree() {
   for (int s = 0; s < n; ++s) {
     const int t = items[static_cast<std::size_t>(s)].triangle;
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-    tris_[static_cast<std::size_t>(s)] = {corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2), t,
-                                          is_sliver(corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2))};
+    tris_[static_cast<std::size_t>(s)] = {
+        corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2), t,
+        is_sliver(corner(m, tri, 0), corner(m, tri, 1), corner(m, tri, 2))};
     slot_of_[static_cast<std::size_t>(t)] = s;
   }
 }
@@ -783,7 +810,8 @@ int MeshQuery::split_node(std::vector<BuildItem>& items, const Range& whole, Ran
     }
     if (widest < 0) break;
     const Range r = parts[widest];
-    const Split sp = split_range<BuildItem, Split, Box>(items, r.first, r.count, r.cbox, r.depth >= kSahDepth);
+    const Split sp =
+        split_range<BuildItem, Split, Box>(items, r.first, r.count, r.cbox, r.depth >= kSahDepth);
     parts[widest] = {r.first, sp.left, r.depth + 1, sp.box[0], sp.cbox[0]};
     parts[nr++] = {r.first + sp.left, r.count - sp.left, r.depth + 1, sp.box[1], sp.cbox[1]};
   }
@@ -815,7 +843,8 @@ int MeshQuery::build(std::vector<Node>& nodes, int& levels, std::vector<BuildIte
   const int nr = split_node(items, range, parts);
   int child[4] = {0, 0, 0, 0};
   for (int i = 0; i < nr; ++i) {
-    child[i] = parts[i].count == 1 ? ~parts[i].first : build(nodes, levels, items, parts[i], level + 1);
+    child[i] =
+        parts[i].count == 1 ? ~parts[i].first : build(nodes, levels, items, parts[i], level + 1);
   }
   fill(nodes[static_cast<std::size_t>(index)], parts, nr, child);
   return index;
@@ -834,7 +863,8 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
     if (tp.feature == Feature::kEdge) {
       pseudo = edge_normal_[ti][static_cast<std::size_t>(tp.index)];
     } else if (tp.feature == Feature::kVertex) {
-      pseudo = vertex_normal_[static_cast<std::size_t>(mesh_->triangles[ti][static_cast<std::size_t>(tp.index)])];
+      pseudo = vertex_normal_[static_cast<std::size_t>(
+          mesh_->triangles[ti][static_cast<std::size_t>(tp.index)])];
     }
     // Where parts meet at this vertex only, p is inside when inside any of them.
     bool inward = diff.dot(pseudo) < 0;
@@ -842,7 +872,8 @@ NearestPoint MeshQuery::finish(const Vec3& p, int slot, const TrianglePoint& tp)
       const auto fans = fan_normals_.find(mesh_->triangles[ti][static_cast<std::size_t>(tp.index)]);
       if (fans != fan_normals_.end()) {
         pseudo = fans->second.front();
-        inward = std::any_of(fans->second.begin(), fans->second.end(), [&](const Vec3& f) { return diff.dot(f) < 0; });
+        inward = std::any_of(fans->second.begin(), fans->second.end(),
+                             [&](const Vec3& f) { return diff.dot(f) < 0; });
       }
     }
     // Beyond the bounding sphere a point is outside whatever the rounding: there, squared
@@ -865,10 +896,10 @@ std::size_t MeshQuery::fan_bytes() const {
 }
 
 std::size_t MeshQuery::memory_bytes() const {
-  return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) + tris_.size() * sizeof(Tri) +
-         slot_of_.size() * sizeof(int) + face_normal_.size() * sizeof(Vec3) +
-         edge_normal_.size() * sizeof(edge_normal_[0]) + vertex_normal_.size() * sizeof(Vec3) +
-         fan_bytes() + grid_.size() * sizeof(grid_[0]);
+  return nodes_.size() * sizeof(Node) + oriented_.size() * sizeof(Oriented) +
+         tris_.size() * sizeof(Tri) + slot_of_.size() * sizeof(int) +
+         face_normal_.size() * sizeof(Vec3) + edge_normal_.size() * sizeof(edge_normal_[0]) +
+         vertex_normal_.size() * sizeof(Vec3) + fan_bytes() + grid_.size() * sizeof(grid_[0]);
 }
 
 NearestPoint MeshQuery::nearest(const Vec3& p) const { return nearest(p, -1); }
@@ -966,7 +997,8 @@ NearestPoint MeshQuery::nearest(const Vec3& p, int hint_triangle) const {
   return finish(p, best_slot, best);
 }
 
-MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Vec3& p1, int hint_triangle) const {
+MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Vec3& p1,
+                                                        int hint_triangle) const {
   double best2 = kInf;
   double box_best2 = kInf;  // best2 in the boxes' units
   int best_slot = -1;
@@ -974,7 +1006,8 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
   auto try_slot = [&](int s) {
     const Tri& tri = tris_[static_cast<std::size_t>(s)];
     const SegmentTrianglePoint sp = closest_segment_triangle(p0, p1, tri.a, tri.b, tri.c);
-    if (sp.distance2 < best2) best2 = sp.distance2, box_best2 = best2 * box_scale2_, best_slot = s, best = sp;
+    if (sp.distance2 < best2)
+      best2 = sp.distance2, box_best2 = best2 * box_scale2_, best_slot = s, best = sp;
   };
   if (hint_triangle >= 0 && static_cast<std::size_t>(hint_triangle) < slot_of_.size()) {
     try_slot(slot_of_[static_cast<std::size_t>(hint_triangle)]);
@@ -988,7 +1021,8 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
   // below this margin, taken off each box distance so that it stays a lower bound.
   const Vec3 q0 = (p0 - center_) * box_scale_, q1 = (p1 - center_) * box_scale_;
   const double margin = (1e-12 * (radius_ + (p0 - center_).norm() + (p1 - center_).norm()) +
-                         std::ldexp(center_.lpNorm<1>(), -50)) * box_scale_;
+                         std::ldexp(center_.lpNorm<1>(), -50)) *
+                        box_scale_;
   const Vec3 seg_lo = q0.cwiseMin(q1), seg_hi = q0.cwiseMax(q1);
   auto walk = [&] {
     struct Entry {
@@ -1009,7 +1043,8 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
       const Oriented& o = oriented_[static_cast<std::size_t>(e.code)];
       const int base = top;
       for (int i = 0; i < 4; ++i) {
-        const Vec3 lo(node.lo[0][i], node.lo[1][i], node.lo[2][i]), hi(node.hi[0][i], node.hi[1][i], node.hi[2][i]);
+        const Vec3 lo(node.lo[0][i], node.lo[1][i], node.lo[2][i]),
+            hi(node.hi[0][i], node.hi[1][i], node.hi[2][i]);
         if (!(lo.x() <= hi.x())) continue;  // an unused slot
         // The gap between the box and the segment's box first: cheap, and it settles most.
         const Vec3 gap = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0);
@@ -1024,7 +1059,8 @@ MeshQuery::SegmentNearest MeshQuery::nearest_to_segment(const Vec3& p0, const Ve
           for (int j = 0; j < 3; ++j) axes(k, j) = o.axis[k][j][i];
         }
         const Vec3 olo(o.lo[0][i], o.lo[1][i], o.lo[2][i]), ohi(o.hi[0][i], o.hi[1][i], o.hi[2][i]);
-        const double od = std::sqrt(segment_box_distance2(axes * q0, axes * q1, olo, ohi)) * (1 - 1e-6) - margin;
+        const double od =
+            std::sqrt(segment_box_distance2(axes * q0, axes * q1, olo, ohi)) * (1 - 1e-6) - margin;
         d = std::max(d, od);
         if (d * d >= box_best2) continue;
         int j = top++;
@@ -1048,7 +1084,9 @@ double smallest_distance2_brute_force(const TriangleMesh& mesh, const Vec3& p, i
   double best2 = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
-    const double d2 = (p - closest_point_on_triangle(p, corner(mesh, t, 0), corner(mesh, t, 1), corner(mesh, t, 2)).point)
+    const double d2 = (p - closest_point_on_triangle(p, corner(mesh, t, 0), corner(mesh, t, 1),
+                                                     corner(mesh, t, 2))
+                               .point)
                           .squaredNorm();
     if (d2 < best2) {
       best2 = d2;

@@ -23,7 +23,7 @@
 namespace snookie::mesh {
 
 struct NearestPoint {
-  math::Vec3 point = math::Vec3::Zero();    // nearest point on the surface [m]
+  math::Vec3 point = math::Vec3::Zero();  // nearest point on the surface [m]
   // Closed mesh: outward unit normal (from the surface towards the query point outside, away
   // from it inside). Open mesh: the unit normal facing the query point. [-]
   math::Vec3 normal = math::Vec3::UnitX();
@@ -47,10 +47,10 @@ TrianglePoint closest_point_on_triangle(const math::Vec3& p, const math::Vec3& a
 // catastrophically on a sliver (a point on a triangle 1 long and 1e-9 wide came out 0.048 from
 // it); the candidates (the nearest point of each edge, and the projection onto the plane where
 // it falls inside) are each computed without cancellation, and the nearest is taken.
-TrianglePoint closest_point_by_regions(const math::Vec3& p, const math::Vec3& a, const math::Vec3& b,
-                                       const math::Vec3& c);
-TrianglePoint closest_point_by_candidates(const math::Vec3& p, const math::Vec3& a, const math::Vec3& b,
-                                          const math::Vec3& c);
+TrianglePoint closest_point_by_regions(const math::Vec3& p, const math::Vec3& a,
+                                       const math::Vec3& b, const math::Vec3& c);
+TrianglePoint closest_point_by_candidates(const math::Vec3& p, const math::Vec3& a,
+                                          const math::Vec3& b, const math::Vec3& c);
 // A sliver: its height over its longest edge is below 1e-3 (|(b - a) × (c - a)|² < 1e-6 L⁴),
 // where the regions' relative rounding (about 1e-16 / (h/L)²) could start to show.
 bool is_sliver(const math::Vec3& a, const math::Vec3& b, const math::Vec3& c);
@@ -80,7 +80,8 @@ class MeshQuery {
     double s = 0;
     NearestPoint surface;
   };
-  SegmentNearest nearest_to_segment(const math::Vec3& p0, const math::Vec3& p1, int hint_triangle = -1) const;
+  SegmentNearest nearest_to_segment(const math::Vec3& p0, const math::Vec3& p1,
+                                    int hint_triangle = -1) const;
 
   // An upper bound on the unsigned distance from p to the surface [m], in constant time from a
   // coarse grid over the mesh's box (about a cell per four triangles, at most 32 768): each
@@ -150,10 +151,10 @@ class MeshQuery {
   NearestPoint finish(const math::Vec3& p, int slot, const TrianglePoint& tp) const;
 
   std::shared_ptr<const TriangleMesh> mesh_;
-  std::vector<Node> nodes_;      // nodes_[0] is the root
+  std::vector<Node> nodes_;         // nodes_[0] is the root
   std::vector<Oriented> oriented_;  // per node
-  std::vector<Tri> tris_;        // triangles in slot (tree) order
-  std::vector<int> slot_of_;     // triangle index -> slot
+  std::vector<Tri> tris_;           // triangles in slot (tree) order
+  std::vector<int> slot_of_;        // triangle index -> slot
   // Pseudo-normals, per triangle index: face, then edges 0..2; per vertex.
   std::vector<math::Vec3> face_normal_;
   std::vector<std::array<math::Vec3, 3>> edge_normal_;
@@ -186,6 +187,7 @@ class MeshQuery {
 NearestPoint nearest_brute_force(const TriangleMesh& mesh, const math::Vec3& p);
 // Its unsigned part alone: the smallest squared distance from p over every triangle [m²], the
 // same number (to the bit) whichever triangle attains it; `triangle` gets the first that does.
-double smallest_distance2_brute_force(const TriangleMesh& mesh, const math::Vec3& p, int* triangle = nullptr);
+double smallest_distance2_brute_force(const TriangleMesh& mesh, const math::Vec3& p,
+                                      int* triangle = nullptr);
 
 }  // namespace snookie::mesh

@@ -43,8 +43,10 @@ void put_float(std::string& buf, double v) {
 void write_obj(const TriangleMesh& mesh, const std::filesystem::path& file) {
   std::ofstream out = open(file);
   out << "# " << (mesh.name.empty() ? "mesh" : mesh.name) << "\n";
-  for (const Vec3& v : mesh.vertices) out << fmt::format("v {:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
-  for (const auto& t : mesh.triangles) out << fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+  for (const Vec3& v : mesh.vertices)
+    out << fmt::format("v {:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
+  for (const auto& t : mesh.triangles)
+    out << fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
   check(out, file);
 }
 
@@ -76,7 +78,8 @@ void write_stl(const TriangleMesh& mesh, const std::filesystem::path& file, bool
   out << "solid " << name << "\n";
   for (const auto& t : mesh.triangles) {
     const Vec3 nn = face_normal(mesh, t);
-    out << fmt::format("  facet normal {:.17g} {:.17g} {:.17g}\n    outer loop\n", nn.x(), nn.y(), nn.z());
+    out << fmt::format("  facet normal {:.17g} {:.17g} {:.17g}\n    outer loop\n", nn.x(), nn.y(),
+                       nn.z());
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = corner(mesh, t, k);
       out << fmt::format("      vertex {:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
@@ -93,7 +96,8 @@ void write_ply(const TriangleMesh& mesh, const std::filesystem::path& file) {
       << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\n"
       << "property double z\nelement face " << mesh.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Vec3& v : mesh.vertices) out << fmt::format("{:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
+  for (const Vec3& v : mesh.vertices)
+    out << fmt::format("{:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
   for (const auto& t : mesh.triangles) out << fmt::format("3 {} {} {}\n", t[0], t[1], t[2]);
   check(out, file);
 }
@@ -101,7 +105,8 @@ void write_ply(const TriangleMesh& mesh, const std::filesystem::path& file) {
 void write_off(const TriangleMesh& mesh, const std::filesystem::path& file) {
   std::ofstream out = open(file);
   out << "OFF\n" << mesh.vertices.size() << " " << mesh.triangles.size() << " 0\n";
-  for (const Vec3& v : mesh.vertices) out << fmt::format("{:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
+  for (const Vec3& v : mesh.vertices)
+    out << fmt::format("{:.17g} {:.17g} {:.17g}\n", v.x(), v.y(), v.z());
   for (const auto& t : mesh.triangles) out << fmt::format("3 {} {} {}\n", t[0], t[1], t[2]);
   check(out, file);
 }

@@ -53,7 +53,8 @@ struct RayWinding::Grid {
   int cell_v(double x) const { return cell(x, lo_v, inv_v, side); }
 };
 
-RayWinding::RayWinding(const TriangleMesh& mesh, std::vector<int> tris) : mesh_(mesh), tris_(std::move(tris)) {}
+RayWinding::RayWinding(const TriangleMesh& mesh, std::vector<int> tris)
+    : mesh_(mesh), tris_(std::move(tris)) {}
 RayWinding::~RayWinding() = default;
 
 const RayWinding::Grid& RayWinding::grid(int axis) const {
@@ -63,7 +64,8 @@ const RayWinding::Grid& RayWinding::grid(int axis) const {
   g->u = (axis + 1) % 3, g->v = (axis + 2) % 3;
   const auto& V = mesh_.vertices;
   const auto corner = [&](int k, int c) -> const Vec3& {
-    return V[static_cast<std::size_t>(mesh_.triangles[static_cast<std::size_t>(tris_[static_cast<std::size_t>(k)])][static_cast<std::size_t>(c)])];
+    return V[static_cast<std::size_t>(mesh_.triangles[static_cast<std::size_t>(
+        tris_[static_cast<std::size_t>(k)])][static_cast<std::size_t>(c)])];
   };
   const int n = static_cast<int>(tris_.size());
   g->lo_u = g->lo_v = std::numeric_limits<double>::infinity();
@@ -79,8 +81,10 @@ const RayWinding::Grid& RayWinding::grid(int axis) const {
   // entries per triangle (long triangles over many cells).
   auto cells_of = [&](int k, int& u0, int& u1, int& v0, int& v1) {
     const Vec3 &a = corner(k, 0), &b = corner(k, 1), &c = corner(k, 2);
-    u0 = g->cell_u(std::min({a[g->u], b[g->u], c[g->u]})), u1 = g->cell_u(std::max({a[g->u], b[g->u], c[g->u]}));
-    v0 = g->cell_v(std::min({a[g->v], b[g->v], c[g->v]})), v1 = g->cell_v(std::max({a[g->v], b[g->v], c[g->v]}));
+    u0 = g->cell_u(std::min({a[g->u], b[g->u], c[g->u]})),
+    u1 = g->cell_u(std::max({a[g->u], b[g->u], c[g->u]}));
+    v0 = g->cell_v(std::min({a[g->v], b[g->v], c[g->v]})),
+    v1 = g->cell_v(std::max({a[g->v], b[g->v], c[g->v]}));
   };
   for (g->side = std::clamp(static_cast<int>(std::ceil(std::sqrt(n))), 1, 2048);; g->side /= 2) {
     g->inv_u = g->hi_u > g->lo_u ? g->side / (g->hi_u - g->lo_u) : 0;
@@ -108,9 +112,12 @@ const RayWinding::Grid& RayWinding::grid(int axis) const {
       cells_of(k, u0, u1, v0, v1);
       for (int cu = u0; cu <= u1; ++cu) {
         for (int cv = v0; cv <= v1; ++cv) {
-          const auto c = static_cast<std::size_t>(cu) * static_cast<std::size_t>(g->side) + static_cast<std::size_t>(cv);
-          if (pass == 0) ++g->start[c + 1];
-          else g->entries[static_cast<std::size_t>(fill[c]++)] = k;
+          const auto c = static_cast<std::size_t>(cu) * static_cast<std::size_t>(g->side) +
+                         static_cast<std::size_t>(cv);
+          if (pass == 0)
+            ++g->start[c + 1];
+          else
+            g->entries[static_cast<std::size_t>(fill[c]++)] = k;
         }
       }
     }
@@ -129,7 +136,8 @@ std::optional<int> RayWinding::along(int axis, const Vec3& p) const {
   const auto& V = mesh_.vertices;
   int winding = 0;
   for (int e = g.start[cell]; e < g.start[cell + 1]; ++e) {
-    const auto& t = mesh_.triangles[static_cast<std::size_t>(tris_[static_cast<std::size_t>(g.entries[static_cast<std::size_t>(e)])])];
+    const auto& t = mesh_.triangles[static_cast<std::size_t>(
+        tris_[static_cast<std::size_t>(g.entries[static_cast<std::size_t>(e)])])];
     const Vec3 &a = V[static_cast<std::size_t>(t[0])], &b = V[static_cast<std::size_t>(t[1])],
                &c = V[static_cast<std::size_t>(t[2])];
     if (pu < std::min({a[u], b[u], c[u]}) || pu > std::max({a[u], b[u], c[u]}) ||
@@ -140,7 +148,8 @@ std::optional<int> RayWinding::along(int axis, const Vec3& p) const {
     const Side wa = side(V, t[1], t[2], u, v, pu, pv), wb = side(V, t[2], t[0], u, v, pu, pv),
                wc = side(V, t[0], t[1], u, v, pu, pv);
     const int sa = wa.sign(), sb = wb.sign(), sc = wc.sign();
-    if ((sa != 0 && sb != 0 && sa != sb) || (sb != 0 && sc != 0 && sb != sc) || (sa != 0 && sc != 0 && sa != sc)) {
+    if ((sa != 0 && sb != 0 && sa != sb) || (sb != 0 && sc != 0 && sb != sc) ||
+        (sa != 0 && sc != 0 && sa != sc)) {
       continue;  // certainly outside the triangle's projection
     }
     if (sa == 0 || sb == 0 || sc == 0) return std::nullopt;  // on or within rounding of an edge

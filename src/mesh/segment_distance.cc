@@ -12,7 +12,8 @@ using math::Vec3;
 // Closest points of segments p0 + s d1 and q0 + t d2 (s, t in [0, 1]); d2 is not zero (a
 // triangle's edge). Returns s and t; the classic derivation (Ericson, Real-Time Collision
 // Detection, 5.1.9): the closest points of the two lines, clamped to the segments in turn.
-std::array<double, 2> closest_segment_segment(const Vec3& p0, const Vec3& d1, const Vec3& q0, const Vec3& d2) {
+std::array<double, 2> closest_segment_segment(const Vec3& p0, const Vec3& d1, const Vec3& q0,
+                                              const Vec3& d2) {
   const Vec3 r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   if (a == 0) return {0.0, std::clamp(f / e, 0.0, 1.0)};
@@ -31,8 +32,8 @@ std::array<double, 2> closest_segment_segment(const Vec3& p0, const Vec3& d1, co
 
 }  // namespace
 
-SegmentTrianglePoint closest_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b,
-                                              const Vec3& c) {
+SegmentTrianglePoint closest_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a,
+                                              const Vec3& b, const Vec3& c) {
   const Vec3 d = p1 - p0;
   SegmentTrianglePoint best;
   best.distance2 = std::numeric_limits<double>::infinity();
@@ -49,7 +50,8 @@ SegmentTrianglePoint closest_segment_triangle(const Vec3& p0, const Vec3& p1, co
     if (h0 != h1) {
       const double s = h0 / (h0 - h1);
       const Vec3 x = p0 + s * d;
-      if (n.dot((b - a).cross(x - a)) >= 0 && n.dot((c - b).cross(x - b)) >= 0 && n.dot((a - c).cross(x - c)) >= 0) {
+      if (n.dot((b - a).cross(x - a)) >= 0 && n.dot((c - b).cross(x - b)) >= 0 &&
+          n.dot((a - c).cross(x - c)) >= 0) {
         best = {s, closest_point_on_triangle(x, a, b, c), 0.0};
         best.on_triangle.point = x;
         return best;
@@ -69,7 +71,8 @@ SegmentTrianglePoint closest_segment_triangle(const Vec3& p0, const Vec3& p1, co
   return best;
 }
 
-double segment_box_distance2(const Vec3& p0, const Vec3& p1, const Vec3& lo, const Vec3& hi, double* s_at) {
+double segment_box_distance2(const Vec3& p0, const Vec3& p1, const Vec3& lo, const Vec3& hi,
+                             double* s_at) {
   const Vec3 d = p1 - p0;
   // The parameters where the segment crosses a face's plane, between 0 and 1.
   std::array<double, 8> cuts{};

@@ -14,12 +14,13 @@ TriangleMesh icosphere(double radius, int subdivisions) {
   TriangleMesh m;
   m.name = "icosphere";
   const double t = (1 + std::sqrt(5.0)) / 2;  // golden ratio: the icosahedron's corners
-  m.vertices = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+  m.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (Vec3& v : m.vertices) v.normalize();
-  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int level = 0; level < subdivisions; ++level) {
     std::unordered_map<std::uint64_t, int> midpoint;
     auto mid = [&](int a, int b) {
@@ -27,7 +28,9 @@ TriangleMesh icosphere(double radius, int subdivisions) {
                                 static_cast<std::uint32_t>(std::max(a, b));
       const auto [it, inserted] = midpoint.try_emplace(key, static_cast<int>(m.vertices.size()));
       if (inserted) {
-        m.vertices.push_back((m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]).normalized());
+        m.vertices.push_back(
+            (m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)])
+                .normalized());
       }
       return it->second;
     };
@@ -50,11 +53,13 @@ TriangleMesh icosphere(double radius, int subdivisions) {
 SphereDeparture sphere_departure(const TriangleMesh& mesh, double radius) {
   SphereDeparture d;
   for (const auto& t : mesh.triangles) {
-    const Vec3 &a = mesh.vertices[static_cast<std::size_t>(t[0])], &b = mesh.vertices[static_cast<std::size_t>(t[1])],
+    const Vec3 &a = mesh.vertices[static_cast<std::size_t>(t[0])],
+               &b = mesh.vertices[static_cast<std::size_t>(t[1])],
                &c = mesh.vertices[static_cast<std::size_t>(t[2])];
     const Vec3 n = (b - a).cross(c - a).normalized();
     d.gap = std::max(d.gap, radius - n.dot(a));
-    for (const Vec3* v : {&a, &b, &c}) d.spread = std::max(d.spread, std::acos(std::min(1.0, n.dot(v->normalized()))));
+    for (const Vec3* v : {&a, &b, &c})
+      d.spread = std::max(d.spread, std::acos(std::min(1.0, n.dot(v->normalized()))));
   }
   return d;
 }
@@ -63,7 +68,8 @@ TriangleMesh box_mesh(const Vec3& h) {
   TriangleMesh m;
   m.name = "box";
   for (int i = 0; i < 8; ++i) {
-    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
+                            (i & 4) ? h.z() : -h.z());
   }
   // Two triangles per face, counter-clockwise seen from outside.
   m.triangles = {{0, 2, 3}, {0, 3, 1},   // -z

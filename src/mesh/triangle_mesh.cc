@@ -74,7 +74,8 @@ std::size_t weld_vertices(TriangleMesh& mesh) {
     const VertexKey key = key_of(v);
     std::size_t mask = table.size() - 1;
     std::size_t h = hash(key) & mask;
-    while (table[h] >= 0 && !(key_of(kept[static_cast<std::size_t>(table[h])]) == key)) h = (h + 1) & mask;
+    while (table[h] >= 0 && !(key_of(kept[static_cast<std::size_t>(table[h])]) == key))
+      h = (h + 1) & mask;
     if (table[h] < 0) {
       if (2 * (kept.size() + 1) > table.size()) {
         // Half full: the kept vertices, which are all distinct, go into a table twice the size.
@@ -99,7 +100,8 @@ std::size_t weld_vertices(TriangleMesh& mesh) {
   const std::size_t merged = n - kept.size();
   for (auto& t : mesh.triangles) {
     for (int& k : t) {
-      if (k >= 0 && static_cast<std::size_t>(k) < remap.size()) k = remap[static_cast<std::size_t>(k)];
+      if (k >= 0 && static_cast<std::size_t>(k) < remap.size())
+        k = remap[static_cast<std::size_t>(k)];
     }
   }
   mesh.vertices = std::move(kept);
@@ -113,7 +115,8 @@ std::size_t drop_degenerate_triangles(TriangleMesh& mesh) {
     const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
     const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
     const Vec3& c = mesh.vertices[static_cast<std::size_t>(t[2])];
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    const double longest =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     return !((b - a).cross(c - a).norm() > kDegenerateRatio * longest);
   });
   return before - mesh.triangles.size();
@@ -146,11 +149,13 @@ OutgoingEdges outgoing_edges(const TriangleMesh& mesh) {
   // Each vertex's edges by (end, tri), sorted as pairs.
   std::vector<std::pair<int, int>> edges;
   for (std::size_t v = 0; v < nv; ++v) {
-    const auto first = static_cast<std::size_t>(e.start[v]), last = static_cast<std::size_t>(e.start[v + 1]);
+    const auto first = static_cast<std::size_t>(e.start[v]),
+               last = static_cast<std::size_t>(e.start[v + 1]);
     edges.clear();
     for (std::size_t h = first; h < last; ++h) edges.emplace_back(e.end[h], e.tri[h]);
     std::sort(edges.begin(), edges.end());
-    for (std::size_t h = first; h < last; ++h) e.end[h] = edges[h - first].first, e.tri[h] = edges[h - first].second;
+    for (std::size_t h = first; h < last; ++h)
+      e.end[h] = edges[h - first].first, e.tri[h] = edges[h - first].second;
   }
   return e;
 }
@@ -250,7 +255,8 @@ std::vector<Part> parts_of(const TriangleMesh& mesh, const OutgoingEdges& e) {
   for (std::size_t t = 0; t < nt; ++t) parent[t] = static_cast<int>(t);
   auto root = [&](int t) {
     while (parent[static_cast<std::size_t>(t)] != t) {
-      t = parent[static_cast<std::size_t>(t)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(t)])];
+      t = parent[static_cast<std::size_t>(t)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(t)])];
     }
     return t;
   };
@@ -258,7 +264,8 @@ std::vector<Part> parts_of(const TriangleMesh& mesh, const OutgoingEdges& e) {
     for (int h = e.start[v]; h < e.start[v + 1]; ++h) {
       const auto [first, last] = e.between(e.end[static_cast<std::size_t>(h)], static_cast<int>(v));
       for (int r = first; r < last; ++r) {
-        const int a = root(e.tri[static_cast<std::size_t>(h)]), b = root(e.tri[static_cast<std::size_t>(r)]);
+        const int a = root(e.tri[static_cast<std::size_t>(h)]),
+                  b = root(e.tri[static_cast<std::size_t>(r)]);
         if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
     }
@@ -329,10 +336,11 @@ class PartBoxTree {
     (chi - clo).maxCoeff(&axis);
     const std::size_t mid = begin + (end - begin) / 2;
     const auto first = order_.begin();
-    std::nth_element(first + static_cast<std::ptrdiff_t>(begin), first + static_cast<std::ptrdiff_t>(mid),
-                     first + static_cast<std::ptrdiff_t>(end), [&](std::size_t x, std::size_t y) {
-                       return parts_[x].lo[axis] + parts_[x].hi[axis] < parts_[y].lo[axis] + parts_[y].hi[axis];
-                     });
+    std::nth_element(
+        first + static_cast<std::ptrdiff_t>(begin), first + static_cast<std::ptrdiff_t>(mid),
+        first + static_cast<std::ptrdiff_t>(end), [&](std::size_t x, std::size_t y) {
+          return parts_[x].lo[axis] + parts_[x].hi[axis] < parts_[y].lo[axis] + parts_[y].hi[axis];
+        });
     // The two children side by side, so that a node names only the first.
     const std::size_t left = nodes_.size();
     nodes_.resize(left + 2);
@@ -357,7 +365,8 @@ void classify(TriangleMesh& mesh) {
   std::vector<Part> parts = parts_of(mesh, e);
   for (Part& part : parts) {
     // Tetrahedra from a corner of the part keep the sum well conditioned far from the origin.
-    const Vec3 o = mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(part.tris[0])][0])];
+    const Vec3 o = mesh.vertices[static_cast<std::size_t>(
+        mesh.triangles[static_cast<std::size_t>(part.tris[0])][0])];
     part.lo = part.hi = o;
     double six_v = 0, magnitude = 0;
     for (const int t : part.tris) {
@@ -391,7 +400,8 @@ void classify(TriangleMesh& mesh) {
       std::vector<Vec3> probes;
       const std::size_t n = inner.tris.size(), step = std::max<std::size_t>(1, n / 8);
       for (std::size_t k = 0; k < n && probes.size() < 8; k += step) {
-        probes.push_back(mesh.vertices[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(inner.tris[k])][k % 3])]);
+        probes.push_back(mesh.vertices[static_cast<std::size_t>(
+            mesh.triangles[static_cast<std::size_t>(inner.tris[k])][k % 3])]);
       }
       boxes.holding(inner.lo, inner.hi, [&](std::size_t j) {
         if (j == i) return;
@@ -408,7 +418,9 @@ void classify(TriangleMesh& mesh) {
   for (const Part& part : parts) {
     const bool outwards = part.depth % 2 == 0;
     if ((part.volume > 0) == outwards) continue;
-    for (const int t : part.tris) std::swap(mesh.triangles[static_cast<std::size_t>(t)][1], mesh.triangles[static_cast<std::size_t>(t)][2]);
+    for (const int t : part.tris)
+      std::swap(mesh.triangles[static_cast<std::size_t>(t)][1],
+                mesh.triangles[static_cast<std::size_t>(t)][2]);
   }
 }
 
@@ -432,14 +444,16 @@ void validate(const TriangleMesh& mesh, const MeshLimits& limits) {
     }
     if (v.cwiseAbs().maxCoeff() > limits.max_coordinate) {
       fail(mesh, fmt::format("vertex {} is ({}, {}, {}); expected coordinates within ±{:g} (a "
-                             "corrupted file?)", i, v.x(), v.y(), v.z(), limits.max_coordinate));
+                             "corrupted file?)",
+                             i, v.x(), v.y(), v.z(), limits.max_coordinate));
     }
   }
   const auto n = static_cast<long long>(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     for (const int k : mesh.triangles[i]) {
       if (k < 0 || k >= n) {
-        fail(mesh, fmt::format("triangle {} refers to vertex {}; expected an index below {}", i, k, n));
+        fail(mesh,
+             fmt::format("triangle {} refers to vertex {}; expected an index below {}", i, k, n));
       }
     }
   }
@@ -451,8 +465,8 @@ void prepare(TriangleMesh& mesh, const MeshLimits& limits) {
   const std::size_t total = mesh.triangles.size();
   const std::size_t dropped = drop_degenerate_triangles(mesh);
   if (mesh.triangles.empty()) {
-    fail(mesh, fmt::format("all {} triangles have zero area; expected at least one with an area",
-                           total));
+    fail(mesh,
+         fmt::format("all {} triangles have zero area; expected at least one with an area", total));
   }
   // Unreferenced vertices are harmless: the query and Bullet see only triangles.
   (void)dropped;

@@ -13,10 +13,10 @@
 namespace snookie::mesh {
 
 struct TriangleMesh {
-  std::string name;                          // for messages (the obstacle's or the file's)
-  std::string source;                        // the file it was loaded from; empty when made in code
-  std::vector<math::Vec3> vertices;          // [m]
-  std::vector<std::array<int, 3>> triangles; // vertex indices, counter-clockwise seen from outside
+  std::string name;                  // for messages (the obstacle's or the file's)
+  std::string source;                // the file it was loaded from; empty when made in code
+  std::vector<math::Vec3> vertices;  // [m]
+  std::vector<std::array<int, 3>> triangles;  // vertex indices, counter-clockwise seen from outside
   // Every edge is shared by exactly two triangles that traverse it in opposite directions, so
   // the mesh bounds a volume and a point can be inside it.
   bool closed = false;

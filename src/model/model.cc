@@ -1,6 +1,5 @@
 #include "model/model.h"
 
-
 namespace snookie::model {
 
 const char* integrator_name(SensorSettings::Integrator i) {

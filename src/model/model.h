@@ -30,10 +30,10 @@ struct Water {
 
 // Initial state of the body frame B (at the centre of gravity).
 struct StartState {
-  math::Vec3 p_WB = math::Vec3::Zero();          // position [m]
-  math::Quat q_WB = math::Quat::Identity();      // orientation
-  math::Vec3 v_B = math::Vec3::Zero();           // body-frame velocity [m/s]
-  math::Vec3 w_B = math::Vec3::Zero();           // body-frame angular velocity [rad/s]
+  math::Vec3 p_WB = math::Vec3::Zero();      // position [m]
+  math::Quat q_WB = math::Quat::Identity();  // orientation
+  math::Vec3 v_B = math::Vec3::Zero();       // body-frame velocity [m/s]
+  math::Vec3 w_B = math::Vec3::Zero();       // body-frame angular velocity [rad/s]
 };
 
 // Bounds beyond which a run is stopped as diverged.
@@ -61,7 +61,7 @@ const char* integrator_name(SensorSettings::Integrator i);
 
 // A set-point change of the mission at time `t`; unset members keep their value.
 struct SetPointChange {
-  double t = 0;  // [s]
+  double t = 0;                                        // [s]
   std::optional<double> speed, depth, bearing, pitch;  // [m/s], [m], [rad], [rad]
 };
 
@@ -78,17 +78,17 @@ struct Mission {
 };
 
 struct Model {
-  std::filesystem::path world_file;   // where it was loaded from (empty when built in code)
+  std::filesystem::path world_file;  // where it was loaded from (empty when built in code)
   std::filesystem::path vehicle_file;
   Water water;
   Vehicle vehicle;
-  Eigen::VectorXd thrust_limits;      // per thruster [N]
+  Eigen::VectorXd thrust_limits;  // per thruster [N]
   StartState start;
   std::vector<world::Obstacle> obstacles;
   std::vector<world::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
   control::Schedule schedule;
   Mission mission;
-  control::Mixer mixer;               // pseudo-inverse of the thruster matrix, priority mixing
+  control::Mixer mixer;  // pseudo-inverse of the thruster matrix, priority mixing
   SensorSettings sensors;
   SimParams sim;
 };

@@ -20,7 +20,8 @@ Sensor place_sensor(const SensorSpec& spec, double nose_radius) {
   const math::Vec3 n(ct, st * cp, st * sp);  // outward normal of the nose sphere
   math::Vec3 s = spec.direction.value_or(math::Vec3(-st, ct * cp, ct * sp));  // d n / dθ
   s -= s.dot(n) * n;  // the bow holds the sensor tangent to the surface
-  if (!(s.norm() > 1e-9)) throw std::invalid_argument("sensor '" + spec.name + "': direction is normal to the nose");
+  if (!(s.norm() > 1e-9))
+    throw std::invalid_argument("sensor '" + spec.name + "': direction is normal to the nose");
   Sensor out;
   out.name = spec.name;
   out.position_N = nose_radius * n;

@@ -38,12 +38,12 @@ struct SensorSpec {
 // the centre of buoyancy); the body frame B itself sits at the centre of gravity.
 struct VehicleParams {
   std::string name = "snookie";
-  double radius = 0.125;                       // a, nose and body radius [m]
-  double length = 0.74;                        // L, overall length [m]
-  std::optional<double> mass;                  // [kg]; default: neutral buoyancy ρ·V_capsule
-  math::Vec3 cg_offset = math::Vec3::Zero();   // centre of gravity minus centre of buoyancy [m]
-  double c_forward = 0.3;                      // c_fd [-]
-  double c_side = 0.3;                         // c_sd [-]
+  double radius = 0.125;                      // a, nose and body radius [m]
+  double length = 0.74;                       // L, overall length [m]
+  std::optional<double> mass;                 // [kg]; default: neutral buoyancy ρ·V_capsule
+  math::Vec3 cg_offset = math::Vec3::Zero();  // centre of gravity minus centre of buoyancy [m]
+  double c_forward = 0.3;                     // c_fd [-]
+  double c_side = 0.3;                        // c_sd [-]
   std::vector<Thruster> thrusters;
   std::vector<SensorSpec> sensors;
   control::AutopilotGains autopilot;  // §V-D PD gains
@@ -60,10 +60,10 @@ struct Sensor {
 // Everything the dynamics needs, expressed in the body frame at the centre of gravity.
 struct Vehicle {
   VehicleParams params;
-  double volume = 0;                   // displaced volume of the capsule hull [m³]
-  double mass = 0;                     // m [kg]
-  math::Mat3 inertia = math::Mat3::Zero();  // rigid-body inertia about G [kg m²]
-  hydro::LambCoefficients lamb;        // of the spheroid b = L/2, a
+  double volume = 0;                           // displaced volume of the capsule hull [m³]
+  double mass = 0;                             // m [kg]
+  math::Mat3 inertia = math::Mat3::Zero();     // rigid-body inertia about G [kg m²]
+  hydro::LambCoefficients lamb;                // of the spheroid b = L/2, a
   math::Mat6 rigid_mass = math::Mat6::Zero();  // M_RB about G
   math::Mat6 added_mass = math::Mat6::Zero();  // M_A about G
   math::Mat6 mu = math::Mat6::Zero();          // virtual mass μ = M_RB + M_A (eq 14)

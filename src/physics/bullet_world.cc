@@ -39,7 +39,8 @@ class DeepestPointResult : public btManifoldResult {
  public:
   using btManifoldResult::btManifoldResult;
 
-  void addContactPoint(const btVector3& normal_on_b, const btVector3& point_on_b, btScalar depth) override {
+  void addContactPoint(const btVector3& normal_on_b, const btVector3& point_on_b,
+                       btScalar depth) override {
     if (depth > m_manifoldPtr->getContactBreakingThreshold()) return;
     // The kept point Bullet would replace: the nearest one on body A, in A's frame, as
     // btManifoldResult::addContactPoint computes it.
@@ -50,7 +51,8 @@ class DeepestPointResult : public btManifoldResult {
                                 btVector3(0, 0, 0), normal_on_b, depth);
     unsigned& fresh = fresh_mask(m_manifoldPtr);
     const int nearest = m_manifoldPtr->getCacheEntry(probe);
-    if (nearest >= 0 && (fresh >> nearest & 1u) && m_manifoldPtr->getContactPoint(nearest).getDistance() <= depth) {
+    if (nearest >= 0 && (fresh >> nearest & 1u) &&
+        m_manifoldPtr->getContactPoint(nearest).getDistance() <= depth) {
       return;
     }
     btManifoldResult::addContactPoint(normal_on_b, point_on_b, depth);
@@ -92,7 +94,8 @@ class DeepestPointResult : public btManifoldResult {
 // threshold are tested, as convex obstacles are.
 class ReachingCapsule : public btCapsuleShapeX {
  public:
-  ReachingCapsule(double radius, double height, double reach) : btCapsuleShapeX(radius, height), reach_(reach) {}
+  ReachingCapsule(double radius, double height, double reach)
+      : btCapsuleShapeX(radius, height), reach_(reach) {}
   void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override {
     btCapsuleShapeX::getAabb(t, aabb_min, aabb_max);
     aabb_min -= btVector3(reach_, reach_, reach_);
@@ -115,9 +118,12 @@ void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
     return;
   }
   if (!dispatcher.needsCollision(a, b)) return;
-  const btCollisionObjectWrapper wa(nullptr, a->getCollisionShape(), a, a->getWorldTransform(), -1, -1);
-  const btCollisionObjectWrapper wb(nullptr, b->getCollisionShape(), b, b->getWorldTransform(), -1, -1);
-  if (!pair.m_algorithm) pair.m_algorithm = dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  const btCollisionObjectWrapper wa(nullptr, a->getCollisionShape(), a, a->getWorldTransform(), -1,
+                                    -1);
+  const btCollisionObjectWrapper wb(nullptr, b->getCollisionShape(), b, b->getWorldTransform(), -1,
+                                    -1);
+  if (!pair.m_algorithm)
+    pair.m_algorithm = dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
   if (!pair.m_algorithm) return;
   DeepestPointResult result(&wa, &wb);
   pair.m_algorithm->processCollision(&wa, &wb, info, &result);
@@ -143,7 +149,8 @@ struct BulletWorld::Impl {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   // Triangle meshes: Bullet reads the vertices and indices in place, so the meshes (shared with
-  // the Model) and the index arrays describing them outlive the shapes (declared first, destroyed last).
+  // the Model) and the index arrays describing them outlive the shapes (declared first, destroyed
+  // last).
   std::vector<std::shared_ptr<const mesh::MeshQuery>> meshes;
   std::vector<std::unique_ptr<btTriangleIndexVertexArray>> mesh_arrays;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -170,7 +177,8 @@ struct BulletWorld::Impl {
     const math::Vec3 centre = from_bt(t.getOrigin()) + r * r_GB;
     const math::Vec3 axis = r.col(0);
     for (WallRef& w : walls) {
-      const double d = w.normal.dot(centre - w.point) - hull_half_segment * std::abs(w.normal.dot(axis)) - hull_radius;
+      const double d = w.normal.dot(centre - w.point) -
+                       hull_half_segment * std::abs(w.normal.dot(axis)) - hull_radius;
       w.object->setUserIndex2(d > kWallSkipDistance ? kFarWall : 0);
     }
   }
@@ -222,13 +230,15 @@ struct BulletWorld::Impl {
     btTransform pose = btTransform::getIdentity();
     btCollisionShape* s = nullptr;
     if (const auto* w = std::get_if<world::Wall>(&shape)) {
-      s = add_shape(std::make_unique<btStaticPlaneShape>(to_bt(w->normal), w->normal.dot(w->point)));
+      s = add_shape(
+          std::make_unique<btStaticPlaneShape>(to_bt(w->normal), w->normal.dot(w->point)));
     } else if (const auto* b = std::get_if<world::Box>(&shape)) {
       s = add_shape(std::make_unique<btBoxShape>(to_bt(b->half_extents)));
       pose.setOrigin(to_bt(b->center));
       pose.setRotation(to_bt(b->rotation));
     } else if (const auto* c = std::get_if<world::Cylinder>(&shape)) {
-      s = add_shape(std::make_unique<btCylinderShapeZ>(btVector3{c->radius, c->radius, c->length / 2}));
+      s = add_shape(
+          std::make_unique<btCylinderShapeZ>(btVector3{c->radius, c->radius, c->length / 2}));
       pose.setOrigin(to_bt(c->center));
       pose.setRotation(to_bt(math::Quat::FromTwoVectors(math::Vec3::UnitZ(), c->axis)));
     } else if (const auto* sp = std::get_if<world::Sphere>(&shape)) {
@@ -242,7 +252,8 @@ struct BulletWorld::Impl {
     // nothing at 297 of 300 poses (224 of 300 on a cylinder's rims). Without, the distances are
     // the shapes' own; the hull's capsule keeps its radius as its margin, which is what GJK
     // needs. A sphere's margin is its radius: untouched.
-    if (std::holds_alternative<world::Box>(shape) || std::holds_alternative<world::Cylinder>(shape)) {
+    if (std::holds_alternative<world::Box>(shape) ||
+        std::holds_alternative<world::Cylinder>(shape)) {
       s->setMargin(0);
     }
     auto object = std::make_unique<btCollisionObject>();
@@ -250,7 +261,8 @@ struct BulletWorld::Impl {
     object->setWorldTransform(pose);
     object->setUserIndex(index);
     object->setActivationState(ISLAND_SLEEPING);  // static: no per-step bounding-box update
-    if (const auto* w = std::get_if<world::Wall>(&shape)) walls.push_back({object.get(), w->point, w->normal});
+    if (const auto* w = std::get_if<world::Wall>(&shape))
+      walls.push_back({object.get(), w->point, w->normal});
     world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     obstacles.push_back(std::move(object));
@@ -297,8 +309,10 @@ BulletWorld::BulletWorld(const model::Model& model) : impl_(std::make_unique<Imp
   s.hull_radius = a;
   s.hull_half_segment = 0.5 * (v.params.length - 2 * a);
   s.r_GB = v.r_GB;
-  const double reach = btCapsuleShapeX(a, v.params.length - 2 * a).getContactBreakingThreshold(gContactBreakingThreshold);
-  btCollisionShape* capsule = s.add_shape(std::make_unique<ReachingCapsule>(a, v.params.length - 2 * a, reach));
+  const double reach = btCapsuleShapeX(a, v.params.length - 2 * a)
+                           .getContactBreakingThreshold(gContactBreakingThreshold);
+  btCollisionShape* capsule =
+      s.add_shape(std::make_unique<ReachingCapsule>(a, v.params.length - 2 * a, reach));
   btCollisionShape* hull_shape = capsule;
   if (v.r_GB.norm() > 0) {  // the rigid body's origin is G; the capsule is centred on B
     auto compound = std::make_unique<btCompoundShape>();

@@ -11,17 +11,17 @@
 namespace snookie::physics {
 
 struct BodyState {
-  math::Vec3 p_WB = math::Vec3::Zero();      // centre of gravity [m]
+  math::Vec3 p_WB = math::Vec3::Zero();  // centre of gravity [m]
   math::Quat q_WB = math::Quat::Identity();
-  math::Vec3 v_W = math::Vec3::Zero();       // linear velocity of G, world axes [m/s]
-  math::Vec3 w_W = math::Vec3::Zero();       // angular velocity, world axes [rad/s]
+  math::Vec3 v_W = math::Vec3::Zero();  // linear velocity of G, world axes [m/s]
+  math::Vec3 w_W = math::Vec3::Zero();  // angular velocity, world axes [rad/s]
 };
 
 struct ContactPoint {
-  int obstacle = -1;                      // index into Model::obstacles
-  math::Vec3 point_W = math::Vec3::Zero();  // contact point on the obstacle [m]
-  math::Vec3 normal_W = math::Vec3::Zero(); // from the obstacle towards the hull [-]
-  double distance = 0;                    // negative when penetrating [m]
+  int obstacle = -1;                         // index into Model::obstacles
+  math::Vec3 point_W = math::Vec3::Zero();   // contact point on the obstacle [m]
+  math::Vec3 normal_W = math::Vec3::Zero();  // from the obstacle towards the hull [-]
+  double distance = 0;                       // negative when penetrating [m]
 };
 
 class BulletWorld {

@@ -20,8 +20,8 @@ double conductance(const ThermistorParams& p, double speed) {
 
 double thermistor_derivative(const ThermistorParams& p, double T, double speed, double T_inf) {
   const double p_el = p.current * p.current * resistance(p, T);  // eq (3)
-  const double p_loss = conductance(p, speed) * (T - T_inf);      // eq (1)
-  return (p_el - p_loss) / p.C;                                   // eq (2)
+  const double p_loss = conductance(p, speed) * (T - T_inf);     // eq (1)
+  return (p_el - p_loss) / p.C;                                  // eq (2)
 }
 
 double thermistor_jacobian(const ThermistorParams& p, double T, double speed, double T_inf) {
@@ -33,7 +33,8 @@ double thermistor_jacobian(const ThermistorParams& p, double T, double speed, do
 double steady_temperature(const ThermistorParams& p, double speed, double T_inf) {
   // f(T_inf) = I²R/C > 0; double the bracket until f < 0.
   double lo = T_inf, hi = T_inf + 1;
-  while (thermistor_derivative(p, hi, speed, T_inf) > 0 && hi < T_inf + 1e6) hi = T_inf + 2 * (hi - T_inf);
+  while (thermistor_derivative(p, hi, speed, T_inf) > 0 && hi < T_inf + 1e6)
+    hi = T_inf + 2 * (hi - T_inf);
   for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
     (thermistor_derivative(p, mid, speed, T_inf) > 0 ? lo : hi) = mid;
@@ -103,13 +104,14 @@ double step_fast(const ThermistorParams& p, double T, double speed, double T_inf
   double r = resistance(p, T);
   for (int k = 0; k < pieces; ++k) {
     const double inv_t = 1.0 / T;
-    const double p_el = i2 * r;                                     // eq (3)
-    const double f0 = (p_el - g * (T - T_inf)) * inv_c;            // eq (2)
+    const double p_el = i2 * r;                                         // eq (3)
+    const double f0 = (p_el - g * (T - T_inf)) * inv_c;                 // eq (2)
     const double jh = (p_el * p.beta * inv_t * inv_t - g) * inv_c * h;  // ∂f/∂T · h
-    if (jh <= -1) return step_paper(p, T, speed, T_inf, (pieces - k) * per_piece * h);  // unstable Euler
+    if (jh <= -1)
+      return step_paper(p, T, speed, T_inf, (pieces - k) * per_piece * h);  // unstable Euler
     // Σ_{j<N} (1 + Jh)^j · h = ((1 + Jh)^N - 1) / J; its limit N·h as J -> 0.
-    const double gain = std::abs(jh) > 1e-15 ? expm1_small(per_piece * log1p_small(jh)) / jh * h
-                                             : per_piece * h;
+    const double gain =
+        std::abs(jh) > 1e-15 ? expm1_small(per_piece * log1p_small(jh)) / jh * h : per_piece * h;
     const double t_next = T + f0 * gain;
     // eq (4) at the new temperature from the old one: R' = R exp(β (T' - T) / (T T')).
     if (k + 1 < pieces) r *= 1 + expm1_small(p.beta * (t_next - T) * inv_t / t_next);

@@ -6,14 +6,14 @@
 namespace snookie::sensors {
 
 struct ThermistorParams {
-  double A = 1.03e-3;     // still-water heat conductance [W/K]
-  double B = 0.74e-3;     // flow-dependent conductance [W/(K (m/s)^n)]
-  double n = 0.34;        // flow exponent [-]
-  double C = 9e-5;        // thermal capacity [J/K]
-  double beta = -3090;    // β of eq (4) [K] (negative: the resistance falls as the bead heats)
-  double R0 = 2000;       // resistance at T0 [Ω]
-  double T0 = 293.15;     // reference temperature [K]
-  double current = 0.019; // constant heating current I [A]
+  double A = 1.03e-3;      // still-water heat conductance [W/K]
+  double B = 0.74e-3;      // flow-dependent conductance [W/(K (m/s)^n)]
+  double n = 0.34;         // flow exponent [-]
+  double C = 9e-5;         // thermal capacity [J/K]
+  double beta = -3090;     // β of eq (4) [K] (negative: the resistance falls as the bead heats)
+  double R0 = 2000;        // resistance at T0 [Ω]
+  double T0 = 293.15;      // reference temperature [K]
+  double current = 0.019;  // constant heating current I [A]
 };
 
 // eq (4): R(T) = R0 exp[β (1/T0 - 1/T)] [Ω], T in kelvin.

@@ -42,7 +42,8 @@ SumCoefficients euler_sum_coefficients(int n) {
 
 Block euler_sum(const SumCoefficients& c, const Block& x) {  // F_N(x), as two shorter chains
   const Block x2 = x.square();
-  const Block low = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * (c[5] + x * c[6])))));
+  const Block low =
+      c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * (c[5] + x * c[6])))));
   const Block high = c[7] + x * (c[8] + x * (c[9] + x * (c[10] + x * (c[11] + x * c[12]))));
   return low + (x * x2 * x2.square()) * high;  // low + x⁷ high
 }
@@ -53,8 +54,10 @@ Block euler_sum(const SumCoefficients& c, const Block& x) {  // F_N(x), as two s
 constexpr double kExpRange = 1e-2;
 
 Block exp_small(const Block& z) {  // Σ_{k<=7} z^k / k!
-  return 1 + z * (1 + z * (1.0 / 2 + z * (1.0 / 6 + z * (1.0 / 24 + z * (1.0 / 120 +
-         z * (1.0 / 720 + z * (1.0 / 5040)))))));
+  return 1 +
+         z * (1 + z * (1.0 / 2 +
+                       z * (1.0 / 6 + z * (1.0 / 24 +
+                                           z * (1.0 / 120 + z * (1.0 / 720 + z * (1.0 / 5040)))))));
 }
 
 }  // namespace
@@ -102,7 +105,7 @@ void step_bank(const ThermistorBank& b, bool paper, const Eigen::VectorXd& speed
     const Block v = load(speed, start, count).abs();
     Block t = load(T, start, count);
     const Block g = A + B * (n * v.log()).exp();  // eq (1): A + B|v|ⁿ; 0ⁿ = exp(-inf) = 0
-    Block r;  // R(t) [Ω]
+    Block r;                                      // R(t) [Ω]
     bool fallback = false;
     if (paper) {  // §III: explicit Euler at 0.01 ms
       for (int i = 0; i < n_sub; ++i) {

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "control/mixer.h"
-#include "hydro/drag.h"
-#include "world/nearest_surface.h"
 #include "control/open_loop.h"
+#include "hydro/drag.h"
 #include "sim/stages.h"
+#include "world/nearest_surface.h"
 
 namespace snookie::sim {
 
@@ -101,7 +101,8 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         }
       }
       if (e.true_direction.norm() > 0) {
-        e.angle_error = std::acos(std::clamp(e.estimated_direction.dot(e.true_direction), -1.0, 1.0));
+        e.angle_error =
+            std::acos(std::clamp(e.estimated_direction.dot(e.true_direction), -1.0, 1.0));
       }
       d.path_at_detection = d.distance_travelled;
       return true;
@@ -182,7 +183,8 @@ void control(const model::Model& m, Data& d) {
   if (m.mission.enabled) return autopilot_tick(m, d);
   // An open-loop run has no controller; its clearance is measured at the controller's rate too.
   double tick = 0;
-  if (!m.obstacles.empty() && controller_due(m, d, tick)) d.min_clearance = hull_clearance(m, d, d.min_clearance);
+  if (!m.obstacles.empty() && controller_due(m, d, tick))
+    d.min_clearance = hull_clearance(m, d, d.min_clearance);
   const control::SchedulePiece* piece = control::piece_at(m.schedule, d.t);
   if (piece == nullptr) {
     d.thrust.setZero();

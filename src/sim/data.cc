@@ -7,9 +7,12 @@ namespace snookie::sim {
 
 const char* outcome_name(Outcome o) {
   switch (o) {
-    case Outcome::kOk: return "ok";
-    case Outcome::kCollision: return "collision";
-    case Outcome::kDiverged: return "diverged";
+    case Outcome::kOk:
+      return "ok";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kDiverged:
+      return "diverged";
   }
   return "?";
 }
@@ -27,7 +30,8 @@ Data make_data(const model::Model& model) {
   d.w_B = model.start.w_B;
   d.set_points = model.mission.initial;
   d.rng.seed(model.mission.imu_seed);
-  d.thrust = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
+  d.thrust =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
   d.world = std::make_unique<physics::BulletWorld>(model);  // takes d's state in each step
   settle_sensors(model, d);
   return d;

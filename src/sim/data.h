@@ -44,15 +44,15 @@ struct Sample {
 
 // A transition of the avoidance state machine (§VI).
 struct AvoidanceEvent {
-  double time = 0;                           // [s]
+  double time = 0;                                 // [s]
   control::Phase phase = control::Phase::kCruise;  // the phase entered
-  math::Vec3 p_WB = math::Vec3::Zero();      // [m]
+  math::Vec3 p_WB = math::Vec3::Zero();            // [m]
   // At detection: the population vector (world axes), the true direction to the nearest
   // obstacle (-normal of its tangent plane; zero when none is in range) and their angle.
   math::Vec3 estimated_direction = math::Vec3::Zero();
   math::Vec3 true_direction = math::Vec3::Zero();
-  double angle_error = 0;                    // [rad]
-  double desired_bearing = 0;                // of the mirrored velocity [rad]
+  double angle_error = 0;      // [rad]
+  double desired_bearing = 0;  // of the mirrored velocity [rad]
 };
 
 // A controller in place of the autopilot (and of an open-loop schedule), run by stage 4 at
@@ -71,17 +71,17 @@ struct Data {
   Data& operator=(Data&&) noexcept;
 
   // State of the body frame B (centre of gravity).
-  double t = 0;                                // [s]
+  double t = 0;  // [s]
   long step_count = 0;
-  math::Vec3 p_WB = math::Vec3::Zero();        // [m]
+  math::Vec3 p_WB = math::Vec3::Zero();  // [m]
   math::Quat q_WB = math::Quat::Identity();
-  math::Vec3 v_B = math::Vec3::Zero();         // body-frame velocity V [m/s]
-  math::Vec3 w_B = math::Vec3::Zero();         // body-frame angular velocity Ω [rad/s]
+  math::Vec3 v_B = math::Vec3::Zero();  // body-frame velocity V [m/s]
+  math::Vec3 w_B = math::Vec3::Zero();  // body-frame angular velocity Ω [rad/s]
 
   // Stage 1: the nose and the obstacles near it.
-  math::Vec3 p_WN = math::Vec3::Zero();        // nose centre N [m]
-  math::Vec3 v_WN = math::Vec3::Zero();        // velocity of N, world axes [m/s]
-  std::vector<flow::TangentPlane> nearby;      // tangent planes of obstacles within range
+  math::Vec3 p_WN = math::Vec3::Zero();    // nose centre N [m]
+  math::Vec3 v_WN = math::Vec3::Zero();    // velocity of N, world axes [m/s]
+  std::vector<flow::TangentPlane> nearby;  // tangent planes of obstacles within range
   // Per obstacle, the mesh triangle nearest N when it was last queried (-1 before): the warm
   // start of the next query, which moves little between steps. Speed only; answers are the same.
   std::vector<int> surface_hint;
@@ -94,52 +94,52 @@ struct Data {
   };
   std::vector<AxisDistance> axis_distance;
   // Stage 2: flow at the sensors.
-  Eigen::VectorXd sensor_speed;                // v_s = (v - V)·s, eq (7) [m/s]
-  Eigen::VectorXd sensor_plane_distance;       // to the nearest tangent plane [m]; inf if none
+  Eigen::VectorXd sensor_speed;           // v_s = (v - V)·s, eq (7) [m/s]
+  Eigen::VectorXd sensor_plane_distance;  // to the nearest tangent plane [m]; inf if none
   // Stage 3: thermistors.
-  Eigen::VectorXd sensor_temperature;          // [K]
-  Eigen::VectorXd sensor_resistance;           // [Ω]
-  Eigen::VectorXd sensor_voltage;              // U = R·I [V]
+  Eigen::VectorXd sensor_temperature;  // [K]
+  Eigen::VectorXd sensor_resistance;   // [Ω]
+  Eigen::VectorXd sensor_voltage;      // U = R·I [V]
 
   // Stage 4: controller.
-  control::SetPoints set_points;               // in force now
-  size_t next_change = 0;                      // first Mission::changes entry not yet applied
-  long next_control_step = 0;                  // step at which the controller runs next
-  control::ImuReading imu;                     // the last reading the controller saw
+  control::SetPoints set_points;  // in force now
+  size_t next_change = 0;         // first Mission::changes entry not yet applied
+  long next_control_step = 0;     // step at which the controller runs next
+  control::ImuReading imu;        // the last reading the controller saw
   control::AutopilotState autopilot;
   math::Vec6 desired_wrench = math::Vec6::Zero();  // autopilot output, body axes [N, N m]
-  control::Rng rng{0};                         // sensor noise
+  control::Rng rng{0};                             // sensor noise
   // Per run, not in the Model: a controller may keep state, and a Model is shared by many runs.
-  ExternalController external_controller;      // when set, replaces the autopilot
-  Eigen::VectorXd commands;                    // its last motor commands [-1, 1]
+  ExternalController external_controller;  // when set, replaces the autopilot
+  Eigen::VectorXd commands;                // its last motor commands [-1, 1]
   // Wall avoidance (§VI).
-  Eigen::VectorXd filtered_voltage;            // high-pass filtered U [V]
-  Eigen::VectorXd last_voltage;                // U at the previous controller tick [V]
+  Eigen::VectorXd filtered_voltage;  // high-pass filtered U [V]
+  Eigen::VectorXd last_voltage;      // U at the previous controller tick [V]
   control::Phase phase = control::Phase::kCruise;
-  double armed_from = 0;                       // detection allowed from this time [s]
-  double pending_bearing = 0;                  // bearing of the mirrored velocity [rad]
+  double armed_from = 0;       // detection allowed from this time [s]
+  double pending_bearing = 0;  // bearing of the mirrored velocity [rad]
   std::vector<AvoidanceEvent> events;
-  std::optional<math::Vec3> stop_point;        // where the reverse brought the hull to rest
+  std::optional<math::Vec3> stop_point;            // where the reverse brought the hull to rest
   double path_at_detection = 0, path_to_stop = 0;  // path length [m]
   double min_clearance = std::numeric_limits<double>::infinity();  // hull to obstacles [m]
-  Eigen::VectorXd thrust;                      // per-thruster force [N], held between ticks
+  Eigen::VectorXd thrust;  // per-thruster force [N], held between ticks
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();
   math::Vec6 tau_drag = math::Vec6::Zero();
   math::Vec6 tau_restoring = math::Vec6::Zero();
-  math::Vec6 nu_dot = math::Vec6::Zero();      // (V̇, Ω̇) in the body frame
+  math::Vec6 nu_dot = math::Vec6::Zero();  // (V̇, Ω̇) in the body frame
 
   // Stage 6: contacts of this step, and the collision outcome of the run.
   std::vector<Contact> contacts;
   std::optional<Contact> first_contact;
-  long contact_steps = 0;                      // steps with at least one contact
+  long contact_steps = 0;  // steps with at least one contact
 
   // Run status and metrics.
   Outcome outcome = Outcome::kOk;
   bool done = false;
-  std::string diverged_reason;                 // set with Outcome::kDiverged
-  double distance_travelled = 0;               // path length of G [m]
-  double max_speed = 0;                        // [m/s]
+  std::string diverged_reason;    // set with Outcome::kDiverged
+  double distance_travelled = 0;  // path length of G [m]
+  double max_speed = 0;           // [m/s]
 
   // Stage 7: recorded samples.
   std::vector<Sample> trajectory;

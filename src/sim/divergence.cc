@@ -1,5 +1,6 @@
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "sim/stages.h"
 
@@ -30,8 +31,8 @@ void check_divergence(const model::Model& m, Data& d) {
     why = fmt::format("angular rate {:.3g} rad/s exceeds the limit {:.3g} rad/s", d.w_B.norm(),
                       lim.max_rate);
   } else if (d.p_WB.norm() > lim.max_distance) {
-    why = fmt::format("distance from the origin {:.3g} m exceeds the limit {:.3g} m",
-                      d.p_WB.norm(), lim.max_distance);
+    why = fmt::format("distance from the origin {:.3g} m exceeds the limit {:.3g} m", d.p_WB.norm(),
+                      lim.max_distance);
   }
   if (why.empty()) return;
   d.outcome = Outcome::kDiverged;

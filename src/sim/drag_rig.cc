@@ -13,7 +13,8 @@ double offset_for_sensor_gap(double sphere_radius, double cylinder_radius, doubl
 
 DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
   std::vector<model::Sensor> sensors;
-  for (const model::SensorSpec& s : rig.sensors) sensors.push_back(model::place_sensor(s, rig.sphere_radius));
+  for (const model::SensorSpec& s : rig.sensors)
+    sensors.push_back(model::place_sensor(s, rig.sphere_radius));
   world::Cylinder cylinder;
   cylinder.center = math::Vec3(0, rig.cylinder_offset, 0);
   cylinder.axis = math::Vec3::UnitZ();
@@ -29,7 +30,8 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
   const long steps = std::lround(2 * rig.half_window / rig.dt);
   for (long k = 0; k <= steps; ++k) {
     const double t = -rig.half_window + static_cast<double>(k) * rig.dt;
-    flow::Nose nose{math::Vec3(rig.speed * t, 0, 0), math::Vec3(rig.speed, 0, 0), rig.sphere_radius};
+    flow::Nose nose{math::Vec3(rig.speed * t, 0, 0), math::Vec3(rig.speed, 0, 0),
+                    rig.sphere_radius};
     const world::SurfacePoint sp = world::nearest_surface(shape, nose.center);
     const std::vector<flow::TangentPlane> planes{{0, sp.point, sp.normal}};
     out.t.push_back(t);
@@ -41,8 +43,9 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
       if (k == 0) {
         T[i] = sensors::steady_temperature(p, speed, rig.water_temperature);
       } else {
-        T[i] = rig.paper_integrator ? sensors::step_paper(p, T[i], speed, rig.water_temperature, rig.dt)
-                                    : sensors::step_fast(p, T[i], speed, rig.water_temperature, rig.dt);
+        T[i] = rig.paper_integrator
+                   ? sensors::step_paper(p, T[i], speed, rig.water_temperature, rig.dt)
+                   : sensors::step_fast(p, T[i], speed, rig.water_temperature, rig.dt);
       }
       out.speed[i].push_back(vs);
       out.voltage[i].push_back(sensors::voltage(p, T[i]));

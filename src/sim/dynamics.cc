@@ -16,7 +16,8 @@ void compute_wrench(const model::Model& m, Data& d) {
   d.tau_restoring = hydro::restoring_wrench(d.q_WB, v.mass * g, rho * g * v.volume, v.r_GB);
   math::Vec6 nu;
   nu << d.v_B, d.w_B;
-  d.nu_dot = hydro::body_acceleration(v.mu, v.mu_inv, nu, d.tau_thrust + d.tau_drag + d.tau_restoring);
+  d.nu_dot =
+      hydro::body_acceleration(v.mu, v.mu_inv, nu, d.tau_thrust + d.tau_drag + d.tau_restoring);
 }
 
 }  // namespace snookie::sim

@@ -21,7 +21,8 @@ void find_nearby_obstacles(const model::Model& m, Data& d) {
       const world::BoundingSphere& b = m.obstacle_bounds[i];
       if ((d.p_WN - b.center).squaredNorm() > (reach + b.radius) * (reach + b.radius)) continue;
     }
-    const world::SurfacePoint s = world::nearest_surface(m.obstacles[i].shape, d.p_WN, d.surface_hint[i]);
+    const world::SurfacePoint s =
+        world::nearest_surface(m.obstacles[i].shape, d.p_WN, d.surface_hint[i]);
     if (s.distance > reach) continue;
     // The obstacle becomes its tangent plane at the point nearest N (§IV, generalised).
     d.nearby.push_back({static_cast<int>(i), s.point, s.normal});
@@ -40,14 +41,16 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
   // partial last batch repeats its first sensor and discards the copies.
   for (Eigen::Index start = 0; start < n; start += flow::kBatch) {
     const Eigen::Index count = std::min<Eigen::Index>(flow::kBatch, n - start);
-    const model::Vehicle::SensorBatch& batch = v.sensor_batches[static_cast<size_t>(start / flow::kBatch)];
+    const model::Vehicle::SensorBatch& batch =
+        v.sensor_batches[static_cast<size_t>(start / flow::kBatch)];
     const flow::PointBatch& p_N = batch.position_N;  // body axes
     const flow::PointBatch& s_N = batch.direction;
     // World positions r = N + R p and directions R s, a row of R at a time.
     flow::PointBatch r_W, s_W, flow;
     for (int i = 0; i < 3; ++i) {
-      r_W.col(i).array() = d.p_WN[i] + ((R(i, 0) * p_N.col(0).array() + R(i, 1) * p_N.col(1).array()) +
-                                        R(i, 2) * p_N.col(2).array());
+      r_W.col(i).array() =
+          d.p_WN[i] + ((R(i, 0) * p_N.col(0).array() + R(i, 1) * p_N.col(1).array()) +
+                       R(i, 2) * p_N.col(2).array());
       s_W.col(i).array() = (R(i, 0) * s_N.col(0).array() + R(i, 1) * s_N.col(1).array()) +
                            R(i, 2) * s_N.col(2).array();
     }
@@ -86,7 +89,8 @@ void settle_sensors(const model::Model& m, Data& d) {
   d.sensor_voltage.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
-    d.sensor_temperature[i] = sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
+    d.sensor_temperature[i] =
+        sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
     d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);
     d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
   }

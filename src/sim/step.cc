@@ -10,11 +10,11 @@ void step(const model::Model& m, Data& d) {
   find_nearby_obstacles(m, d);  // 1. tangent planes of the obstacles near the nose
   compute_sensor_flow(m, d);    // 2. dipole + mirror images (6); v_s along each sensor (7)
   update_sensors(m, d);         // 3. thermistors (1)-(4) over the step; U = R·I (5)
-  control(m, d);           // 4. thruster forces: autopilot, external controller or schedule
-  compute_wrench(m, d);    // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
-  integrate(m, d);         // 6. Bullet advances the hull; contacts give the outcome
-  check_divergence(m, d);  //    a non-finite or absurd state ends the run
-  record(m, d);            // 7. trajectory sample
+  control(m, d);                // 4. thruster forces: autopilot, external controller or schedule
+  compute_wrench(m, d);         // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
+  integrate(m, d);              // 6. Bullet advances the hull; contacts give the outcome
+  check_divergence(m, d);       //    a non-finite or absurd state ends the run
+  record(m, d);                 // 7. trajectory sample
 }
 
 void run(const model::Model& m, Data& d, const std::function<void(const Data&)>& progress) {

@@ -16,8 +16,7 @@ std::string format(const std::string& file, int line, int column, const std::str
 
 }  // namespace
 
-InputError::InputError(std::string file, int line, int column, std::string key,
-                       std::string message)
+InputError::InputError(std::string file, int line, int column, std::string key, std::string message)
     : std::runtime_error(format(file, line, column, key, message)),
       file_(std::move(file)),
       key_(std::move(key)),

@@ -127,7 +127,8 @@ SegmentDistance least_along(const F& f, int samples, double tol) {
     const double s = static_cast<double>(i) / samples, v = f(s);
     if (v < best.distance) best = {v, s}, at = i;
   }
-  golden_section(f, std::max(0.0, (at - 1.0) / samples), std::min(1.0, (at + 1.0) / samples), tol, best);
+  golden_section(f, std::max(0.0, (at - 1.0) / samples), std::min(1.0, (at + 1.0) / samples), tol,
+                 best);
   return best;
 }
 
@@ -152,16 +153,18 @@ SegmentDistance along(const Sphere& sp, const Vec3& p0, const Vec3& p1, int& /*h
 SegmentDistance along(const Box& b, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
   const math::Mat3 rt = b.rotation.toRotationMatrix().transpose();
   double s = 0;
-  const double d2 = mesh::segment_box_distance2(rt * (p0 - b.center), rt * (p1 - b.center), -b.half_extents,
-                                                b.half_extents, &s);
+  const double d2 = mesh::segment_box_distance2(rt * (p0 - b.center), rt * (p1 - b.center),
+                                                -b.half_extents, b.half_extents, &s);
   if (d2 > 0) return {std::sqrt(d2), s};
   const Vec3 d = p1 - p0;
-  return least_along([&](double t) { return query(b, p0 + t * d).distance; }, 8, parameter_tolerance(p0, p1));
+  return least_along([&](double t) { return query(b, p0 + t * d).distance; }, 8,
+                     parameter_tolerance(p0, p1));
 }
 
 SegmentDistance along(const Cylinder& c, const Vec3& p0, const Vec3& p1, int& /*hint*/) {
   const Vec3 d = p1 - p0;
-  return least_along([&](double t) { return query(c, p0 + t * d).distance; }, 8, parameter_tolerance(p0, p1));
+  return least_along([&](double t) { return query(c, p0 + t * d).distance; }, 8,
+                     parameter_tolerance(p0, p1));
 }
 
 SegmentDistance along(const Mesh& m, const Vec3& p0, const Vec3& p1, int& hint) {
@@ -173,14 +176,16 @@ SegmentDistance along(const Mesh& m, const Vec3& p0, const Vec3& p1, int& hint) 
   const Vec3 d = p1 - p0;
   constexpr double kSpacing = 1e-3;  // [m]
   const int samples = std::max(1, static_cast<int>(std::ceil(d.norm() / kSpacing)));
-  const SegmentDistance deepest = least_along(
-      [&](double t) { return query(m, p0 + t * d, hint).distance; }, samples, parameter_tolerance(p0, p1));
+  const SegmentDistance deepest =
+      least_along([&](double t) { return query(m, p0 + t * d, hint).distance; }, samples,
+                  parameter_tolerance(p0, p1));
   return deepest.distance < best.distance ? deepest : best;
 }
 
 }  // namespace
 
-SegmentDistance nearest_surface_to_segment(const Shape& shape, const Vec3& p0, const Vec3& p1, int& hint) {
+SegmentDistance nearest_surface_to_segment(const Shape& shape, const Vec3& p0, const Vec3& p1,
+                                           int& hint) {
   return std::visit([&](const auto& s) { return along(s, p0, p1, hint); }, shape);
 }
 

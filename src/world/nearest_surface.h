@@ -34,7 +34,8 @@ struct SegmentDistance {
   double distance = 0;  // [m]
   double s = 0;         // [-]
 };
-SegmentDistance nearest_surface_to_segment(const Shape& shape, const math::Vec3& p0, const math::Vec3& p1, int& hint);
+SegmentDistance nearest_surface_to_segment(const Shape& shape, const math::Vec3& p0,
+                                           const math::Vec3& p1, int& hint);
 
 // A sphere that holds the obstacle, for cheap culling; radius is infinite for a wall.
 struct BoundingSphere {

@@ -16,14 +16,14 @@ namespace snookie::world {
 
 // An infinite plane through `point`; `normal` (unit) points into the water.
 struct Wall {
-  math::Vec3 point = math::Vec3::Zero();   // [m]
-  math::Vec3 normal = math::Vec3::UnitX(); // [-]
+  math::Vec3 point = math::Vec3::Zero();    // [m]
+  math::Vec3 normal = math::Vec3::UnitX();  // [-]
 };
 
 struct Box {
-  math::Vec3 center = math::Vec3::Zero();       // [m]
-  math::Quat rotation = math::Quat::Identity(); // R_W,box
-  math::Vec3 half_extents = math::Vec3::Ones(); // [m]
+  math::Vec3 center = math::Vec3::Zero();        // [m]
+  math::Quat rotation = math::Quat::Identity();  // R_W,box
+  math::Vec3 half_extents = math::Vec3::Ones();  // [m]
 };
 
 // A finite cylinder with flat caps around `axis` (unit) through `center`.

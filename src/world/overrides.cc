@@ -4,7 +4,6 @@
 
 #include <cctype>
 
-
 namespace snookie::world {
 namespace {
 
@@ -58,7 +57,8 @@ std::vector<Step> parse_path(const Override& o) {
 
 void apply(YAML::Node& root, const Override& o) {
   const std::vector<Step> steps = parse_path(o);
-  if (o.value.find_first_not_of(" \t") == std::string::npos) bad(o, "expected KEY=VALUE with a value");
+  if (o.value.find_first_not_of(" \t") == std::string::npos)
+    bad(o, "expected KEY=VALUE with a value");
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
@@ -72,7 +72,8 @@ void apply(YAML::Node& root, const Override& o) {
   for (size_t i = 0; i < steps.size(); ++i) {
     const Step& s = steps[i];
     const bool last = i + 1 == steps.size();
-    const std::string parent = i == 0 ? std::string("the top level") : "'" + steps[i - 1].path + "'";
+    const std::string parent =
+        i == 0 ? std::string("the top level") : "'" + steps[i - 1].path + "'";
     if (s.key.empty()) {
       if (!cur.IsSequence()) bad(o, parent + " is not a list");
       if (static_cast<size_t>(s.index) >= cur.size()) {
@@ -106,7 +107,9 @@ bool within(const std::string& key, const std::string& prefix) {
 
 }  // namespace
 
-std::string override_source(const Override& o) { return "<override " + o.key + "=" + o.value + ">"; }
+std::string override_source(const Override& o) {
+  return "<override " + o.key + "=" + o.value + ">";
+}
 
 void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) apply(root, o);
@@ -115,7 +118,8 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
 InputError relocate(const InputError& e, const std::vector<Override>& overrides) {
   // The last override wins where several set the same value.
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
-    if (within(e.key(), it->key)) return InputError(override_source(*it), 0, 0, e.key(), e.message());
+    if (within(e.key(), it->key))
+      return InputError(override_source(*it), 0, 0, e.key(), e.message());
   }
   return e;
 }

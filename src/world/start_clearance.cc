@@ -11,7 +11,9 @@ double hull_clearance(const model::Vehicle& vehicle, const Shape& shape, const m
   const math::Vec3 centre = p_WB + q_WB * vehicle.r_GB;
   const math::Vec3 axis = q_WB * math::Vec3::UnitX();
   int hint = -1;
-  return nearest_surface_to_segment(shape, centre - half * axis, centre + half * axis, hint).distance - a;
+  return nearest_surface_to_segment(shape, centre - half * axis, centre + half * axis, hint)
+             .distance -
+         a;
 }
 
 }  // namespace snookie::world

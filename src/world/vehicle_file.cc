@@ -60,8 +60,11 @@ void read_gains(MapReader m, control::PdGains& g) {
 
 // §V-D PD gains, each loop optional over the defaults of control::AutopilotGains.
 void read_autopilot(MapReader m, control::AutopilotGains& a) {
-  for (auto [key, gains] : {std::pair{"roll", &a.roll}, {"pitch", &a.pitch}, {"yaw", &a.yaw},
-                            {"depth", &a.depth}, {"speed", &a.speed}}) {
+  for (auto [key, gains] : {std::pair{"roll", &a.roll},
+                            {"pitch", &a.pitch},
+                            {"yaw", &a.yaw},
+                            {"depth", &a.depth},
+                            {"speed", &a.speed}}) {
     if (m.has(key)) read_gains(m.map(key), *gains);
   }
   m.finish();
@@ -91,7 +94,8 @@ void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
     if (items.empty()) map.fail("thrusters", "expected at least one thruster");
     p.thrusters.clear();
     for (size_t i = 0; i < items.size(); ++i) {
-      MapReader t(items[i], map.file(), map.child_path("thrusters") + "[" + std::to_string(i) + "]");
+      MapReader t(items[i], map.file(),
+                  map.child_path("thrusters") + "[" + std::to_string(i) + "]");
       model::Thruster th;
       t.read("name", th.name);
       t.read("position", th.position);

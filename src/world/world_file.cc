@@ -1,9 +1,9 @@
 #include "world/world_file.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
@@ -62,8 +62,9 @@ Mesh read_mesh(MapReader& m, const fs::path& base_dir) {
     if (m.node()["scale"].IsSequence()) {
       const std::vector<double> s = m.numbers("scale", Range::kPositive);
       if (s.size() != 3) {
-        m.fail("scale", "expected a positive number or a list of 3 positive numbers [x, y, z], got " +
-                            std::to_string(s.size()) + " numbers");
+        m.fail("scale",
+               "expected a positive number or a list of 3 positive numbers [x, y, z], got " +
+                   std::to_string(s.size()) + " numbers");
       }
       mesh.scale = Vec3(s[0], s[1], s[2]);
     } else {
@@ -155,8 +156,9 @@ void read_sensor_settings(MapReader m, model::SensorSettings& s) {
 // The closed-loop mission: initial set points, timed changes, the controller's rate.
 void read_mission(MapReader m, model::Mission& mission) {
   mission.enabled = true;
-  auto read_set_points = [](MapReader& r, std::optional<double>& speed, std::optional<double>& depth,
-                            std::optional<double>& bearing, std::optional<double>& pitch) {
+  auto read_set_points = [](MapReader& r, std::optional<double>& speed,
+                            std::optional<double>& depth, std::optional<double>& bearing,
+                            std::optional<double>& pitch) {
     r.read("speed", speed);
     r.read("depth", depth);
     std::optional<double> bearing_deg, pitch_deg;
@@ -186,7 +188,8 @@ void read_mission(MapReader m, model::Mission& mission) {
     } else if (criterion == "norm") {
       a.criterion = control::DetectionCriterion::kNorm;
     } else {
-      r.fail("criterion", "expected both (the paper's: difference and norm) or norm; got '" + criterion + "'");
+      r.fail("criterion",
+             "expected both (the paper's: difference and norm) or norm; got '" + criterion + "'");
     }
     double diff_mv = 1e3 * a.difference_threshold, norm_mv = 1e3 * a.norm_threshold;
     r.read("difference_threshold_mv", diff_mv, Range::kNonNegative, false);
@@ -218,7 +221,8 @@ void read_mission(MapReader m, model::Mission& mission) {
     }
     double seed = 0;
     r.read("seed", seed, Range::kNonNegative, false);
-    if (seed != std::floor(seed) || seed > 9.0e15) r.fail("seed", "expected a whole number below 9e15");
+    if (seed != std::floor(seed) || seed > 9.0e15)
+      r.fail("seed", "expected a whole number below 9e15");
     mission.imu_seed = static_cast<std::uint64_t>(seed);
     r.finish();
   }
@@ -262,7 +266,8 @@ control::Schedule read_schedule(MapReader& parent, const std::vector<YAML::Node>
                                 size_t n_thrusters) {
   control::Schedule s;
   for (size_t i = 0; i < items.size(); ++i) {
-    MapReader m(items[i], parent.file(), parent.child_path("schedule") + "[" + std::to_string(i) + "]");
+    MapReader m(items[i], parent.file(),
+                parent.child_path("schedule") + "[" + std::to_string(i) + "]");
     control::SchedulePiece p;
     m.read("t", p.start, Range::kNonNegative);
     if (!s.pieces.empty() && !(p.start > s.pieces.back().start)) {
@@ -311,7 +316,8 @@ void check_start_clearance(MapReader& top, const model::Model& model) {
   }
 }
 
-model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir, model::Model& model) {
+model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir,
+                                        model::Model& model) {
   model::VehicleParams p;
   if (m.has("definition")) {
     if (m.has("file")) m.fail("file", "give either `file` or `definition`, not both");
@@ -367,7 +373,8 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
     o.finish();
   }
   if (top.has("mission")) {
-    if (top.has("schedule")) top.fail("mission", "give either `mission` (autopilot) or `schedule` (open loop), not both");
+    if (top.has("schedule"))
+      top.fail("mission", "give either `mission` (autopilot) or `schedule` (open loop), not both");
     read_mission(top.map("mission"), model.mission);
     if (model.mission.control_rate * model.sim.dt > 1) {
       top.fail("mission", "expected a control rate of at most one tick per physics step");

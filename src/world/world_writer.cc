@@ -42,8 +42,11 @@ void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
   e << YAML::EndSeq;
   e << YAML::Key << "autopilot" << YAML::Value << YAML::BeginMap;
   const control::AutopilotGains& a = p.autopilot;
-  for (auto [key, g] : {std::pair{"roll", &a.roll}, {"pitch", &a.pitch}, {"yaw", &a.yaw},
-                        {"depth", &a.depth}, {"speed", &a.speed}}) {
+  for (auto [key, g] : {std::pair{"roll", &a.roll},
+                        {"pitch", &a.pitch},
+                        {"yaw", &a.yaw},
+                        {"depth", &a.depth},
+                        {"speed", &a.speed}}) {
     e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "kp"
       << YAML::Value << g->kp << YAML::Key << "kd" << YAML::Value << g->kd;
     if (std::isfinite(g->limit)) e << YAML::Key << "limit" << YAML::Value << g->limit;
@@ -164,7 +167,8 @@ std::string resolved_world_yaml(const model::Model& m) {
     e << YAML::Key << "difference_threshold_mv" << YAML::Value << 1e3 * a.difference_threshold;
     e << YAML::Key << "norm_threshold_mv" << YAML::Value << 1e3 * a.norm_threshold;
     e << YAML::Key << "reverse_speed" << YAML::Value << a.reverse_speed;
-    e << YAML::Key << "bearing_tolerance_deg" << YAML::Value << math::rad_to_deg(a.bearing_tolerance);
+    e << YAML::Key << "bearing_tolerance_deg" << YAML::Value
+      << math::rad_to_deg(a.bearing_tolerance);
     e << YAML::Key << "rate_tolerance" << YAML::Value << a.rate_tolerance;
     e << YAML::Key << "cruise_speed" << YAML::Value << a.cruise_speed;
     e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay << YAML::EndMap;
@@ -172,8 +176,8 @@ std::string resolved_world_yaml(const model::Model& m) {
       e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
       for (const ImuChannelKey& key : kImuChannelKeys) {
         const control::ImuChannelNoise& c = m.mission.imu_noise.*key.channel;
-        e << YAML::Key << key.key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bias"
-          << YAML::Value << c.bias / key.to_si << YAML::Key << "stddev" << YAML::Value
+        e << YAML::Key << key.key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "bias" << YAML::Value << c.bias / key.to_si << YAML::Key << "stddev" << YAML::Value
           << c.stddev / key.to_si << YAML::EndMap;
       }
       e << YAML::Key << "seed" << YAML::Value << m.mission.imu_seed << YAML::EndMap;
@@ -184,7 +188,8 @@ std::string resolved_world_yaml(const model::Model& m) {
         e << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << c.t;
         if (c.speed) e << YAML::Key << "speed" << YAML::Value << *c.speed;
         if (c.depth) e << YAML::Key << "depth" << YAML::Value << *c.depth;
-        if (c.bearing) e << YAML::Key << "bearing_deg" << YAML::Value << math::rad_to_deg(*c.bearing);
+        if (c.bearing)
+          e << YAML::Key << "bearing_deg" << YAML::Value << math::rad_to_deg(*c.bearing);
         if (c.pitch) e << YAML::Key << "pitch_deg" << YAML::Value << math::rad_to_deg(*c.pitch);
         e << YAML::EndMap;
       }

@@ -12,12 +12,16 @@ int column_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().colu
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Map:
+      return "a map";
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " item" : " items");
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -183,7 +187,8 @@ void MapReader::read_celsius(const std::string& key, double& kelvin, bool requir
   constexpr double kZeroCelsius = 273.15;  // [K]
   double celsius = kelvin - kZeroCelsius;
   read(key, celsius, Range::kAny, required);
-  if (celsius <= -kZeroCelsius) fail(key, "expected a temperature above absolute zero (-273.15 °C)");
+  if (celsius <= -kZeroCelsius)
+    fail(key, "expected a temperature above absolute zero (-273.15 °C)");
   kelvin = celsius + kZeroCelsius;
 }
 

@@ -81,9 +81,8 @@ TEST(Controller, FullForwardCommandsReachTheTerminalSpeed) {
   w.set_start(Start{{0, 0, -5}, 0, 0, 0, {}, {}});
   SimulationOptions o;
   o.duration = 20;
-  o.controller = make_controller([](const ControllerInput&) {
-    return std::vector<double>{1, 1, 1, 1, 0, 0};
-  });
+  o.controller =
+      make_controller([](const ControllerInput&) { return std::vector<double>{1, 1, 1, 1, 0, 0}; });
   Simulation s(w, o);
   s.run();
   ASSERT_EQ(s.outcome().result, Result::kOk);
@@ -97,9 +96,8 @@ TEST(Controller, FullForwardCommandsReachTheTerminalSpeed) {
 TEST(Controller, CommandsOutsideTheRangeAreClipped) {
   SimulationOptions o;
   o.duration = 0.01;
-  o.controller = make_controller([](const ControllerInput&) {
-    return std::vector<double>{2, -3, 0.5, 0, 0, -0.25};
-  });
+  o.controller = make_controller(
+      [](const ControllerInput&) { return std::vector<double>{2, -3, 0.5, 0, 0, -0.25}; });
   Simulation s(World(), o);
   s.run();
   EXPECT_EQ(s.thrust(), (std::vector<double>{7, -7, 3.5, 0, 0, -1.75}));
@@ -122,9 +120,8 @@ TEST(Controller, TheWrongNumberOfCommandsIsAnError) {
 TEST(Controller, DrivingStraightIntoTheFig9WallCollides) {
   const World w = World::load(std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml");
   SimulationOptions o;
-  o.controller = make_controller([](const ControllerInput&) {
-    return std::vector<double>{0.2, 0.2, 0.2, 0.2, 0, 0};
-  });
+  o.controller = make_controller(
+      [](const ControllerInput&) { return std::vector<double>{0.2, 0.2, 0.2, 0.2, 0, 0}; });
   Simulation s(w, o);
   const Outcome& out = s.run();
   EXPECT_EQ(out.result, Result::kCollision);

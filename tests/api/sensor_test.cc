@@ -27,9 +27,11 @@ TEST(SensorApi, SteadyStateBalancesTheHeat) {
     EXPECT_GT(s.time_constant, 0) << v;
     if (v > 0) {
       // dU/dv against a central difference of the steady voltage.
-      const double h = 1e-3 * v;  // wide enough that the temperature solver's tolerance is negligible
+      const double h =
+          1e-3 * v;  // wide enough that the temperature solver's tolerance is negligible
       const double du = (thermistor_steady_state(t, v + h, t_inf).voltage -
-                         thermistor_steady_state(t, v - h, t_inf).voltage) / (2 * h);
+                         thermistor_steady_state(t, v - h, t_inf).voltage) /
+                        (2 * h);
       EXPECT_NEAR(s.sensitivity, du, 1e-4 * std::abs(du)) << v;
     } else {
       EXPECT_TRUE(std::isnan(s.sensitivity));
@@ -57,7 +59,8 @@ TEST(SensorApi, BadConstantsThrowNamingTheKey) {
 // 1.5·V (the dipole's closed form), so the sensor sits at the steady state for 0.15 m/s.
 TEST(SensorApi, DragRigStartsAtTheFreeStreamSteadyState) {
   DragRig rig;
-  rig.cylinder_offset = cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
+  rig.cylinder_offset =
+      cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
   EXPECT_NEAR(rig.cylinder_offset, 0.075 + 0.015 + 0.045, 1e-15);
   rig.half_window = 20;  // the cylinder's image is weak at 2 m
   rig.sensors = {RigSensor{"left", M_PI / 2, 0, Thermistor{}},

@@ -102,8 +102,8 @@ TEST(Simulation, WithoutAvoidanceTheWallIsHitWhenPredicted) {
   EXPECT_NEAR(out.first_contact->time, predicted, 0.01);
   // The contact point lies on the wall's plane.
   const Vec3& c = out.first_contact->point;
-  EXPECT_NEAR((c[0] - wall.point[0]) * wall.normal[0] + (c[1] - wall.point[1]) * wall.normal[1],
-              0, 2e-3);
+  EXPECT_NEAR((c[0] - wall.point[0]) * wall.normal[0] + (c[1] - wall.point[1]) * wall.normal[1], 0,
+              2e-3);
 }
 
 TEST(Simulation, Fig9OutcomeReportsTheDetectionAndClearance) {
@@ -189,7 +189,8 @@ TEST(Simulation, WritesTheRunFolderItsTrajectoryAndWorld) {
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, s.trajectory().size() + 1);  // a header row
   std::ifstream summary(dir + "/summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  const std::string text((std::istreambuf_iterator<char>(summary)),
+                         std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"outcome\": \"ok\""), std::string::npos) << text;
   // The resolved world is the run's: the override and the duration option in it.
   const World again = World::load(dir + "/world.resolved.yaml");

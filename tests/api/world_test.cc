@@ -2,7 +2,6 @@
 #include "snookie/world.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -73,7 +72,9 @@ TEST(World, DegenerateOrDuplicateObstaclesAreErrors) {
   EXPECT_EQ(key_of([&] { w.add_sphere("t", {1, 0, 0}, -1); }), "obstacles[1].radius");
   EXPECT_EQ(key_of([&] { w.add_wall("u", {0, 0, 0}, {0, 0, 0}); }), "obstacles[1].normal");
   EXPECT_EQ(key_of([&] { w.add_box("v", {0, 0, 0}, {1, 0, 1}); }), "obstacles[1].size");
-  EXPECT_EQ(key_of([&] { w.add_cylinder("x", {0, NAN, 0}, {0, 0, 1}, 1, 1); }),
+  EXPECT_EQ(key_of([&] {
+              w.add_cylinder("x", {0, NAN, 0}, {0, 0, 1}, 1, 1);
+            }),
             "obstacles[1].center");
   EXPECT_EQ(w.obstacles().size(), 1u);  // nothing was added by a failed call
 }
@@ -94,9 +95,8 @@ TEST(World, YamlObstacleEntriesGoThroughTheLoader) {
 
 // A unit cube as an OBJ file: 8 vertices, 12 outward-facing triangles.
 std::filesystem::path write_cube_obj() {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() /
-      ("snookie-api-cube-" + std::to_string(::getpid()) + ".obj");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("snookie-api-cube-" + std::to_string(::getpid()) + ".obj");
   std::ofstream(file) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                          "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
                          "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";

@@ -16,12 +16,12 @@ namespace {
 // vertical_left, vertical_right.
 Eigen::Matrix<double, 6, Eigen::Dynamic> snookie_thruster_matrix() {
   Eigen::Matrix<double, 6, Eigen::Dynamic> t(6, 6);
-  t << 1, 1, 1, 1, 0, 0,                 // surge
-      0, 0, 0, 0, 0, 0,                  // sway: no authority
-      0, 0, 0, 0, 1, 1,                  // heave
-      0, 0, 0, 0, 0.20, -0.20,           // roll
-      0.13, 0.13, -0.13, -0.13, 0, 0,    // pitch
-      -0.13, 0.13, -0.13, 0.13, 0, 0;    // yaw
+  t << 1, 1, 1, 1, 0, 0,               // surge
+      0, 0, 0, 0, 0, 0,                // sway: no authority
+      0, 0, 0, 0, 1, 1,                // heave
+      0, 0, 0, 0, 0.20, -0.20,         // roll
+      0.13, 0.13, -0.13, -0.13, 0, 0,  // pitch
+      -0.13, 0.13, -0.13, 0.13, 0, 0;  // yaw
   return t;
 }
 
@@ -35,7 +35,8 @@ constexpr double kTol = 1e-12;
 
 TEST(Allocation, SnookieHasRankFiveWithoutSway) {
   const Eigen::MatrixXd t = snookie_thruster_matrix();
-  EXPECT_EQ(test::numerical_rank(t, 1e-10), 5);  // §II: "direct control over 5 out of 6 degrees of freedom"
+  EXPECT_EQ(test::numerical_rank(t, 1e-10),
+            5);  // §II: "direct control over 5 out of 6 degrees of freedom"
 }
 
 TEST(Allocation, FeasibleWrenchIsReproducedWithTheMinimumNormForces) {
@@ -55,8 +56,8 @@ TEST(Allocation, FeasibleWrenchIsReproducedWithTheMinimumNormForces) {
   // four follow from a 4x4 Hadamard system.
   const double z = 2.0, k = 0.3, s = 4.0, p = 0.2 / 0.13, y = 0.25 / 0.13;
   Eigen::VectorXd by_hand(6);
-  by_hand << (s + p + y) / 4, (s + p - y) / 4, (s - p + y) / 4, (s - p - y) / 4,
-      (z + k / 0.2) / 2, (z - k / 0.2) / 2;
+  by_hand << (s + p + y) / 4, (s + p - y) / 4, (s - p + y) / 4, (s - p - y) / 4, (z + k / 0.2) / 2,
+      (z - k / 0.2) / 2;
   EXPECT_NEAR((f - by_hand).norm(), 0, kTol);
   // Any other exact solution f + c·n is longer.
   Eigen::VectorXd null(6);
@@ -70,8 +71,8 @@ TEST(Allocation, MinimumNormForRandomFeasibleWrenches) {
   const Eigen::MatrixXd pinv = allocation_matrix(t);
   for (int trial = 0; trial < 20; ++trial) {
     // Feasible: the image of some thrust vector, kept small so nothing saturates.
-    const Eigen::VectorXd seed = Eigen::VectorXd::LinSpaced(6, -1.0, 1.0).array() *
-                                 std::cos(0.7 * trial + 0.3);
+    const Eigen::VectorXd seed =
+        Eigen::VectorXd::LinSpaced(6, -1.0, 1.0).array() * std::cos(0.7 * trial + 0.3);
     Eigen::VectorXd any(6);
     for (int i = 0; i < 6; ++i) any(i) = std::sin(1.3 * trial + 2.1 * i) + seed(i);
     const math::Vec6 wrench = t * any;

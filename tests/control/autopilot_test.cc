@@ -55,8 +55,7 @@ TEST(Autopilot, YawAndPitchErrorsGiveMomentsOfTheirSign) {
   sp.bearing = 170 * kPi / 180;
   imu.yaw = -170 * kPi / 180;
   AutopilotState s2;
-  EXPECT_NEAR(autopilot(g, sp, imu, sp.speed, 0, kDt, s2)[5], g.yaw.kp * (-20 * kPi / 180),
-              1e-12);
+  EXPECT_NEAR(autopilot(g, sp, imu, sp.speed, 0, kDt, s2)[5], g.yaw.kp * (-20 * kPi / 180), 1e-12);
 }
 
 TEST(Autopilot, RollAndRatesAreOpposed) {

@@ -91,9 +91,10 @@ TEST(PopulationVector, StaysNearTheHeadingForWallsAtAnyIncidenceWithTheMirrorFlo
     Eigen::VectorXd u(static_cast<Eigen::Index>(r.size()));
     for (size_t i = 0; i < r.size(); ++i) {
       const model::Sensor& s = m.vehicle.sensors[i];
-      const double vs = (flow.velocity(nose, planes, nose.center + r[i]) - nose.velocity).dot(s.direction);
-      u[static_cast<Eigen::Index>(i)] =
-          sensors::voltage(s.thermistor, sensors::steady_temperature(s.thermistor, std::abs(vs), T_inf));
+      const double vs =
+          (flow.velocity(nose, planes, nose.center + r[i]) - nose.velocity).dot(s.direction);
+      u[static_cast<Eigen::Index>(i)] = sensors::voltage(
+          s.thermistor, sensors::steady_temperature(s.thermistor, std::abs(vs), T_inf));
     }
     return u;
   };
@@ -111,7 +112,8 @@ TEST(PopulationVector, StaysNearTheHeadingForWallsAtAnyIncidenceWithTheMirrorFlo
       const double off_heading = std::acos(std::clamp(d.normalized().x(), -1.0, 1.0));
       const double to_true = std::acos(std::clamp(d.normalized().dot(to_wall), -1.0, 1.0));
       EXPECT_LT(off_heading, math::deg_to_rad(15)) << "gap " << gap << ", " << alpha_deg << "°";
-      EXPECT_NEAR(to_true, alpha, math::deg_to_rad(15)) << "gap " << gap << ", " << alpha_deg << "°";
+      EXPECT_NEAR(to_true, alpha, math::deg_to_rad(15))
+          << "gap " << gap << ", " << alpha_deg << "°";
       if (alpha_deg == 0) {
         EXPECT_LT(off_heading, 1e-6) << "gap " << gap;
       }

@@ -152,7 +152,8 @@ TEST(Dipole, BatchIsTheScalarFormAtEveryRow) {
     const PointBatch before = v;
     add_dipole_velocities(r, c, V, kA, v);
     for (int i = 0; i < kBatch; ++i) {
-      const Vec3 expected = before.row(i).transpose() + dipole_velocity(r.row(i).transpose() - c, V, kA);
+      const Vec3 expected =
+          before.row(i).transpose() + dipole_velocity(r.row(i).transpose() - c, V, kA);
       EXPECT_NEAR((v.row(i).transpose() - expected).norm(), 0, 1e-15 * expected.norm()) << i;
     }
     EXPECT_EQ(v.row(trial % kBatch), before.row(trial % kBatch));

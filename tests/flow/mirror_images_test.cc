@@ -203,7 +203,8 @@ TEST(MirrorImages, BatchIsVelocityAtEveryPoint) {
 TEST(MirrorImages, DefaultBatchAsksVelocityAtEveryPoint) {
   struct Uniform final : FlowModel {  // v = (1 + number of planes) · r: easy to check
     std::string name() const override { return "uniform"; }
-    Vec3 velocity(const Nose&, const std::vector<TangentPlane>& planes, const Vec3& r) const override {
+    Vec3 velocity(const Nose&, const std::vector<TangentPlane>& planes,
+                  const Vec3& r) const override {
       return (1.0 + static_cast<double>(planes.size())) * r;
     }
   };

@@ -24,8 +24,8 @@ namespace {
 // One scratch folder per fuzzing process (libFuzzer's -fork and -jobs run several).
 const std::filesystem::path& scratch() {
   static const std::filesystem::path dir = [] {
-    std::filesystem::path d =
-        std::filesystem::temp_directory_path() / ("snookie_mesh_fuzz_" + std::to_string(::getpid()));
+    std::filesystem::path d = std::filesystem::temp_directory_path() /
+                              ("snookie_mesh_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
@@ -48,17 +48,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.import_timeout = 10;     // [s] below the fuzzer's 30 s timeout: a looping importer is
                                   // an input error, as it is for users
   try {
-    auto mesh = std::make_shared<const snookie::mesh::TriangleMesh>(snookie::mesh::load_mesh(file, {}, limits));
+    auto mesh = std::make_shared<const snookie::mesh::TriangleMesh>(
+        snookie::mesh::load_mesh(file, {}, limits));
     const snookie::mesh::MeshQuery q(mesh);
     const snookie::math::Vec3 c = q.bounding_center();
     const double r = q.bounding_radius();
-    for (const snookie::math::Vec3& p : {c, snookie::math::Vec3(c + snookie::math::Vec3(r, 0, 0)),
-                                         snookie::math::Vec3(c - snookie::math::Vec3(0, 2 * r, r))}) {
+    for (const snookie::math::Vec3& p :
+         {c, snookie::math::Vec3(c + snookie::math::Vec3(r, 0, 0)),
+          snookie::math::Vec3(c - snookie::math::Vec3(0, 2 * r, r))}) {
       const snookie::mesh::NearestPoint n = q.nearest(p);
       if (!std::isfinite(n.distance) || n.triangle < 0) std::abort();
       // The tree's float bounds must never prune the nearest triangle: the same smallest
       // squared distance as trying every triangle, to the bit.
-      if ((p - n.point).squaredNorm() != snookie::mesh::smallest_distance2_brute_force(*mesh, p)) std::abort();
+      if ((p - n.point).squaredNorm() != snookie::mesh::smallest_distance2_brute_force(*mesh, p))
+        std::abort();
     }
   } catch (const snookie::world::InputError&) {
   }

@@ -20,7 +20,7 @@ TEST(Capsule, VolumeGivesThePapersMass) {
   // §V-A: m ≈ ρπ[4a³/3 + a²(L - 2a)] "= 32 kg".
   const double m_paper_formula = kRho * kPi * (4 * kA * kA * kA / 3 + kA * kA * (kL - 2 * kA));
   EXPECT_NEAR(kRho * capsule_volume(kA, kL), m_paper_formula, 1e-12);  // same formula, rounding
-  EXPECT_NEAR(kRho * capsule_volume(kA, kL), 32.0, 0.5);  // the paper prints whole kilograms
+  EXPECT_NEAR(kRho * capsule_volume(kA, kL), 32.0, 0.5);     // the paper prints whole kilograms
   EXPECT_NEAR(kRho * capsule_volume(kA, kL), 32.23, 0.005);  // 32.234 by hand
 }
 

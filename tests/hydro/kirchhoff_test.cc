@@ -114,7 +114,9 @@ TEST(Kirchhoff, KineticEnergyIsHalfNuMuNu) {
 
 // RK4 step of the force-free Kirchhoff equations μν̇ = -C(ν)ν.
 math::Vec6 rk4(const math::Mat6& mu, const math::Mat6& mu_inv, const math::Vec6& nu, double dt) {
-  auto f = [&](const math::Vec6& x) { return body_acceleration(mu, mu_inv, x, math::Vec6::Zero()); };
+  auto f = [&](const math::Vec6& x) {
+    return body_acceleration(mu, mu_inv, x, math::Vec6::Zero());
+  };
   const math::Vec6 k1 = f(nu), k2 = f(nu + 0.5 * dt * k1), k3 = f(nu + 0.5 * dt * k2),
                    k4 = f(nu + dt * k3);
   return nu + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);

@@ -74,8 +74,8 @@ TEST(Restoring, BuoyancyAheadOfCgLiftsTheNose) {
   // r_GB = (d, 0, 0): r_GB × B(-sin θ, 0, cos θ) = (0, -B d cos θ, 0), a nose-up moment.
   const double d = 0.01;
   for (double pitch : {-1.0, 0.0, 0.6}) {
-    const math::Vec6 w = restoring_wrench(math::quat_from_rpy(0, pitch, 0.3), kWeight, kWeight,
-                                          math::Vec3(d, 0, 0));
+    const math::Vec6 w =
+        restoring_wrench(math::quat_from_rpy(0, pitch, 0.3), kWeight, kWeight, math::Vec3(d, 0, 0));
     EXPECT_NEAR(w(4), -kWeight * d * std::cos(pitch), kTol) << pitch;
     EXPECT_NEAR(w(3), 0, kTol);
     EXPECT_NEAR(w(5), 0, kTol);
@@ -89,8 +89,7 @@ TEST(Restoring, NetForceIsBuoyancyMinusWeightUpInWorld) {
         const math::Quat q = math::quat_from_rpy(roll, pitch, 1.7);
         const math::Vec6 w = restoring_wrench(q, kWeight, buoyancy, math::Vec3(0.01, -0.02, 0.03));
         // In body axes the force is (B - W) times world-up expressed in the body.
-        EXPECT_NEAR((w.head<3>() - (buoyancy - kWeight) * up_in_body(roll, pitch)).norm(), 0,
-                    kTol);
+        EXPECT_NEAR((w.head<3>() - (buoyancy - kWeight) * up_in_body(roll, pitch)).norm(), 0, kTol);
         // Rotated to the world: straight up (down when heavy), no horizontal part.
         const math::Vec3 f_W = q * math::Vec3(w.head<3>());
         EXPECT_NEAR(f_W.x(), 0, kTol);

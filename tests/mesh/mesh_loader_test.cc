@@ -35,8 +35,8 @@ class TempDir {
  public:
   TempDir() {
     path_ = fs::temp_directory_path() /
-            ("snookie_mesh_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            ("snookie_mesh_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -48,7 +48,8 @@ class TempDir {
 };
 
 void write_bytes(const fs::path& file, const std::string& bytes) {
-  std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(file, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 std::string base64(const std::string& in) {
@@ -56,8 +57,8 @@ std::string base64(const std::string& in) {
   std::string out;
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const auto n = (std::uint32_t(std::uint8_t(in[i])) << 16) | (std::uint32_t(std::uint8_t(in[i + 1])) << 8) |
-                   std::uint8_t(in[i + 2]);
+    const auto n = (std::uint32_t(std::uint8_t(in[i])) << 16) |
+                   (std::uint32_t(std::uint8_t(in[i + 1])) << 8) | std::uint8_t(in[i + 2]);
     for (int s = 18; s >= 0; s -= 6) out += k[(n >> s) & 63];
   }
   if (i < in.size()) {
@@ -111,8 +112,9 @@ std::string gltf_json(const TriangleMesh& m, const std::string& buffer_uri, cons
 
 void write_gltf(const TriangleMesh& m, const fs::path& file, const Vec3& translation) {
   const Vec3 lo = Vec3::Constant(-0.5), hi = Vec3::Constant(0.5);
-  write_bytes(file, gltf_json(m, R"(,"uri":"data:application/octet-stream;base64,)" +
-                                     base64(gltf_buffer(m)) + "\"",
+  write_bytes(file, gltf_json(m,
+                              R"(,"uri":"data:application/octet-stream;base64,)" +
+                                  base64(gltf_buffer(m)) + "\"",
                               lo, hi, translation));
 }
 
@@ -198,7 +200,8 @@ TEST(MeshLoader, BinaryStlReadsExactlyAsAssimpReadsIt) {
   p.rotation = math::quat_from_rpy(0.3, -0.2, 0.1);
   p.position = Vec3(5, -1, 2);
   const TriangleMesh direct = load_mesh(file, p);
-  const TriangleMesh assimp = load_mesh_from_memory(bytes.data(), bytes.size(), "stl", file.string(), p);
+  const TriangleMesh assimp =
+      load_mesh_from_memory(bytes.data(), bytes.size(), "stl", file.string(), p);
   EXPECT_EQ(direct.source, file.string());
   EXPECT_EQ(direct.name, assimp.name);
   EXPECT_EQ(direct.closed, assimp.closed);
@@ -206,7 +209,8 @@ TEST(MeshLoader, BinaryStlReadsExactlyAsAssimpReadsIt) {
   ASSERT_EQ(direct.vertices.size(), assimp.vertices.size());
   ASSERT_EQ(direct.triangles.size(), assimp.triangles.size());
   for (std::size_t i = 0; i < direct.vertices.size(); ++i) {
-    EXPECT_EQ(std::memcmp(direct.vertices[i].data(), assimp.vertices[i].data(), sizeof(Vec3)), 0) << i;
+    EXPECT_EQ(std::memcmp(direct.vertices[i].data(), assimp.vertices[i].data(), sizeof(Vec3)), 0)
+        << i;
   }
   EXPECT_EQ(direct.triangles, assimp.triangles);
 }
@@ -241,10 +245,14 @@ TEST(MeshLoader, MirroringNodesKeepEachPartsFacesOutwards) {
          << R"({"mesh": 0, "translation": [1.5, 0, 0], "scale": [)" << mirror << R"(, 1, 1]}],)"
          << R"("meshes": [{"primitives": [{"attributes": {"POSITION": 1}, "indices": 0}]}],)"
          << R"("buffers": [{"byteLength": )" << bin.size() << R"(, "uri": "cube.bin"}],)"
-         << R"("bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" << index_bytes << "},"
-         << R"({"buffer": 0, "byteOffset": )" << index_bytes << R"(, "byteLength": )" << bin.size() - index_bytes << "}],"
-         << R"("accessors": [{"bufferView": 0, "componentType": 5125, "count": )" << 3 * cube.triangles.size()
-         << R"(, "type": "SCALAR"}, {"bufferView": 1, "componentType": 5126, "count": )" << cube.vertices.size()
+         << R"("bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" << index_bytes
+         << "},"
+         << R"({"buffer": 0, "byteOffset": )" << index_bytes << R"(, "byteLength": )"
+         << bin.size() - index_bytes << "}],"
+         << R"("accessors": [{"bufferView": 0, "componentType": 5125, "count": )"
+         << 3 * cube.triangles.size()
+         << R"(, "type": "SCALAR"}, {"bufferView": 1, "componentType": 5126, "count": )"
+         << cube.vertices.size()
          << R"(, "type": "VEC3", "min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5]}]})";
     std::ofstream(dir.path() / "cubes.gltf") << gltf.str();
     const auto mesh = std::make_shared<const TriangleMesh>(load_mesh(dir.path() / "cubes.gltf"));
@@ -268,7 +276,8 @@ TEST(MeshLoader, APlyHeaderLongerThanSixtyFourKilobytesLoads) {
   {
     std::ofstream out(file);
     out << "ply\nformat ascii 1.0\n";
-    for (int i = 0; i < 3000; ++i) out << "comment a long header line, number " << i << ", to pass 64 KiB\n";
+    for (int i = 0; i < 3000; ++i)
+      out << "comment a long header line, number " << i << ", to pass 64 KiB\n";
     out << "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
         << "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
         << "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
@@ -306,7 +315,8 @@ TEST(MeshLoader, AnImporterPastItsTimeIsKilledAndTheFileNamed) {
     ADD_FAILURE() << "expected an InputError";
   } catch (const world::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("big.obj"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("did not finish the file within 0.001 s"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("did not finish the file within 0.001 s"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
@@ -320,7 +330,8 @@ TEST(MeshLoader, AnImporterPastItsTimeIsKilledAndTheFileNamed) {
 // the file would take its 11 GB.)
 TEST(MeshLoader, AnImporterPastItsMemoryIsStoppedAndTheFileNamed) {
   if (!import_memory_is_limited()) GTEST_SKIP() << "no address-space limit in a sanitizer build";
-  const fs::path file = fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed_meshes" / "ply_face_of_868383_corners.ply";
+  const fs::path file =
+      fs::path(SNOOKIE_TEST_DATA_DIR) / "malformed_meshes" / "ply_face_of_868383_corners.ply";
   MeshLimits limits;
   limits.import_memory = std::size_t{1} << 30;
   const auto start = std::chrono::steady_clock::now();
@@ -329,7 +340,8 @@ TEST(MeshLoader, AnImporterPastItsMemoryIsStoppedAndTheFileNamed) {
     ADD_FAILURE() << "expected an InputError";
   } catch (const world::InputError& e) {
     EXPECT_EQ(e.file(), file.string());
-    EXPECT_NE(std::string(e.what()).find("needed more than the 1024 MiB it may take for a file"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("needed more than the 1024 MiB it may take for a file"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
@@ -345,7 +357,8 @@ TEST(MeshLoader, LoadsWhileOtherThreadsUseTheGlobalLocale) {
   TempDir dir;
   const fs::path file = dir.path() / "ball.obj";
   write_obj(icosphere(1.0, 2), file);
-  const std::locale before = std::locale::global(std::locale(std::locale::classic(), new std::numpunct<char>));
+  const std::locale before =
+      std::locale::global(std::locale(std::locale::classic(), new std::numpunct<char>));
   std::atomic<bool> stop{false};
   std::vector<std::thread> busy;
   for (int t = 0; t < 2; ++t) {

@@ -76,7 +76,8 @@ TEST(ClosestPointOnTriangle, RegionsAndCandidatesAgreeOnWellShapedTriangles) {
     const Vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
     if (is_sliver(a, b, c)) continue;
     const Vec3 p = 2 * Vec3(u(rng), u(rng), u(rng));
-    const TrianglePoint r = closest_point_by_regions(p, a, b, c), k = closest_point_by_candidates(p, a, b, c);
+    const TrianglePoint r = closest_point_by_regions(p, a, b, c),
+                        k = closest_point_by_candidates(p, a, b, c);
     ASSERT_NEAR((r.point - k.point).norm(), 0, 1e-12) << i;
     if ((r.point - k.point).norm() < 1e-14) {
       EXPECT_EQ(r.feature, k.feature) << i;
@@ -86,10 +87,14 @@ TEST(ClosestPointOnTriangle, RegionsAndCandidatesAgreeOnWellShapedTriangles) {
   }
   EXPECT_GT(compared, 19000);
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  for (const auto& [p, feature, index] : std::vector<std::tuple<Vec3, Feature, int>>{
-           {{0.2, 0.3, 0.7}, Feature::kFace, 0}, {{0.5, -2, 1}, Feature::kEdge, 0}, {{1, 1, -1}, Feature::kEdge, 1},
-           {{-1, 0.25, 0}, Feature::kEdge, 2}, {{-1, 3, 0}, Feature::kVertex, 2}, {{-1, -1, 5}, Feature::kVertex, 0},
-           {{3, -1, 5}, Feature::kVertex, 1}}) {
+  for (const auto& [p, feature, index] :
+       std::vector<std::tuple<Vec3, Feature, int>>{{{0.2, 0.3, 0.7}, Feature::kFace, 0},
+                                                   {{0.5, -2, 1}, Feature::kEdge, 0},
+                                                   {{1, 1, -1}, Feature::kEdge, 1},
+                                                   {{-1, 0.25, 0}, Feature::kEdge, 2},
+                                                   {{-1, 3, 0}, Feature::kVertex, 2},
+                                                   {{-1, -1, 5}, Feature::kVertex, 0},
+                                                   {{3, -1, 5}, Feature::kVertex, 1}}) {
     const TrianglePoint k = closest_point_by_candidates(p, a, b, c);
     EXPECT_EQ(k.feature, feature) << p.transpose();
     EXPECT_EQ(k.index, index) << p.transpose();
@@ -160,7 +165,8 @@ TEST(MeshQuery, SignsNearAFlatStretchedEllipsoidFollowTheWindingNumber) {
   const MeshQuery q(mesh);
   int slivers = 0;
   for (const auto& t : mesh->triangles) {
-    slivers += is_sliver(mesh->vertices[static_cast<size_t>(t[0])], mesh->vertices[static_cast<size_t>(t[1])],
+    slivers += is_sliver(mesh->vertices[static_cast<size_t>(t[0])],
+                         mesh->vertices[static_cast<size_t>(t[1])],
                          mesh->vertices[static_cast<size_t>(t[2])]);
   }
   EXPECT_GT(slivers, 100);
@@ -169,7 +175,8 @@ TEST(MeshQuery, SignsNearAFlatStretchedEllipsoidFollowTheWindingNumber) {
   int wrong = 0;
   for (int i = 0; i < 5000; ++i) {
     const auto& t = mesh->triangles[rng() % mesh->triangles.size()];
-    const Vec3 &a = mesh->vertices[static_cast<size_t>(t[0])], &b = mesh->vertices[static_cast<size_t>(t[1])],
+    const Vec3 &a = mesh->vertices[static_cast<size_t>(t[0])],
+               &b = mesh->vertices[static_cast<size_t>(t[1])],
                &c = mesh->vertices[static_cast<size_t>(t[2])];
     const double w1 = u(rng), w2 = (1 - w1) * u(rng);
     const Vec3 n = (b - a).cross(c - a).normalized();
@@ -281,7 +288,8 @@ TEST(MeshQuery, PartsMeetingAtACornerGiveTheSignOfEither) {
   TriangleMesh other = box_mesh({1, 1, 1});
   const int base = static_cast<int>(m.vertices.size());
   for (const Vec3& v : other.vertices) m.vertices.push_back(v - Vec3(1, 1, 1));  // corner (0, 0, 0)
-  for (const auto& t : other.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : other.triangles)
+    m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   ASSERT_EQ(weld_vertices(m), 1U);
   classify(m);
   ASSERT_TRUE(m.closed);
@@ -311,7 +319,8 @@ TriangleMesh spiky(const TriangleMesh& base, double height) {
   TriangleMesh m;
   m.vertices = base.vertices;
   for (const auto& t : base.triangles) {
-    const Vec3 &a = base.vertices[static_cast<size_t>(t[0])], &b = base.vertices[static_cast<size_t>(t[1])],
+    const Vec3 &a = base.vertices[static_cast<size_t>(t[0])],
+               &b = base.vertices[static_cast<size_t>(t[1])],
                &c = base.vertices[static_cast<size_t>(t[2])];
     const int apex = static_cast<int>(m.vertices.size());
     m.vertices.push_back((a + b + c) / 3 + height * (b - a).cross(c - a).normalized());
@@ -344,9 +353,9 @@ TEST(MeshQuery, SegmentQueryEqualsBruteForceOverEveryTriangle) {
       const Vec3 p0 = mid - 0.245 * dir, p1 = mid + 0.245 * dir;
       double ref2 = std::numeric_limits<double>::infinity();
       for (const auto& t : mesh->triangles) {
-        const SegmentTrianglePoint sp = closest_segment_triangle(p0, p1, mesh->vertices[static_cast<size_t>(t[0])],
-                                                                 mesh->vertices[static_cast<size_t>(t[1])],
-                                                                 mesh->vertices[static_cast<size_t>(t[2])]);
+        const SegmentTrianglePoint sp = closest_segment_triangle(
+            p0, p1, mesh->vertices[static_cast<size_t>(t[0])],
+            mesh->vertices[static_cast<size_t>(t[1])], mesh->vertices[static_cast<size_t>(t[2])]);
         ref2 = std::min(ref2, sp.distance2);
       }
       const MeshQuery::SegmentNearest got = q.nearest_to_segment(p0, p1);
@@ -367,7 +376,6 @@ TEST(MeshQuery, SegmentQueryEqualsBruteForceOverEveryTriangle) {
   }
 }
 
-
 // The sign near sharp edges and corners, convex and concave, where the face normal of the
 // nearest triangle is not enough (Bærentzen and Aanæs's point): at points near a regular
 // tetrahedron's edges and corners (also with faces split unevenly around its corners), and
@@ -387,8 +395,10 @@ TEST(MeshQuery, SignNearSharpEdgesAndCornersFollowsTheWindingNumber) {
   for (const std::size_t f : {std::size_t{0}, std::size_t{3}}) {
     const auto t = split.triangles[f];
     const int centre = static_cast<int>(split.vertices.size());
-    split.vertices.push_back((split.vertices[static_cast<size_t>(t[0])] + split.vertices[static_cast<size_t>(t[1])] +
-                              split.vertices[static_cast<size_t>(t[2])]) / 3);
+    split.vertices.push_back((split.vertices[static_cast<size_t>(t[0])] +
+                              split.vertices[static_cast<size_t>(t[1])] +
+                              split.vertices[static_cast<size_t>(t[2])]) /
+                             3);
     split.triangles[f] = {t[0], t[1], centre};
     split.triangles.push_back({t[1], t[2], centre});
     split.triangles.push_back({t[2], t[0], centre});
@@ -432,7 +442,8 @@ TEST(MeshQuery, SignNearSharpEdgesAndCornersFollowsTheWindingNumber) {
       EXPECT_NEAR((got.point + got.distance * got.normal - p).norm(), 0, 1e-12);
       // What the nearest triangle's face normal alone would say.
       const auto& nt = mesh->triangles[static_cast<size_t>(got.triangle)];
-      const Vec3 &x = mesh->vertices[static_cast<size_t>(nt[0])], &y = mesh->vertices[static_cast<size_t>(nt[1])],
+      const Vec3 &x = mesh->vertices[static_cast<size_t>(nt[0])],
+                 &y = mesh->vertices[static_cast<size_t>(nt[1])],
                  &z = mesh->vertices[static_cast<size_t>(nt[2])];
       const bool face_says_inside = (p - got.point).dot((y - x).cross(z - x)) < 0;
       if (face_says_inside != truly_inside) ++face_rule_wrong;
@@ -497,7 +508,8 @@ TEST(MeshQuery, OpenMeshGivesTheUnsignedDistanceAndFacesThePoint) {
 TEST(MeshQuery, BoundingSphereHoldsEveryVertex) {
   const TriangleMesh m = lumpy(2);
   const MeshQuery q(shared(m));
-  for (const Vec3& v : m.vertices) EXPECT_LE((v - q.bounding_center()).norm(), q.bounding_radius() + 1e-15);
+  for (const Vec3& v : m.vertices)
+    EXPECT_LE((v - q.bounding_center()).norm(), q.bounding_radius() + 1e-15);
   EXPECT_GT(q.node_count(), 1U);
 }
 
@@ -535,7 +547,8 @@ TriangleMesh flat_grid(int n) {
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; j <= n; ++j) {
       const bool inner = i > 0 && i < n && j > 0 && j < n;
-      m.vertices.emplace_back((i + (inner ? jitter(rng) : 0)) / n - 0.5, (j + (inner ? jitter(rng) : 0)) / n - 0.5, 0);
+      m.vertices.emplace_back((i + (inner ? jitter(rng) : 0)) / n - 0.5,
+                              (j + (inner ? jitter(rng) : 0)) / n - 0.5, 0);
     }
   }
   auto at = [&](int i, int j) { return i * (n + 1) + j; };
@@ -596,20 +609,21 @@ TEST(MeshQuery, FloatBoundsNeverPruneTheNearestTriangle) {
       const double x = u(rng), y = u(rng) * (1 - x);
       const Vec3 on_face = a + x * (b - a) + y * (d - a);
       const Vec3 dir = Vec3(s(rng), s(rng), s(rng)).normalized();
-      points.push_back(a);                                       // a vertex
-      points.push_back(a + 1e-4 * c.scale * dir);                // near one, where the
-      points.push_back(a + 1e-6 * c.scale * dir);                // triangles around it are
-                                                                 // nearly equally far
-      points.push_back(on_face);                                 // on a face
-      points.push_back(on_face + 1e-9 * c.scale * dir);          // barely off it
+      points.push_back(a);                               // a vertex
+      points.push_back(a + 1e-4 * c.scale * dir);        // near one, where the
+      points.push_back(a + 1e-6 * c.scale * dir);        // triangles around it are
+                                                         // nearly equally far
+      points.push_back(on_face);                         // on a face
+      points.push_back(on_face + 1e-9 * c.scale * dir);  // barely off it
       points.push_back(on_face + 1e-6 * c.scale * dir);
       points.push_back(c.offset + 1.6 * c.scale * Vec3(s(rng), s(rng), s(rng)));  // anywhere
-      points.push_back(c.offset + 1e3 * c.scale * dir);          // far
-      points.push_back(1e20 * dir);                              // beyond float squares
+      points.push_back(c.offset + 1e3 * c.scale * dir);                           // far
+      points.push_back(1e20 * dir);  // beyond float squares
     }
     for (const Vec3& p : points) {
       const NearestPoint got = q.nearest(p);
-      ASSERT_EQ((p - got.point).squaredNorm(), smallest_distance2_brute_force(m, p)) << c.name << " at " << p.transpose();
+      ASSERT_EQ((p - got.point).squaredNorm(), smallest_distance2_brute_force(m, p))
+          << c.name << " at " << p.transpose();
     }
   }
 }
@@ -629,7 +643,8 @@ TEST(MeshQuery, DistanceBoundHoldsAndIsWithinACellOfTheDistance) {
     const Vec3 lo = q.bounds().lo, hi = q.bounds().hi;
     const double cells = static_cast<double>(m.triangles.size()) / 4;
     const Vec3 extent = (hi - lo).cwiseMax(1e-9);
-    const double edge = flat ? std::sqrt(extent.x() * extent.y() / cells) : std::cbrt(extent.prod() / cells);
+    const double edge =
+        flat ? std::sqrt(extent.x() * extent.y() / cells) : std::cbrt(extent.prod() / cells);
     const double diagonal = std::sqrt(3.0) * edge;
     std::mt19937_64 rng(31);
     double worst = 0;
@@ -637,7 +652,8 @@ TEST(MeshQuery, DistanceBoundHoldsAndIsWithinACellOfTheDistance) {
       const bool in_box = i % 4 != 0;
       // (Off a flat mesh's plane, too: its grid is a single layer, and the bound is as good.)
       const Vec3 off = flat ? Vec3(0, 0, 0.3) : Vec3::Zero();
-      const Vec3 p = in_box ? uniform_in_box(rng, lo - off, hi + off) : uniform_in_box(rng, 3 * lo - off, 3 * hi + off);
+      const Vec3 p = in_box ? uniform_in_box(rng, lo - off, hi + off)
+                            : uniform_in_box(rng, 3 * lo - off, 3 * hi + off);
       const double d = std::sqrt(smallest_distance2_brute_force(m, p));
       const double bound = q.distance_bound(p);
       ASSERT_GE(bound, d) << (flat ? "flat" : "lumpy") << " at " << p.transpose();
@@ -658,7 +674,8 @@ TEST(MeshQuery, FarPointsAreOutsideWhateverTheHint) {
   for (int i = 0; i < 2000; ++i) {
     const Vec3 p = std::pow(10.0, 8 + i % 13) * Vec3(g(rng), g(rng), g(rng)).normalized();
     EXPECT_GT(q.nearest(p).distance, 0) << p.transpose();
-    for (int hint = 0; hint < 12; ++hint) EXPECT_GT(q.nearest(p, hint).distance, 0) << p.transpose() << " hint " << hint;
+    for (int hint = 0; hint < 12; ++hint)
+      EXPECT_GT(q.nearest(p, hint).distance, 0) << p.transpose() << " hint " << hint;
   }
 }
 

@@ -40,7 +40,8 @@ TriangleMesh torus(int nu, int nv) {
   for (int i = 0; i < nu; ++i) {
     for (int j = 0; j < nv; ++j) {
       const double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
-      m.vertices.emplace_back((1 + 0.4 * std::cos(v)) * std::cos(u), (1 + 0.4 * std::cos(v)) * std::sin(u), 0.4 * std::sin(v));
+      m.vertices.emplace_back((1 + 0.4 * std::cos(v)) * std::cos(u),
+                              (1 + 0.4 * std::cos(v)) * std::sin(u), 0.4 * std::sin(v));
     }
   }
   auto at = [&](int i, int j) { return ((i % nu) * nv) + (j % nv); };
@@ -59,8 +60,11 @@ struct Case {
 };
 std::vector<Case> cases() {
   TriangleMesh lumpy = icosphere(1.0, 3);
-  for (Vec3& v : lumpy.vertices) v *= 1 + 0.25 * std::sin(3 * v.x()) * std::cos(4 * v.y()) + 0.15 * std::sin(5 * v.z());
-  return {{"cube", box_mesh({1, 1, 1})}, {"icosphere", icosphere(1.0, 3)}, {"lumpy", lumpy},
+  for (Vec3& v : lumpy.vertices)
+    v *= 1 + 0.25 * std::sin(3 * v.x()) * std::cos(4 * v.y()) + 0.15 * std::sin(5 * v.z());
+  return {{"cube", box_mesh({1, 1, 1})},
+          {"icosphere", icosphere(1.0, 3)},
+          {"lumpy", lumpy},
           {"torus", torus(48, 24)},
           // A flat disc: caps of triangles from the centre to the rim, each far longer than
           // wide, whose boxes cross many cells of a fine grid.
@@ -76,20 +80,26 @@ std::vector<Vec3> probes(const TriangleMesh& m, std::mt19937_64& rng) {
   for (const Vec3& v : m.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
   const Vec3 pad = 0.3 * (hi - lo);
   std::uniform_real_distribution<double> u(0, 1);
-  std::uniform_int_distribution<std::size_t> vertex(0, m.vertices.size() - 1), tri(0, m.triangles.size() - 1);
+  std::uniform_int_distribution<std::size_t> vertex(0, m.vertices.size() - 1),
+      tri(0, m.triangles.size() - 1);
   std::vector<Vec3> points;
   for (int i = 0; i < 3000; ++i) {
     points.push_back(lo - pad + Vec3(u(rng), u(rng), u(rng)).cwiseProduct(hi - lo + 2 * pad));
   }
-  for (int i = 0; i < 1000; ++i) points.push_back(m.vertices[vertex(rng)] + 1e-9 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+  for (int i = 0; i < 1000; ++i)
+    points.push_back(m.vertices[vertex(rng)] +
+                     1e-9 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
   for (int i = 0; i < 1000; ++i) {
     Vec3 p = m.vertices[vertex(rng)];
-    p[static_cast<int>(i % 3)] = lo[static_cast<int>(i % 3)] - pad[0] + u(rng) * (hi - lo + 2 * pad)[static_cast<int>(i % 3)];
+    p[static_cast<int>(i % 3)] = lo[static_cast<int>(i % 3)] - pad[0] +
+                                 u(rng) * (hi - lo + 2 * pad)[static_cast<int>(i % 3)];
     points.push_back(p);
   }
   for (int i = 0; i < 1000; ++i) {
     const auto& t = m.triangles[tri(rng)];
-    Vec3 p = m.vertices[static_cast<std::size_t>(t[0])] + 0.5 * (m.vertices[static_cast<std::size_t>(t[1])] - m.vertices[static_cast<std::size_t>(t[0])]);
+    Vec3 p = m.vertices[static_cast<std::size_t>(t[0])] +
+             0.5 * (m.vertices[static_cast<std::size_t>(t[1])] -
+                    m.vertices[static_cast<std::size_t>(t[0])]);
     p[static_cast<int>(i % 3)] += (u(rng) - 0.5) * 4;
     points.push_back(p);
   }
@@ -114,7 +124,8 @@ TEST(RayWinding, EqualsTheSumOfSolidAnglesWhereverItAnswers) {
       // vertex it still is to far better than a half.
       if (std::abs(reference - std::round(reference)) > 1e-3) continue;
       ++compared;
-      ASSERT_EQ(*w, std::lround(reference)) << "point " << i << " (" << points[i].transpose() << ")";
+      ASSERT_EQ(*w, std::lround(reference))
+          << "point " << i << " (" << points[i].transpose() << ")";
     }
     // Random points and points 1e-9 off vertices all get a certain count. Of the others,
     // those on the surface (a fraction: many, on the cube's and the disc's flat faces) get
@@ -130,8 +141,8 @@ TEST(RayWinding, EqualsTheSumOfSolidAnglesWhereverItAnswers) {
 TEST(RayWinding, PointsOnTheSurfaceHaveNoCount) {
   const TriangleMesh cube = box_mesh({1, 1, 1});
   const RayWinding ray(cube, all_triangles(cube));
-  for (const Vec3& p : {Vec3(1, 0.3, -0.2), Vec3(-0.25, -1, 0.5), Vec3(0.1, 0.7, 1), Vec3(1, 1, 0.4),
-                        Vec3(1, 1, 1), Vec3(-1, 0.5, -1), Vec3(0.5, 0.5, 1)}) {
+  for (const Vec3& p : {Vec3(1, 0.3, -0.2), Vec3(-0.25, -1, 0.5), Vec3(0.1, 0.7, 1),
+                        Vec3(1, 1, 0.4), Vec3(1, 1, 1), Vec3(-1, 0.5, -1), Vec3(0.5, 0.5, 1)}) {
     EXPECT_FALSE(ray(p).has_value()) << p.transpose();
   }
   const TriangleMesh ball = icosphere(1.0, 2);

@@ -48,9 +48,9 @@ TEST(SegmentDistance, SegmentToTriangleIsTheLeastPointDistanceAlongIt) {
     const int kind = i % 5;
     const Vec3 n = (b - a).cross(c - a).normalized();
     if (kind == 1) p1 = p0 + (p1 - p0) - (p1 - p0).dot(n) * n;  // parallel to the plane
-    if (kind == 2) p1 = p0 + 0.8 * (b - a);                      // along an edge's direction
-    if (kind == 3) p1 = p0;                                      // a point
-    if (kind == 4) {  // through a point of the triangle
+    if (kind == 2) p1 = p0 + 0.8 * (b - a);                     // along an edge's direction
+    if (kind == 3) p1 = p0;                                     // a point
+    if (kind == 4) {                                            // through a point of the triangle
       const double w1 = 0.5 * (u(rng) + 1), w2 = 0.5 * (1 - w1) * (u(rng) + 1);
       const Vec3 on = a + w1 * (b - a) + w2 * (c - a);
       p0 = on + 0.5 * (u(rng) + 1.01) * n + 0.2 * random_vec();
@@ -83,12 +83,13 @@ TEST(SegmentDistance, SegmentToBoxIsTheLeastPointDistanceAlongIt) {
     const Vec3 c = 0.5 * random_vec(), h = 0.5 * random_vec().cwiseAbs() + Vec3::Constant(0.01);
     const Vec3 lo = c - h, hi = c + h;
     Vec3 p0 = 2 * random_vec(), p1 = 2 * random_vec();
-    if (i % 4 == 1) p1.z() = p0.z();     // in a plane parallel to two faces
+    if (i % 4 == 1) p1.z() = p0.z();                     // in a plane parallel to two faces
     if (i % 4 == 2) p1 = p0 + Vec3(0.7 * u(rng), 0, 0);  // along an axis
     if (i % 4 == 3) p1 = p0;
     double s = -1;
     const double got = segment_box_distance2(p0, p1, lo, hi, &s);
-    const double want = least_by_ternary_search([&](double t) { return point_box_distance2(p0 + t * (p1 - p0), lo, hi); });
+    const double want = least_by_ternary_search(
+        [&](double t) { return point_box_distance2(p0 + t * (p1 - p0), lo, hi); });
     ASSERT_NEAR(std::sqrt(got), std::sqrt(want), 1e-9) << "case " << i;
     ASSERT_NEAR(point_box_distance2(p0 + s * (p1 - p0), lo, hi), got, 1e-12);
     through += got == 0;

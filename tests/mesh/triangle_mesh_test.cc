@@ -122,7 +122,8 @@ TEST(TriangleMesh, AnUnusedVertexFarOffLeavesAClosedMeshClosed) {
 TEST(TriangleMesh, OutgoingEdgesListEachEdgeOnceAndFindThoseBetweenTwoVertices) {
   TriangleMesh disc;
   disc.vertices.emplace_back(0, 0, 0);
-  for (int i = 0; i < 300; ++i) disc.vertices.emplace_back(std::cos(i * 0.02), std::sin(i * 0.02), 0);
+  for (int i = 0; i < 300; ++i)
+    disc.vertices.emplace_back(std::cos(i * 0.02), std::sin(i * 0.02), 0);
   for (int i = 0; i < 300; ++i) disc.triangles.push_back({0, 1 + i, 1 + (i + 1) % 300});
   for (const TriangleMesh& m : {icosphere(1.0, 2), disc}) {
     const OutgoingEdges e = outgoing_edges(m);
@@ -135,7 +136,8 @@ TEST(TriangleMesh, OutgoingEdgesListEachEdgeOnceAndFindThoseBetweenTwoVertices) 
         std::vector<int> scan;
         for (std::size_t t = 0; t < m.triangles.size(); ++t) {
           for (int k = 0; k < 3; ++k) {
-            if (m.triangles[t][static_cast<std::size_t>(k)] == v && m.triangles[t][static_cast<std::size_t>((k + 1) % 3)] == w) {
+            if (m.triangles[t][static_cast<std::size_t>(k)] == v &&
+                m.triangles[t][static_cast<std::size_t>((k + 1) % 3)] == w) {
               scan.push_back(static_cast<int>(t));
             }
           }
@@ -156,7 +158,8 @@ TEST(TriangleMesh, OutgoingEdgesListEachEdgeOnceAndFindThoseBetweenTwoVertices) 
 }
 
 // Appends `part` moved by `offset` to `m`, inside out if asked; returns its first triangle.
-std::size_t append(TriangleMesh& m, const TriangleMesh& part, const Vec3& offset, bool inside_out = false) {
+std::size_t append(TriangleMesh& m, const TriangleMesh& part, const Vec3& offset,
+                   bool inside_out = false) {
   const int base = static_cast<int>(m.vertices.size());
   const std::size_t first = m.triangles.size();
   for (const Vec3& v : part.vertices) m.vertices.push_back(v + offset);
@@ -184,7 +187,8 @@ TEST(TriangleMesh, PartsWoundOppositelyEachFaceOutwards) {
     SCOPED_TRACE("second cube's half side " + std::to_string(second));
     TriangleMesh m;
     const std::size_t a = append(m, box_mesh({1, 1, 1}), Vec3::Zero());
-    const std::size_t b = append(m, box_mesh(Vec3::Constant(second)), Vec3(5, 0, 0), /*inside_out=*/true);
+    const std::size_t b =
+        append(m, box_mesh(Vec3::Constant(second)), Vec3(5, 0, 0), /*inside_out=*/true);
     classify(m);
     ASSERT_TRUE(m.closed);
     EXPECT_NEAR(part_volume(m, a, 12), 8, 1e-12);
@@ -254,12 +258,14 @@ TEST(TriangleMesh, ManyPartsEachFindTheirHolders) {
   add(hollow, Vec3::Zero(), -signed_volume(hollow));
   for (int i = -3; i <= 3; ++i) {
     for (int j = -3; j <= 3; ++j) {
-      for (int k = -3; k <= 3; ++k) add(small, Vec3(i, j, k) * 1.3 + Vec3(0.01, 0.02, 0.03), signed_volume(small));
+      for (int k = -3; k <= 3; ++k)
+        add(small, Vec3(i, j, k) * 1.3 + Vec3(0.01, 0.02, 0.03), signed_volume(small));
     }
   }
   for (int i = 0; i < 125; ++i) {  // on a sphere of radius 9, in the wall
     const double z = -1 + (2 * i + 1) / 125.0, a = 2.39996 * i;
-    const Vec3 at = 9 * Vec3(std::sqrt(1 - z * z) * std::cos(a), std::sqrt(1 - z * z) * std::sin(a), z);
+    const Vec3 at =
+        9 * Vec3(std::sqrt(1 - z * z) * std::cos(a), std::sqrt(1 - z * z) * std::sin(a), z);
     add(small, at, -signed_volume(small));
   }
   const TriangleMesh cube = box_mesh(Vec3::Constant(0.25));
@@ -271,7 +277,9 @@ TEST(TriangleMesh, ManyPartsEachFindTheirHolders) {
   classify(m);
   ASSERT_TRUE(m.closed);
   int wrong = 0;
-  for (const Expect& e : expect) wrong += std::abs(part_volume(m, e.first, e.count) - e.volume) > 1e-9 * std::abs(e.volume) + 1e-12;
+  for (const Expect& e : expect)
+    wrong +=
+        std::abs(part_volume(m, e.first, e.count) - e.volume) > 1e-9 * std::abs(e.volume) + 1e-12;
   EXPECT_EQ(wrong, 0) << "of " << expect.size() << " parts";
 }
 
@@ -306,9 +314,9 @@ TEST(TriangleMesh, SmallPartsFarApartAndALongThinBoxAreClosed) {
 
 TEST(TriangleMesh, DegenerateTrianglesAreDropped) {
   TriangleMesh m = box_mesh({1, 1, 1});
-  m.vertices.push_back({0.5, -1, -1});           // on the edge 0-1
-  m.triangles.push_back({0, 8, 1});              // collinear corners
-  m.triangles.push_back({2, 2, 3});              // a repeated corner
+  m.vertices.push_back({0.5, -1, -1});  // on the edge 0-1
+  m.triangles.push_back({0, 8, 1});     // collinear corners
+  m.triangles.push_back({2, 2, 3});     // a repeated corner
   EXPECT_EQ(drop_degenerate_triangles(m), 2U);
   EXPECT_EQ(m.triangles.size(), 12U);
 }

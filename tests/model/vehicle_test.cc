@@ -55,7 +55,7 @@ TEST(Vehicle, SnookieMassIsThePapersNeutralBuoyancyFormula) {
   // §V-A: m ≈ ρπ[4a³/3 + a²(L - 2a)].
   const double m = kRho * kPi * (4 * a * a * a / 3 + a * a * (length - 2 * a));
   EXPECT_NEAR(v.mass, m, 1e-12);
-  EXPECT_NEAR(v.mass, 32.23, 0.005);  // 32.234 by hand; the paper prints "32 kg"
+  EXPECT_NEAR(v.mass, 32.23, 0.005);            // 32.234 by hand; the paper prints "32 kg"
   EXPECT_NEAR(v.volume * kRho, v.mass, 1e-12);  // neutral buoyancy
   // An explicit mass overrides the default.
   VehicleParams heavy = snookie_params();
@@ -212,7 +212,8 @@ TEST(VehicleShiftMassMatrix, RigidBodyGivesThePapersMassMatrix) {
   paper.block<3, 3>(0, 0) = m * math::Mat3::Identity();
   paper.block<3, 3>(0, 3) = -m * c_cross;
   paper.block<3, 3>(3, 0) = m * c_cross;
-  paper.block<3, 3>(3, 3) = i_c + m * (c.squaredNorm() * math::Mat3::Identity() - c * c.transpose());
+  paper.block<3, 3>(3, 3) =
+      i_c + m * (c.squaredNorm() * math::Mat3::Identity() - c * c.transpose());
   EXPECT_NEAR((shift_mass_matrix(m_c, c) - paper).norm(), 0, 1e-14);
   // No shift, no change.
   EXPECT_EQ(shift_mass_matrix(m_c, math::Vec3::Zero()), m_c);

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -166,7 +166,8 @@ void append_sheet(mesh::TriangleMesh& m, const Vec3& corner, double side, int n)
 model::Model snookie_with_mesh(mesh::TriangleMesh m, const std::string& name = "mesh") {
   model::Model model = snookie_in_open_water();
   world::Mesh shape;
-  shape.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
+  shape.query = std::make_shared<const mesh::MeshQuery>(
+      std::make_shared<const mesh::TriangleMesh>(std::move(m)));
   model.obstacles.push_back({name, shape});
   return model;
 }
@@ -201,7 +202,6 @@ TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
   }
 }
 
-
 TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
   // The same as for the wall, with a closed slab mesh whose face is the wall's plane; Bullet
   // collides the hull with the mesh's own triangles (no margin), so the numbers are the wall's.
@@ -216,9 +216,7 @@ TEST(BulletWorld, ContactsWithAMeshAreReportedOnlyWhenTouching) {
     w.step(1e-3, Vec3::Zero(), Vec3::Zero());
     EXPECT_TRUE(w.contacts().empty());
   }
-  {
-    expect_nose_contact(world_with_slab(tip - 0.001), tip - 0.001);
-  }
+  { expect_nose_contact(world_with_slab(tip - 0.001), tip - 0.001); }
 }
 
 // Bullet keeps four contact points per manifold, and by its own rule a new point replaces the
@@ -356,7 +354,8 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
         // On an edge (two coordinates at their faces) or a corner (three), the direction a
         // random blend of those faces' normals.
         Vec3 l(u(rng), u(rng), u(rng)), nl = Vec3::Zero();
-        const int ax1 = static_cast<int>(rng() % 3), ax2 = (ax1 + 1 + static_cast<int>(rng() % 2)) % 3;
+        const int ax1 = static_cast<int>(rng() % 3),
+                  ax2 = (ax1 + 1 + static_cast<int>(rng() % 2)) % 3;
         const bool corner = rng() % 3 == 0;
         for (int ax = 0; ax < 3; ++ax) {
           if (ax != ax1 && ax != ax2 && !corner) continue;
@@ -369,7 +368,8 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
       } else {
         world::Cylinder cyl;
         cyl.center = c, cyl.axis = rot * Vec3::UnitZ(), cyl.radius = 0.3, cyl.length = 0.8;
-        const double angle = 3.14159 * u(rng), side = u(rng) > 0 ? 1 : -1, w = 0.2 + std::abs(u(rng));
+        const double angle = 3.14159 * u(rng), side = u(rng) > 0 ? 1 : -1,
+                     w = 0.2 + std::abs(u(rng));
         const Vec3 radial(std::cos(angle), std::sin(angle), 0);
         p = c + rot * (0.3 * radial + Vec3(0, 0, 0.4 * side));
         n = rot * (w * radial + (1.2 - w) * side * Vec3::UnitZ()).normalized();
@@ -381,7 +381,8 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
         ++missed;
         continue;
       }
-      EXPECT_NEAR(reported, world::nearest_surface(m.obstacles[0].shape, nose).distance - a, 1e-9) << t;
+      EXPECT_NEAR(reported, world::nearest_surface(m.obstacles[0].shape, nose).distance - a, 1e-9)
+          << t;
     }
     EXPECT_EQ(missed, 0);
   }

@@ -17,7 +17,8 @@ TEST(Camera, PerspectiveProjectionIsThePinholeModel) {
   c.fov_y_deg = 50;
   const int w = 1000, h = 600;
   const double f = (h / 2.0) / std::tan(math::deg_to_rad(50) / 2);
-  for (const math::Vec3& p : {math::Vec3(2, 0, 0), math::Vec3(3, 0.4, -0.2), math::Vec3(5, -1, 1.5)}) {
+  for (const math::Vec3& p :
+       {math::Vec3(2, 0, 0), math::Vec3(3, 0.4, -0.2), math::Vec3(5, -1, 1.5)}) {
     double depth = 0;
     const Vec2 px = c.project(p, w, h, &depth);
     EXPECT_NEAR(depth, p.x(), 1e-12);
@@ -69,14 +70,16 @@ TEST(Camera, PerspectiveViewFromAzimuthAndElevationHoldsTheBounds) {
   Bounds b;
   b.add({-1, -0.5, -2.5});
   b.add({3, 1.5, -1.5});
-  for (const auto& [az, el] : {std::pair{-130.0, 31.0}, std::pair{0.0, 10.0}, std::pair{90.0, 60.0}}) {
+  for (const auto& [az, el] :
+       {std::pair{-130.0, 31.0}, std::pair{0.0, 10.0}, std::pair{90.0, 60.0}}) {
     const Camera c = perspective_camera(b, 16.0 / 9.0, az, el);
     const math::Vec3 dir = (c.eye - c.target).normalized();
     EXPECT_NEAR((c.target - b.centre()).norm(), 0, 1e-12);
     EXPECT_NEAR(dir.z(), std::sin(math::deg_to_rad(el)), 1e-12);
     EXPECT_NEAR(std::atan2(dir.y(), dir.x()), math::deg_to_rad(az), 1e-12);
     for (int k = 0; k < 8; ++k) {
-      const math::Vec3 p((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z());
+      const math::Vec3 p((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(),
+                         (k & 4) ? b.hi.z() : b.lo.z());
       double depth = 0;
       const Vec2 q = c.project(p, 1280, 720, &depth);
       EXPECT_GT(depth, 0);

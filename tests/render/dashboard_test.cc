@@ -60,7 +60,8 @@ RunRecord straight_run() {
   for (int i = 0; i <= 100; ++i) {
     const double t = 0.1 * i;
     const double row[] = {t, 0.2 * t, 0, -1, 0, 0, 0, 0.2};
-    for (size_t k = 0; k < run.trajectory.names.size(); ++k) run.trajectory.columns[k].push_back(row[k]);
+    for (size_t k = 0; k < run.trajectory.names.size(); ++k)
+      run.trajectory.columns[k].push_back(row[k]);
   }
   run.summary = {{"outcome", "ok"}};
   return run;
@@ -94,7 +95,8 @@ TEST(Dashboard, AFrameDrawsThePathUpToItsTime) {
   const int half = path_columns(animator.frame(5), o);
   const int start = path_columns(animator.frame(0), o);
   ASSERT_GT(whole, 60);  // the path spans many pixels
-  EXPECT_NEAR(static_cast<double>(half - start) / (whole - start), 0.5, 0.05) << half << " of " << whole;
+  EXPECT_NEAR(static_cast<double>(half - start) / (whole - start), 0.5, 0.05)
+      << half << " of " << whole;
   EXPECT_LE(start, 6);  // a dot, the start of the line
   // Drawing later frames first changes nothing.
   const Image again = animator.frame(5);

@@ -1,8 +1,8 @@
-#include "render/backend.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "render/backend.h"
 
 namespace snookie::render {
 namespace {
@@ -199,13 +199,15 @@ TEST_F(OsmesaBackendTest, AFrozenSceneWithMovingPartsDrawsLikeTheWholeScene) {
     return s;
   };
   auto add_moving = [](Scene& s) {
-    add_box(s, {0.5, -1.3, 0.2}, math::Quat::Identity(), math::Vec3::Constant(0.2), {40, 40, 220, 255});
+    add_box(s, {0.5, -1.3, 0.2}, math::Quat::Identity(), math::Vec3::Constant(0.2),
+            {40, 40, 220, 255});
     add_line(s, {-2, -2, -0.85}, {-2, 2, -0.85}, {255, 0, 255, 255});
   };
   Scene whole = fixed(0.8), other_whole = fixed(0.5);
   add_moving(whole);
   add_moving(other_whole);
-  const Image want = backend_->draw(whole, cam, o), other_want = backend_->draw(other_whole, cam, o);
+  const Image want = backend_->draw(whole, cam, o),
+              other_want = backend_->draw(other_whole, cam, o);
   ASSERT_FALSE(same_pixels(want, other_want));
 
   // Copies of frozen scenes, as a video makes them; a second frozen scene in between must not

@@ -50,10 +50,24 @@ TEST(Plot, SineExtremesLandAtTheExpectedPixels) {
   for (int yy = 0; yy < img.height(); ++yy) {
     for (int x = 0; x < img.width(); ++x) {
       if (!is_red(x, yy)) continue;
-      if (yy < top) { top = yy; top_x = 0; top_n = 0; }
-      if (yy == top) { top_x += x + 0.5; ++top_n; }
-      if (yy > bottom) { bottom = yy; bottom_x = 0; bottom_n = 0; }
-      if (yy == bottom) { bottom_x += x + 0.5; ++bottom_n; }
+      if (yy < top) {
+        top = yy;
+        top_x = 0;
+        top_n = 0;
+      }
+      if (yy == top) {
+        top_x += x + 0.5;
+        ++top_n;
+      }
+      if (yy > bottom) {
+        bottom = yy;
+        bottom_x = 0;
+        bottom_n = 0;
+      }
+      if (yy == bottom) {
+        bottom_x += x + 0.5;
+        ++bottom_n;
+      }
     }
   }
   ASSERT_GT(top_n, 0);

@@ -15,13 +15,17 @@ Vec3 at(const SceneVertex& v) { return {v.position[0], v.position[1], v.position
 
 double area(const Scene& s) {
   double a = 0;
-  auto tri = [&a](const Vec3& p, const Vec3& q, const Vec3& r) { a += 0.5 * (q - p).cross(r - p).norm(); };
+  auto tri = [&a](const Vec3& p, const Vec3& q, const Vec3& r) {
+    a += 0.5 * (q - p).cross(r - p).norm();
+  };
   for (const auto* t : {&s.triangles, &s.open_triangles}) {
-    for (size_t i = 0; i + 2 < t->size(); i += 3) tri(at((*t)[i]), at((*t)[i + 1]), at((*t)[i + 2]));
+    for (size_t i = 0; i + 2 < t->size(); i += 3)
+      tri(at((*t)[i]), at((*t)[i + 1]), at((*t)[i + 2]));
   }
   for (const auto* ix : {&s.indices, &s.open_indices}) {
     for (size_t i = 0; i + 2 < ix->size(); i += 3) {
-      tri(at(s.indexed_vertices[(*ix)[i]]), at(s.indexed_vertices[(*ix)[i + 1]]), at(s.indexed_vertices[(*ix)[i + 2]]));
+      tri(at(s.indexed_vertices[(*ix)[i]]), at(s.indexed_vertices[(*ix)[i + 1]]),
+          at(s.indexed_vertices[(*ix)[i + 2]]));
     }
   }
   return a;
@@ -34,11 +38,13 @@ TEST(Scene, PlaneClippedToABoxHasTheSectionsArea) {
   EXPECT_NEAR(area(s), 8.0, 1e-5);
   // The diagonal plane x + y = 0 through the unit cube [-1, 1]³: a 2√2 × 2 rectangle.
   Scene d;
-  add_plane_in_box(d, Vec3::Zero(), Vec3(1, 1, 0), Vec3::Constant(-1), Vec3::Constant(1), {200, 200, 200, 255});
+  add_plane_in_box(d, Vec3::Zero(), Vec3(1, 1, 0), Vec3::Constant(-1), Vec3::Constant(1),
+                   {200, 200, 200, 255});
   EXPECT_NEAR(area(d), 4 * std::sqrt(2.0), 1e-5);
   // A plane that misses the box adds nothing.
   Scene m;
-  add_plane_in_box(m, {0, 0, 5}, Vec3::UnitZ(), Vec3::Constant(-1), Vec3::Constant(1), {200, 200, 200, 255});
+  add_plane_in_box(m, {0, 0, 5}, Vec3::UnitZ(), Vec3::Constant(-1), Vec3::Constant(1),
+                   {200, 200, 200, 255});
   EXPECT_TRUE(m.open_triangles.empty());
 }
 
@@ -78,9 +84,11 @@ void expect_counter_clockwise_outside(const Scene& s, const char* what) {
     for (const SceneVertex* v : {&a, &b, &c}) n += Vec3(v->normal[0], v->normal[1], v->normal[2]);
     EXPECT_GT(g.normalized().dot(n.normalized()), 0.5) << what;
   };
-  for (size_t i = 0; i + 2 < s.triangles.size(); i += 3) check(s.triangles[i], s.triangles[i + 1], s.triangles[i + 2]);
+  for (size_t i = 0; i + 2 < s.triangles.size(); i += 3)
+    check(s.triangles[i], s.triangles[i + 1], s.triangles[i + 2]);
   for (size_t i = 0; i + 2 < s.indices.size(); i += 3) {
-    check(s.indexed_vertices[s.indices[i]], s.indexed_vertices[s.indices[i + 1]], s.indexed_vertices[s.indices[i + 2]]);
+    check(s.indexed_vertices[s.indices[i]], s.indexed_vertices[s.indices[i + 1]],
+          s.indexed_vertices[s.indices[i + 2]]);
   }
 }
 

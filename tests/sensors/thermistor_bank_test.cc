@@ -34,7 +34,8 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
       Eigen::VectorXd T(n), R(n), v(n);
       std::vector<double> T_ref(static_cast<size_t>(n));
       for (int i = 0; i < n; ++i) {
-        T[i] = T_ref[static_cast<size_t>(i)] = steady_temperature(ps[static_cast<size_t>(i)], 0.0, kTInf);
+        T[i] = T_ref[static_cast<size_t>(i)] =
+            steady_temperature(ps[static_cast<size_t>(i)], 0.0, kTInf);
       }
       for (int step = 0; step < 300; ++step) {  // 0.3 s with the flow changing every step
         for (int i = 0; i < n; ++i) v[i] = step < 150 ? speed(rng) : 0.1 * i;
@@ -91,7 +92,8 @@ TEST(ThermistorBank, FallsBackToTheScalarCodeOutsideThePolynomialRange) {
   std::vector<ThermistorParams> ps(3);
   ps[1].C *= 1e-3;
   const ThermistorBank bank = ThermistorBank::from(ps);
-  Eigen::VectorXd T = Eigen::VectorXd::Constant(3, 320.0), R(3), v = Eigen::VectorXd::Constant(3, 0.1);
+  Eigen::VectorXd T = Eigen::VectorXd::Constant(3, 320.0), R(3),
+                  v = Eigen::VectorXd::Constant(3, 0.1);
   step_bank(bank, false, v, kTInf, 1e-3, T, R);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(T[i], step_fast(ps[static_cast<size_t>(i)], 320.0, 0.1, kTInf, 1e-3), 1e-9) << i;

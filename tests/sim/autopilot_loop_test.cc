@@ -71,8 +71,7 @@ struct SecondOrder {
 struct Measured {
   double overshoot = 0, settling = 0;
 };
-Measured measure(const std::vector<double>& t, const std::vector<double>& x, double x0,
-                 double xd) {
+Measured measure(const std::vector<double>& t, const std::vector<double>& x, double x0, double xd) {
   Measured r;
   const double step = xd - x0;
   double peak = x0;
@@ -163,7 +162,8 @@ output: {record_interval: 20}
     ts.push_back(d.t);
     ys.push_back(math::rpy_from_quat(d.q_WB).z());
     max_v = std::max(max_v, std::abs(d.v_B.y()));
-    max_munk = std::max(max_munk, std::abs((m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0)) * d.v_B.x() * d.v_B.y()));
+    max_munk = std::max(
+        max_munk, std::abs((m.vehicle.mu(1, 1) - m.vehicle.mu(0, 0)) * d.v_B.x() * d.v_B.y()));
     max_n = std::max(max_n, std::abs(d.desired_wrench[5]));
   }
   const Measured r = measure(ts, ys, 0, kPi / 2);
@@ -198,9 +198,11 @@ output: {record_interval: 20}
   RecordProperty("settling_linear_s", str(lin.settling(0.02)));
   RecordProperty("settling_measured_s", str(r.settling));
   RecordProperty("final_error_rad", str(e_end));
-  std::printf("yaw: os %.4f (linear %.4f, upper %.4f) ts2%% %.2f s (linear %.2f s) e_end %.5f"
-              " static %.5f\n", r.overshoot, os_lin, os_lin + extra + 0.1 * os_lin, r.settling,
-              lin.settling(0.02), e_end, e_static);
+  std::printf(
+      "yaw: os %.4f (linear %.4f, upper %.4f) ts2%% %.2f s (linear %.2f s) e_end %.5f"
+      " static %.5f\n",
+      r.overshoot, os_lin, os_lin + extra + 0.1 * os_lin, r.settling, lin.settling(0.02), e_end,
+      e_static);
 }
 
 // The controller runs every round(1/(rate·dt)) steps and holds the thrust in between.
@@ -209,7 +211,8 @@ void expect_ticks_every(double rate_hz, long steps_per_tick) {
   const model::Model m = load(R"(
 vehicle: {file: vehicles/snookie.yaml}
 start: {position: [0, 0, -2], velocity: [0.05, 0, 0]}
-mission: {speed: 0.1, depth: 2.5, bearing_deg: 20, control_rate_hz: )" + str(rate_hz) + R"(}
+mission: {speed: 0.1, depth: 2.5, bearing_deg: 20, control_rate_hz: )" +
+                              str(rate_hz) + R"(}
 simulation: {duration: 1, dt: 0.001}
 )");
   Data d = make_data(m);
@@ -329,9 +332,12 @@ mission:
   depth: 2
   bearing_deg: 0
   imu:
-    depth: {bias: )" + str(bias) + R"(, stddev: 0}
-    yaw_deg: {bias: 0, stddev: )" + str(stddev_deg) + R"(}
-    seed: )" + std::to_string(seed) + "\n");
+    depth: {bias: )" +
+                str(bias) + R"(, stddev: 0}
+    yaw_deg: {bias: 0, stddev: )" +
+                str(stddev_deg) + R"(}
+    seed: )" + std::to_string(seed) +
+                "\n");
   };
   const model::Model m = make(0.1, 0, 0);
   EXPECT_DOUBLE_EQ(m.mission.imu_noise.depth.bias, 0.1);
@@ -340,7 +346,8 @@ mission:
   EXPECT_NEAR(-d.p_WB.z(), 1.9, 0.005);
 
   // The resolved world keeps the error model.
-  const model::Model again = world::load_world_string(world::resolved_world_yaml(m), "<resolved>", SNOOKIE_WORLDS_DIR);
+  const model::Model again =
+      world::load_world_string(world::resolved_world_yaml(m), "<resolved>", SNOOKIE_WORLDS_DIR);
   EXPECT_DOUBLE_EQ(again.mission.imu_noise.depth.bias, 0.1);
 
   auto final_yaw = [](const model::Model& mm) {
@@ -353,7 +360,7 @@ mission:
   const double a = final_yaw(noisy), b = final_yaw(same), c = final_yaw(other);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
-  EXPECT_NE(a, 0.0);  // 2° of noise moves the heading
+  EXPECT_NE(a, 0.0);                              // 2° of noise moves the heading
   EXPECT_LT(std::abs(a), math::deg_to_rad(2.0));  // but the PD loop averages it out
 }
 

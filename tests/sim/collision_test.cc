@@ -177,7 +177,8 @@ obstacles:
 schedule:
   - {t: 0, surge: 0.3, yaw: 0.3}
   - {t: 1, surge: 0.3, yaw: -0.6}
-)", "<test>", SNOOKIE_WORLDS_DIR);
+)",
+                                                  "<test>", SNOOKIE_WORLDS_DIR);
   Data d = make_data(m);
   const double a = m.vehicle.params.radius, half = 0.5 * m.vehicle.params.length - a;
   double touched_at = -1;
@@ -196,7 +197,6 @@ schedule:
   EXPECT_NEAR(d.first_contact->time, touched_at, 1.5 * m.sim.dt);
 }
 
-
 // Mesh obstacles: a closed slab mesh and an icosphere dead ahead are hit when the nose covers
 // the gap, like the primitives, and the mesh does not throw the hull back: after the first
 // contact the hull stays at the surface with no velocity away from it (split impulse with a
@@ -206,7 +206,8 @@ schedule:
 // push back from, and would pass without split impulse too (it did, at 2e-6 m/s; this one
 // bounces back at about 0.07 m/s without it).
 TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "snookie_collision_mesh";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "snookie_collision_mesh";
   std::filesystem::create_directories(dir);
   mesh::write_stl(mesh::box_mesh(math::Vec3(0.1, 2, 2)), dir / "slab.stl", /*binary=*/true);
   const double R = 0.3;
@@ -221,11 +222,13 @@ TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
   };
   constexpr double kOffGrid = 0.13e-3;  // [m]
   const Case cases[] = {
-      {"slab", "  - {name: slab, type: mesh, file: " + (dir / "slab.stl").string() +
-                   ", position: [" + std::to_string(0.9 + kOffGrid) + ", 0.05, -0.02]}",
+      {"slab",
+       "  - {name: slab, type: mesh, file: " + (dir / "slab.stl").string() + ", position: [" +
+           std::to_string(0.9 + kOffGrid) + ", 0.05, -0.02]}",
        0.9 + kOffGrid - 0.1 - kHalfLength, 0},
-      {"icosphere", "  - {name: ball, type: mesh, file: " + (dir / "ball.obj").string() +
-                        ", position: [" + std::to_string(1.1 + kOffGrid) + ", 0, 0]}",
+      {"icosphere",
+       "  - {name: ball, type: mesh, file: " + (dir / "ball.obj").string() + ", position: [" +
+           std::to_string(1.1 + kOffGrid) + ", 0, 0]}",
        1.1 + kOffGrid - R - kHalfLength, tessellation},
   };
   for (const Case& c : cases) {
@@ -267,7 +270,8 @@ TEST(Collision, MinimumClearanceUnderABarBetweenAxisPointsIsTheGap) {
     y << "vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {c_forward: 0, c_side: 0}}}\n"
       << "start: {position: [0, 0, 0], velocity: [0, 0, " << rise << "]}\n"
       << "obstacles:\n"
-      << "  - {name: bar, type: box, center: [0.06, 0, " << kRadius + gap + 0.01 << "], size: [0.02, 2, 0.02]}\n"
+      << "  - {name: bar, type: box, center: [0.06, 0, " << kRadius + gap + 0.01
+      << "], size: [0.02, 2, 0.02]}\n"
       << "simulation: {dt: " << kDt << ", duration: 1.0}\n";
     const model::Model m = load(y.str());
     Data d = make_data(m);

@@ -81,9 +81,11 @@ TEST(WallAvoidance, ObstaclesStraightAheadNeedTheNormCriterion) {
 // x_c = x_w - a/|n_x|, for the vertical cylinder of radius R on the axis at (x_0, 0)
 // x_c = x_0 - R - a. Contact comes at t = (x_c - x_n)/0.1 s.
 TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
-  const struct { const char* name; size_t obstacle; } cases[] = {
-      {"fig9_wall00", 0}, {"fig9_wall30", 0}, {"fig9_wall45", 0}, {"fig9_wall60", 0},
-      {"fig9_cylinder", 0}, {"fig9_corridor", 2}};
+  const struct {
+    const char* name;
+    size_t obstacle;
+  } cases[] = {{"fig9_wall00", 0}, {"fig9_wall30", 0},   {"fig9_wall45", 0},
+               {"fig9_wall60", 0}, {"fig9_cylinder", 0}, {"fig9_corridor", 2}};
   for (const auto& c : cases) {
     model::Model m = fig9(c.name);
     m.mission.avoidance.enabled = false;
@@ -131,7 +133,7 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
   const double b = d.events[0].desired_bearing;
   EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(end_wall.normal), 0);
   EXPECT_GT(std::abs(b), 0.9 * std::numbers::pi);  // nearly straight back
-  EXPECT_LT(d.p_WB.x(), 0);           // out of the corridor
+  EXPECT_LT(d.p_WB.x(), 0);                        // out of the corridor
 
   m.mission.avoidance.reverse_speed = 0.5;
   Data paper = make_data(m);
@@ -173,16 +175,17 @@ start: {position: [0, 0, -2]}
 schedule:
   - {t: 0, surge: 40, heave: 3, yaw: 0.2}
 simulation: {duration: 1, dt: 0.001}
-)", "open_loop.yaml", SNOOKIE_WORLDS_DIR);
+)",
+                                                  "open_loop.yaml", SNOOKIE_WORLDS_DIR);
   Data d = make_data(m);
   step(m, d);
   const math::Vec6 w = m.vehicle.thruster_matrix * d.thrust;
-  EXPECT_NEAR(w(2), 3.0, 1e-12);   // heave [N]
-  EXPECT_NEAR(w(5), 0.2, 1e-12);   // yaw [N m]
-  EXPECT_NEAR(w(3), 0.0, 1e-12);   // roll
-  EXPECT_NEAR(w(4), 0.0, 1e-12);   // pitch
+  EXPECT_NEAR(w(2), 3.0, 1e-12);  // heave [N]
+  EXPECT_NEAR(w(5), 0.2, 1e-12);  // yaw [N m]
+  EXPECT_NEAR(w(3), 0.0, 1e-12);  // roll
+  EXPECT_NEAR(w(4), 0.0, 1e-12);  // pitch
   EXPECT_LT(w(0), 40.0);
-  EXPECT_GT(w(0), 20.0);           // four forward thrusters of 7 N, less the yaw's share
+  EXPECT_GT(w(0), 20.0);  // four forward thrusters of 7 N, less the yaw's share
   EXPECT_NEAR(d.thrust.cwiseAbs().maxCoeff(), 7.0, 1e-12);
   EXPECT_LE(d.thrust.cwiseAbs().maxCoeff(), 7.0);
 }
@@ -219,7 +222,9 @@ simulation: {duration: 12, dt: 0.001}
       const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
       for (const world::Obstacle& o : m.obstacles) {
         int hint = -1;
-        const double a = world::nearest_surface_to_segment(o.shape, centre - half * axis, centre + half * axis, hint).distance;
+        const double a = world::nearest_surface_to_segment(o.shape, centre - half * axis,
+                                                           centre + half * axis, hint)
+                             .distance;
         expected = std::min(expected, a - v.params.radius);
       }
     }

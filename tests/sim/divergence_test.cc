@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
-#include <cstdio>
 #include <string>
 
 #include "sim/step.h"

@@ -143,13 +143,16 @@ start: {position: [0, 0, -5], heading_deg: 20, velocity: [0.1, 0.02, -0.01]}
     ASSERT_EQ(d.sensor_speed.size(), count);
     for (int i = 0; i < count; ++i) {
       const double th = (20.0 + 6.0 * i) * kPi / 180, ph = (10.0 + 33.0 * i) * kPi / 180;
-      const Vec3 n = q_WB * Vec3(std::cos(th), std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph));
-      const Vec3 s = q_WB * Vec3(-std::sin(th), std::cos(th) * std::cos(ph), std::cos(th) * std::sin(ph));
+      const Vec3 n =
+          q_WB * Vec3(std::cos(th), std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph));
+      const Vec3 s =
+          q_WB * Vec3(-std::sin(th), std::cos(th) * std::cos(ph), std::cos(th) * std::sin(ph));
       // Potential flow past a sphere: the surface velocity relative to the sphere is
       // (3/2)(n × V) × n; the sensor reads its component along s (eq 7), here -(3/2) V·s.
       const double expected = -1.5 * V.dot(s);
       EXPECT_NEAR(d.sensor_speed[i], expected, 1e-13) << count << " sensors, sensor " << i;
-      EXPECT_LE(std::abs(d.sensor_speed[i]), 1.5 * V.norm() * n.cross(V.normalized()).norm() + 1e-13);
+      EXPECT_LE(std::abs(d.sensor_speed[i]),
+                1.5 * V.norm() * n.cross(V.normalized()).norm() + 1e-13);
     }
   }
 }
@@ -349,7 +352,6 @@ TEST(LateralLine, PlaneDistanceIsTheSensorsDistanceToTheWall) {
   }
 }
 
-
 // A mesh obstacle reaches the flow model as primitives do: gliding at an angle towards the face
 // of a closed slab mesh, the sensors feel exactly the flow of the wall primitive in that
 // face's plane (the mirror model sees only the tangent plane at the nearest point).
@@ -377,9 +379,10 @@ TEST(LateralLine, MeshSlabFeelsLikeTheWallInItsFacePlane) {
       head + "  - {name: slab, type: mesh, file: slab.obj, position: " + text(c) +
           ", rotation_deg: [0, 0, 30]}\n",
       "slab.yaml", dir);
-  const model::Model wall = world::load_world_string(
-      head + "  - {name: wall, type: wall, point: " + text(point) + ", normal: " + text(normal) + "}\n",
-      "wall.yaml", dir);
+  const model::Model wall =
+      world::load_world_string(head + "  - {name: wall, type: wall, point: " + text(point) +
+                                   ", normal: " + text(normal) + "}\n",
+                               "wall.yaml", dir);
   Data ds = make_data(slab), dw = make_data(wall);
   double worst = 0, largest_change = 0;
   const Eigen::VectorXd v0 = dw.sensor_speed;
@@ -436,9 +439,10 @@ TEST(LateralLine, EachMeshsQueryStartsFromItsOwnLastTriangle) {
       const int t = d.surface_hint[i];
       ASSERT_GE(t, 0);
       const auto& tri = q.mesh().triangles[static_cast<std::size_t>(t)];
-      const Vec3 on = mesh::closest_point_on_triangle(d.p_WN, q.mesh().vertices[static_cast<std::size_t>(tri[0])],
-                                                      q.mesh().vertices[static_cast<std::size_t>(tri[1])],
-                                                      q.mesh().vertices[static_cast<std::size_t>(tri[2])])
+      const Vec3 on = mesh::closest_point_on_triangle(
+                          d.p_WN, q.mesh().vertices[static_cast<std::size_t>(tri[0])],
+                          q.mesh().vertices[static_cast<std::size_t>(tri[1])],
+                          q.mesh().vertices[static_cast<std::size_t>(tri[2])])
                           .point;
       EXPECT_NEAR((d.p_WN - on).norm(), cold.distance, 1e-12);
       if (t != last[i]) ++changes, last[i] = t;

@@ -72,8 +72,8 @@ class CliTest : public testing::Test {
   // with the environment's `env` ("NAME=value ...", quoted) added.
   Result snookie(const std::string& args, const std::string& env = "") const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = env + " " + quote(SNOOKIE_CLI) + " " + args + " >" + quote(out.string()) + " 2>" +
-                            quote(err.string()) + " </dev/null";
+    const std::string cmd = env + " " + quote(SNOOKIE_CLI) + " " + args + " >" +
+                            quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
     const int raw = std::system(cmd.c_str());
     Result r;
     if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
@@ -179,11 +179,13 @@ TEST_F(CliTest, MissingWorldFileExitsTwo) {
 TEST_F(CliTest, AMeshImporterThatCannotBeStartedExitsTwoNamingIt) {
   const std::string world = quote((kWorlds / "tank.yaml").string());
   EXPECT_EQ(snookie("info " + world).status, 0);
-  const Result r = snookie("info " + world, "SNOOKIE_MESH_IMPORTER=" + quote((dir_ / "no-importer").string()));
+  const Result r =
+      snookie("info " + world, "SNOOKIE_MESH_IMPORTER=" + quote((dir_ / "no-importer").string()));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("tank.obj: cannot start the mesh importer " + (dir_ / "no-importer").string() +
-                       ": No such file or directory"),
-            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tank.obj: cannot start the mesh importer " +
+                       (dir_ / "no-importer").string() + ": No such file or directory"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("SNOOKIE_MESH_IMPORTER"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
 }
@@ -352,15 +354,20 @@ using testing_support::probe_video;
 
 TEST_F(CliTest, RenderWritesPlotsAndViewsOfTheRequestedSize) {
   const fs::path run = dir_ / "fig9";
-  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string())).status, 0);
-  const Result r = snookie("-q render " + quote(run.string()) + " --dashboard " + quote((dir_ / "d.png").string()) +
-                           " --path " + quote((dir_ / "p.png").string()) + " --width 640 --height 360");
+  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " +
+                    quote(run.string()))
+                .status,
+            0);
+  const Result r = snookie("-q render " + quote(run.string()) + " --dashboard " +
+                           quote((dir_ / "d.png").string()) + " --path " +
+                           quote((dir_ / "p.png").string()) + " --width 640 --height 360");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(png_size(dir_ / "d.png"), std::make_pair(640, 360));
   EXPECT_EQ(png_size(dir_ / "p.png"), std::make_pair(640, 360));
 
-  const Result v = snookie("-q render " + quote(run.string()) + " --image " + quote((dir_ / "v.png").string()) +
-                           " --width 400 --height 300 --samples 1");
+  const Result v =
+      snookie("-q render " + quote(run.string()) + " --image " + quote((dir_ / "v.png").string()) +
+              " --width 400 --height 300 --samples 1");
 #ifdef SNOOKIE_HAVE_OSMESA
   ASSERT_EQ(v.status, 0) << v.err;
   EXPECT_EQ(png_size(dir_ / "v.png"), std::make_pair(400, 300));
@@ -374,25 +381,30 @@ TEST_F(CliTest, RenderWritesPlotsAndViewsOfTheRequestedSize) {
 // 15 s at 4 frames per second: frames at t = 0, 0.25, ..., 15.
 TEST_F(CliTest, RenderVideosHaveOneFramePerInterval) {
   const fs::path run = dir_ / "fig9";
-  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string())).status, 0);
-  const Result d = snookie("-q render " + quote(run.string()) + " --dashboard-video " +
-                           quote((dir_ / "d.mp4").string()) + " --fps 4 --width 480 --height 320 --no-progress");
+  ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " +
+                    quote(run.string()))
+                .status,
+            0);
+  const Result d =
+      snookie("-q render " + quote(run.string()) + " --dashboard-video " +
+              quote((dir_ / "d.mp4").string()) + " --fps 4 --width 480 --height 320 --no-progress");
   ASSERT_EQ(d.status, 0) << d.err;
   const std::string pd = probe_video(dir_ / "d.mp4");
   EXPECT_NE(pd.find("width=480"), std::string::npos) << pd;
   EXPECT_NE(pd.find("height=320"), std::string::npos) << pd;
   EXPECT_NE(pd.find("nb_read_frames=61"), std::string::npos) << pd;
 #ifdef SNOOKIE_HAVE_OSMESA
-  const Result v = snookie("-q render " + quote(run.string()) + " --video " + quote((dir_ / "v.mp4").string()) +
-                           " --fps 4 --width 320 --height 240 --samples 1 --camera fixed --no-progress");
+  const Result v =
+      snookie("-q render " + quote(run.string()) + " --video " + quote((dir_ / "v.mp4").string()) +
+              " --fps 4 --width 320 --height 240 --samples 1 --camera fixed --no-progress");
   ASSERT_EQ(v.status, 0) << v.err;
   const std::string pv = probe_video(dir_ / "v.mp4");
   EXPECT_NE(pv.find("width=320"), std::string::npos) << pv;
   EXPECT_NE(pv.find("nb_read_frames=61"), std::string::npos) << pv;
 #endif
   // An odd size cannot be a yuv420p video: bad input, nothing written.
-  const Result odd = snookie("-q render " + quote(run.string()) + " --video " + quote((dir_ / "odd.mp4").string()) +
-                             " --width 321 --height 240");
+  const Result odd = snookie("-q render " + quote(run.string()) + " --video " +
+                             quote((dir_ / "odd.mp4").string()) + " --width 321 --height 240");
   EXPECT_EQ(odd.status, 2);
   EXPECT_FALSE(fs::exists(dir_ / "odd.mp4"));
 }
@@ -411,10 +423,11 @@ TEST_F(CliTest, RenderOfAFolderThatIsNotARunExitsTwo) {
 // The README's main job: the Fig. 9 world, rendered into the run folder.
 TEST_F(CliTest, RunWithRenderWritesPicturesAndAVideo) {
   const fs::path run = dir_ / "demo";
-  const Result r = snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " + quote(run.string()) +
-                           " --render");
+  const Result r = snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " +
+                           quote(run.string()) + " --render");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"views.png", "path.png", "dashboard.png"}) EXPECT_NE(png_size(run / f).first, 0) << f;
+  for (const char* f : {"views.png", "path.png", "dashboard.png"})
+    EXPECT_NE(png_size(run / f).first, 0) << f;
   const std::string p = probe_video(run / "run.mp4");
   EXPECT_NE(p.find("nb_read_frames=451"), std::string::npos) << p;  // 15 s at 30 fps
   for (const auto& e : fs::directory_iterator(dir_)) {
@@ -448,7 +461,8 @@ TEST_F(CliTest, SetOverridesWorldFileValues) {
 TEST_F(CliTest, BadOverridesExitTwoNamingTheOverride) {
   const std::string world = quote((kWorlds / "fig9_wall45.yaml").string());
   const fs::path out = dir_ / "bad";
-  const Result r = snookie("run " + world + " -o " + quote(out.string()) + " --set mission.speed=fast");
+  const Result r =
+      snookie("run " + world + " -o " + quote(out.string()) + " --set mission.speed=fast");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("<override mission.speed=fast>: key 'mission.speed': expected a number"),
             std::string::npos)

@@ -359,7 +359,8 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
     const math::Mat3 r = box.rotation.toRotationMatrix();
     for (Vec3& v : m.vertices) v = box.center + r * v;
     mesh::classify(m);
-    cube.query = std::make_shared<const mesh::MeshQuery>(std::make_shared<const mesh::TriangleMesh>(std::move(m)));
+    cube.query = std::make_shared<const mesh::MeshQuery>(
+        std::make_shared<const mesh::TriangleMesh>(std::move(m)));
   }
   struct Case {
     std::string name;
@@ -381,7 +382,9 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
       const Vec3 mid = c.centre + 0.5 * Vec3(u(rng), u(rng), u(rng));
       const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
       const Vec3 p0 = mid - 0.245 * dir, p1 = mid + 0.245 * dir;
-      auto at = [&](const Shape& shape, double t) { return nearest_surface(shape, p0 + t * (p1 - p0)).distance; };
+      auto at = [&](const Shape& shape, double t) {
+        return nearest_surface(shape, p0 + t * (p1 - p0)).distance;
+      };
       double lo = 0, hi = 1;
       for (int k = 0; k < 200; ++k) {
         const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
@@ -391,7 +394,8 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
           lo = m1;
         }
       }
-      const double want = std::min({at(c.reference, 0.5 * (lo + hi)), at(c.reference, 0), at(c.reference, 1)});
+      const double want =
+          std::min({at(c.reference, 0.5 * (lo + hi)), at(c.reference, 0), at(c.reference, 1)});
       int hint = -1;
       const SegmentDistance got = nearest_surface_to_segment(c.shape, p0, p1, hint);
       // Closed forms are exact; the golden-section searches (cylinder; a box or mesh the segment
@@ -401,7 +405,8 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
         ASSERT_NEAR(got.distance, want, 1e-12) << "segment " << i;
       }
       ASSERT_NEAR(at(c.shape, got.s), got.distance, 1e-9) << "segment " << i;
-      for (int k = 0; k <= 500; ++k) ASSERT_LE(got.distance, at(c.shape, k / 500.0) + 1e-12) << "segment " << i;
+      for (int k = 0; k <= 500; ++k)
+        ASSERT_LE(got.distance, at(c.shape, k / 500.0) + 1e-12) << "segment " << i;
       (got.distance < 0 ? negative : positive)++;
     }
     EXPECT_GT(negative, 200);  // segments entering the shape

@@ -46,9 +46,9 @@ TEST(Overrides, SetValuesAsIfTheFileHadThem) {
 
 TEST(Overrides, CreateMissingMapsAndTheLastOneWins) {
   // The fig9 world has no `sensors` or `water` section.
-  const model::Model m = load_world(
-      kWorld, {{"sensors.integrator", "paper"}, {"water.temperature_c", "15"},
-               {"water.temperature_c", "12"}});
+  const model::Model m = load_world(kWorld, {{"sensors.integrator", "paper"},
+                                             {"water.temperature_c", "15"},
+                                             {"water.temperature_c", "12"}});
   EXPECT_EQ(m.sensors.integrator, model::SensorSettings::Integrator::kPaper);
   EXPECT_DOUBLE_EQ(m.water.temperature, 273.15 + 12);
 }
@@ -111,7 +111,8 @@ TEST(Overrides, BadKeyPathsAreRejected) {
 
 TEST(Overrides, TheResolvedWorldCarriesThem) {
   const model::Model m = load_world(kWorld, {{"mission.speed", "0.2"}});
-  const model::Model again = load_world_string(resolved_world_yaml(m), "resolved.yaml", kWorld.parent_path());
+  const model::Model again =
+      load_world_string(resolved_world_yaml(m), "resolved.yaml", kWorld.parent_path());
   EXPECT_DOUBLE_EQ(again.mission.initial.speed, 0.2);
 }
 

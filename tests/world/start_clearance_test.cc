@@ -25,7 +25,8 @@ using math::Vec3;
 constexpr double kA = 0.125, kHalfSegment = 0.245;
 
 model::Model snookie() {
-  return load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>", SNOOKIE_WORLDS_DIR);
+  return load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
+                           SNOOKIE_WORLDS_DIR);
 }
 
 TEST(StartClearance, WallAtAnAngleIsTheNearerEndCapsDistance) {
@@ -66,14 +67,16 @@ TEST(StartClearance, HullStartingInsideOrTouchingAMeshIsAnError) {
   fs::create_directories(dir);
   mesh::write_obj(mesh::box_mesh(Vec3::Constant(0.5)), dir / "crate.obj");
   const std::string vehicle =
-      "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() + "}\n";
+      "vehicle: {file: " + (fs::path(SNOOKIE_WORLDS_DIR) / "vehicles/snookie.yaml").string() +
+      "}\n";
   auto world = [&](double x) {
     // All the digits: the 1 µm below must survive the text.
     std::ostringstream at;
     at << std::setprecision(17) << x;
-    return vehicle + "start: {position: [0, 0, 0]}\nobstacles:\n"
-                     "  - {name: far, type: sphere, center: [0, 30, 0], radius: 1}\n"
-                     "  - {name: crate, type: mesh, file: crate.obj, position: [" +
+    return vehicle +
+           "start: {position: [0, 0, 0]}\nobstacles:\n"
+           "  - {name: far, type: sphere, center: [0, 30, 0], radius: 1}\n"
+           "  - {name: crate, type: mesh, file: crate.obj, position: [" +
            at.str() + ", 0, 0]}\n";
   };
   // The nose tip is at x = 0.37, the crate's face 0.5 before its centre. Closer than 1 µm

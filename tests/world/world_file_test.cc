@@ -398,7 +398,6 @@ TEST(WorldFile, ErrorsInAVehicleFileNameTheVehicleFile) {
   }
 }
 
-
 // A mesh obstacle: the cube written to a file in centimetres, loaded with a per-axis scale, a
 // rotation and a position, is the box primitive of the same placement.
 TEST(WorldFile, MeshObstacleIsPlacedAsTheBoxOfTheSamePlacement) {
@@ -411,7 +410,8 @@ TEST(WorldFile, MeshObstacleIsPlacedAsTheBoxOfTheSamePlacement) {
           "obstacles:\n"
           "  - {name: crate, type: mesh, file: cube_cm.obj, units: cm, scale: [0.4, 1, 2],\n"
           "     position: [3, 1, -2], rotation_deg: [10, -20, 30]}\n"
-          "  - {name: twin, type: box, center: [3, 1, -2], size: [0.4, 1, 2], rotation_deg: [10, -20, 30]}\n",
+          "  - {name: twin, type: box, center: [3, 1, -2], size: [0.4, 1, 2], rotation_deg: [10, "
+          "-20, 30]}\n",
       "world.yaml", dir);
   ASSERT_EQ(m.obstacles.size(), 2U);
   const auto* mesh = std::get_if<Mesh>(&m.obstacles[0].shape);
@@ -420,7 +420,8 @@ TEST(WorldFile, MeshObstacleIsPlacedAsTheBoxOfTheSamePlacement) {
   EXPECT_EQ(mesh->file, (dir / "cube_cm.obj").string());
   EXPECT_TRUE(mesh->query->mesh().closed);
   const Shape& box = m.obstacles[1].shape;
-  for (const math::Vec3& p : {math::Vec3(0, 0, -2), math::Vec3(3.1, 1.2, -2.3), math::Vec3(5, -1, 0)}) {
+  for (const math::Vec3& p :
+       {math::Vec3(0, 0, -2), math::Vec3(3.1, 1.2, -2.3), math::Vec3(5, -1, 0)}) {
     const SurfacePoint a = nearest_surface(m.obstacles[0].shape, p), b = nearest_surface(box, p);
     EXPECT_NEAR(a.distance, b.distance, 1e-12) << p.transpose();
     EXPECT_NEAR((a.point - b.point).norm(), 0, 1e-12) << p.transpose();

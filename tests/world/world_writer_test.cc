@@ -104,8 +104,10 @@ void expect_same_vehicle(const model::VehicleParams& a, const model::VehiclePara
     expect_same_thermistor(s.thermistor, t.thermistor, what);
   }
   const control::AutopilotGains &x = a.autopilot, &y = b.autopilot;
-  for (auto [what, g, h] : {std::tuple{"roll", &x.roll, &y.roll}, {"pitch", &x.pitch, &y.pitch},
-                            {"yaw", &x.yaw, &y.yaw}, {"depth", &x.depth, &y.depth},
+  for (auto [what, g, h] : {std::tuple{"roll", &x.roll, &y.roll},
+                            {"pitch", &x.pitch, &y.pitch},
+                            {"yaw", &x.yaw, &y.yaw},
+                            {"depth", &x.depth, &y.depth},
                             {"speed", &x.speed, &y.speed}}) {
     EXPECT_EQ(g->kp, h->kp) << "autopilot." << what;
     EXPECT_EQ(g->kd, h->kd) << "autopilot." << what;

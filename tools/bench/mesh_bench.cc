@@ -40,7 +40,8 @@ TriangleMesh lumpy_sphere(int rings) {
     const double th = pi * i / rings;
     for (int j = 0; j < seg; ++j) {
       const double ph = 2 * pi * j / seg, r = radius(th, ph);
-      m.vertices.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+      m.vertices.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph),
+                              r * std::cos(th));
     }
   }
   m.vertices.emplace_back(0, 0, -radius(pi, 0));
@@ -61,7 +62,8 @@ TriangleMesh lumpy_sphere(int rings) {
 }
 
 int rings_for(int64_t triangles) {
-  static const std::map<int64_t, int> rings = {{1000, 16}, {10000, 50}, {100000, 158}, {1000000, 500}};
+  static const std::map<int64_t, int> rings = {
+      {1000, 16}, {10000, 50}, {100000, 158}, {1000000, 500}};
   return rings.at(triangles);
 }
 
@@ -87,7 +89,8 @@ std::vector<Vec3> query_points(std::size_t n) {
 }
 
 // Queries cycling through `points`, cold (no warm start).
-void query_each(benchmark::State& state, const snookie::mesh::MeshQuery& q, const std::vector<Vec3>& points) {
+void query_each(benchmark::State& state, const snookie::mesh::MeshQuery& q,
+                const std::vector<Vec3>& points) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(q.nearest(points[i++ % points.size()]));
@@ -178,7 +181,9 @@ void BM_MeshSegmentQueryMovingHull(benchmark::State& state) {
   const snookie::mesh::MeshQuery& q = query_for(state.range(0));
   int hint = -1;
   double t = 0;
-  auto at = [](double s) { return Vec3(1.4 * std::cos(s), 1.4 * std::sin(s), 0.3 * std::sin(3 * s)); };
+  auto at = [](double s) {
+    return Vec3(1.4 * std::cos(s), 1.4 * std::sin(s), 0.3 * std::sin(3 * s));
+  };
   for (auto _ : state) {
     t += 1e-4;
     const Vec3 mid = at(t), dir = (at(t + 1e-3) - at(t - 1e-3)).normalized();
@@ -201,7 +206,12 @@ void BM_MeshQueryBruteForce(benchmark::State& state) {
     benchmark::DoNotOptimize(best);
   }
 }
-BENCHMARK(BM_MeshQueryBruteForce)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MeshQueryBruteForce)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMicrosecond);
 
 // Building the tree and pseudo-normals for a loaded mesh.
 void BM_MeshTreeBuild(benchmark::State& state) {
@@ -214,13 +224,17 @@ void BM_MeshTreeBuild(benchmark::State& state) {
   }
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
 }
-BENCHMARK(BM_MeshTreeBuild)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_MeshTreeBuild)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // Loading a 1M-triangle binary STL: reading it (directly, not through assimp), welding the 3M
 // corners, dropping degenerate triangles and classifying closedness.
 void BM_LoadBinaryStl(benchmark::State& state) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("snookie_bench_" + std::to_string(state.range(0)) + ".stl");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("snookie_bench_" + std::to_string(state.range(0)) + ".stl");
   snookie::mesh::write_stl(lumpy_sphere(rings_for(state.range(0))), file, /*binary=*/true);
   std::size_t n = 0;
   for (auto _ : state) {
@@ -237,7 +251,8 @@ BENCHMARK(BM_LoadBinaryStl)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterat
 void append(TriangleMesh& to, const TriangleMesh& part, const snookie::math::Vec3& at) {
   const int base = static_cast<int>(to.vertices.size());
   for (const auto& v : part.vertices) to.vertices.push_back(v + at);
-  for (const auto& t : part.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : part.triangles)
+    to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 // Classifying a mesh of many parts (orienting each by how many others hold it): a cloud of
@@ -267,7 +282,8 @@ void BM_ClassifyBallsInABall(benchmark::State& state) {
   const TriangleMesh ball = snookie::mesh::icosphere(0.5, 2);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < n; ++k) append(m, ball, snookie::math::Vec3(i - n / 2, j - n / 2, k - n / 2) * 3);
+      for (int k = 0; k < n; ++k)
+        append(m, ball, snookie::math::Vec3(i - n / 2, j - n / 2, k - n / 2) * 3);
     }
   }
   for (auto _ : state) {
@@ -296,7 +312,8 @@ BENCHMARK(BM_ClassifyAndBuildDisc)->Arg(40000)->Unit(benchmark::kMillisecond)->I
 // Loading an OBJ (assets/boulder.obj's size: 5 120 triangles) through assimp in the importer's
 // program, snookie-mesh-import: starting it, its parse, and the mesh's preparation.
 void BM_LoadObjThroughTheImporter(benchmark::State& state) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "snookie_bench_ball.obj";
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "snookie_bench_ball.obj";
   snookie::mesh::write_obj(snookie::mesh::icosphere(1.0, 4), file);
   for (auto _ : state) {
     const TriangleMesh m = snookie::mesh::load_mesh(file);

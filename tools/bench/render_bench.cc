@@ -28,8 +28,9 @@ const render::RunRecord& fig9_run(double duration) {
   m.sim.duration = duration;
   sim::Data d = sim::make_data(m);
   sim::run(m, d);
-  const fs::path dir = fs::temp_directory_path() / ("snookie-render-bench-" + std::to_string(::getpid()) + "-" +
-                                                    std::to_string(static_cast<int>(duration)));
+  const fs::path dir =
+      fs::temp_directory_path() / ("snookie-render-bench-" + std::to_string(::getpid()) + "-" +
+                                   std::to_string(static_cast<int>(duration)));
   fs::create_directories(dir);
   io::write_trajectory_csv(dir / "trajectory.csv", m, d);
   io::write_text(dir / "world.resolved.yaml", world::resolved_world_yaml(m));
@@ -42,8 +43,8 @@ const render::RunRecord& fig9_run(double duration) {
 // Frames of `scene` drawn as a video draws them: a copy of the frame's scene (whose static part
 // is shared through Scene::base) with `add_moving` applied, then drawn.
 template <class AddMoving>
-void frames_per_second(benchmark::State& state, const render::Scene& scene, const render::Camera& cam,
-                       AddMoving add_moving) {
+void frames_per_second(benchmark::State& state, const render::Scene& scene,
+                       const render::Camera& cam, AddMoving add_moving) {
   auto backend = render::make_backend();
   const render::ViewOptions o{1280, 720, static_cast<int>(state.range(0))};
   for (auto _ : state) {
@@ -51,7 +52,8 @@ void frames_per_second(benchmark::State& state, const render::Scene& scene, cons
     add_moving(frame);
     benchmark::DoNotOptimize(backend->draw(frame, cam, o));
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(scene.triangle_count());
 }
 
@@ -60,7 +62,8 @@ void frames_per_second(benchmark::State& state, const render::Scene& scene, cons
 void BM_Fig9Frame(benchmark::State& state) {
   const render::RunRecord& run = fig9_run(15);
   const size_t i = run.samples() / 2;
-  frames_per_second(state, render::build_static_scene(run), render::follow_camera(run.position(i), 0),
+  frames_per_second(state, render::build_static_scene(run),
+                    render::follow_camera(run.position(i), 0),
                     [&](render::Scene& s) { render::add_moment(s, run, i); });
 }
 BENCHMARK(BM_Fig9Frame)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -94,7 +97,8 @@ BENCHMARK(BM_Mesh100kFrameUploaded)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecon
 void BM_Video60s(benchmark::State& state) {
   const render::RunRecord& run = fig9_run(60);
   auto backend = render::make_backend();
-  const fs::path file = fs::temp_directory_path() / ("snookie-render-bench-" + std::to_string(::getpid()) + ".mp4");
+  const fs::path file =
+      fs::temp_directory_path() / ("snookie-render-bench-" + std::to_string(::getpid()) + ".mp4");
   for (auto _ : state) {
     render::VideoEncoder video(file, {});
     const render::Scene fixed = render::build_static_scene(run);
@@ -102,7 +106,8 @@ void BM_Video60s(benchmark::State& state) {
       const size_t i = run.index_at(static_cast<double>(k) / 30);
       render::Scene scene = fixed;
       render::add_moment(scene, run, i);
-      render::Image frame = backend->draw(scene, render::follow_camera(run.position(i), 0), {1280, 720, 4});
+      render::Image frame =
+          backend->draw(scene, render::follow_camera(run.position(i), 0), {1280, 720, 4});
       render::draw_hud(frame, run, i);
       video.add(frame);
     }

@@ -49,7 +49,8 @@ TriangleMesh revolve(const std::vector<std::pair<double, double>>& profile, int 
     const std::size_t j = (i + 1) % n;
     if (profile[i].first == 0 && profile[j].first == 0) continue;
     for (int k = 0; k < segments; ++k) {
-      const auto k0 = static_cast<std::size_t>(k), k1 = static_cast<std::size_t>((k + 1) % segments);
+      const auto k0 = static_cast<std::size_t>(k),
+                 k1 = static_cast<std::size_t>((k + 1) % segments);
       const int a = rings[i][k0], b = rings[i][k1], c = rings[j][k1], d = rings[j][k0];
       if (a != b) m.triangles.push_back({a, b, c});
       if (c != d) m.triangles.push_back({a, c, d});
@@ -61,12 +62,17 @@ TriangleMesh revolve(const std::vector<std::pair<double, double>>& profile, int 
 
 // Smooth noise on the unit sphere: a sum of a few fixed plane waves.
 double lumps(const Vec3& u) {
-  const Vec3 dirs[] = {{0.8, 0.3, 0.52}, {-0.2, 0.9, 0.39}, {0.4, -0.5, 0.77}, {-0.7, -0.6, 0.38}, {0.1, 0.2, -0.97}};
+  const Vec3 dirs[] = {{0.8, 0.3, 0.52},
+                       {-0.2, 0.9, 0.39},
+                       {0.4, -0.5, 0.77},
+                       {-0.7, -0.6, 0.38},
+                       {0.1, 0.2, -0.97}};
   const double freq[] = {2.1, 3.3, 4.7, 6.1, 8.3};
   const double amp[] = {0.12, 0.08, 0.05, 0.03, 0.02};
   const double phase[] = {0.3, 1.7, 2.9, 4.1, 5.3};
   double s = 0;
-  for (int i = 0; i < 5; ++i) s += amp[i] * std::sin(freq[i] * dirs[i].normalized().dot(u) + phase[i]);
+  for (int i = 0; i < 5; ++i)
+    s += amp[i] * std::sin(freq[i] * dirs[i].normalized().dot(u) + phase[i]);
   return s;
 }
 

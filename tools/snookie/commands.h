@@ -18,7 +18,7 @@ void add_overrides_option(CLI::App& app, std::vector<std::string>& sets);
 
 struct RunOptions {
   std::string world;
-  std::string out_dir;  // default: out/<world stem>
+  std::string out_dir;            // default: out/<world stem>
   std::string sensor_integrator;  // "", fast or paper: overrides the world's sensors.integrator
   bool render = false;            // images and a video into the run folder
   std::vector<std::string> set;   // KEY=VALUE overrides of world-file values
@@ -53,7 +53,8 @@ int figure_command(const FigureOptions& o);
 
 struct RenderOptions {
   std::string run_dir;
-  std::string image, video, dashboard, dashboard_video, path_plot;  // outputs; none: RUN_DIR/views.png
+  std::string image, video, dashboard, dashboard_video,
+      path_plot;  // outputs; none: RUN_DIR/views.png
   int width = 1280, height = 720, samples = 4;
   double fps = 30, speedup = 1;
   std::string camera = "follow", color = "phase";

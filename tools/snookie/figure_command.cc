@@ -1,11 +1,12 @@
-// `snookie figure fig7|fig8|fig9`: the paper's drag-rig figures (Figs. 6-8) and the avoidance run (Fig. 9).
+// `snookie figure fig7|fig8|fig9`: the paper's drag-rig figures (Figs. 6-8) and the avoidance run
+// (Fig. 9).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "command_support.h"
 #include "commands.h"
@@ -29,7 +30,8 @@ RigSensor equator_sensor(const std::string& name, double azimuth_deg, const Ther
 }
 
 nlohmann::json summary_json(const TraceSummary& s) {
-  return {{"baseline_v", s.baseline}, {"peak_change_v", s.peak_change}, {"peak_time_s", s.peak_time}};
+  return {
+      {"baseline_v", s.baseline}, {"peak_change_v", s.peak_change}, {"peak_time_s", s.peak_time}};
 }
 
 // CSV of columns that share the time axis.
@@ -54,7 +56,8 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   rig.sphere_radius = 0.075;
   rig.cylinder_radius = 0.045;
   rig.speed = 0.1;
-  rig.cylinder_offset = cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
+  rig.cylinder_offset =
+      cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
   rig.paper_integrator = o.paper_integrator;
   Thermistor p;
   p.R0 = 1790;
@@ -64,17 +67,23 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   io::write_text(dir / "fig7.csv", csv(tr.time, {"U_V", "vs_m_s"}, {&tr.voltage[0], &tr.speed[0]}));
   const TraceSummary s = summarize(tr.time, tr.voltage[0]);
   nlohmann::json j = {{"figure", "fig7"},
-                      {"setup", {{"sphere_diameter_m", 0.15}, {"speed_m_s", 0.1},
-                                 {"cylinder_diameter_m", 0.09}, {"sensor_gap_m", 0.015},
-                                 {"R0_ohm", 1790}, {"current_a", 0.018},
-                                 {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                      {"setup",
+                       {{"sphere_diameter_m", 0.15},
+                        {"speed_m_s", 0.1},
+                        {"cylinder_diameter_m", 0.09},
+                        {"sensor_gap_m", 0.015},
+                        {"R0_ohm", 1790},
+                        {"current_a", 0.018},
+                        {"integrator", o.paper_integrator ? "paper" : "fast"}}},
                       {"sensor", summary_json(s)}};
   io::write_text(dir / "fig7.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
-  render::write_png(render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
-                                       "U [V]", tr.time, {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
-                                       "closest approach"),
-                    dir / "fig7.png");
+  render::write_png(
+      render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
+                         "U [V]", tr.time,
+                         {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
+                         "closest approach"),
+      dir / "fig7.png");
 #endif
   spdlog::info("fig7: baseline {:.4f} V, peak change {:+.3f} mV at t = {:+.3f} s", s.baseline,
                1e3 * s.peak_change, s.peak_time);
@@ -92,7 +101,8 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
     DragRig rig;
     rig.sphere_radius = 0.125;
     rig.cylinder_radius = 0.045;
-    rig.cylinder_offset = cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
+    rig.cylinder_offset =
+        cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
     rig.paper_integrator = o.paper_integrator;
     rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
     traces.push_back(run_drag_rig(rig));
@@ -111,9 +121,11 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
   }
   io::write_text(dir / "fig8.csv", csv(traces[0].time, names, cols));
   nlohmann::json j = {{"figure", "fig8"},
-                      {"setup", {{"sphere_radius_m", 0.125}, {"speed_m_s", 0.1},
-                                 {"cylinder_diameter_m", 0.09},
-                                 {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                      {"setup",
+                       {{"sphere_radius_m", 0.125},
+                        {"speed_m_s", 0.1},
+                        {"cylinder_diameter_m", 0.09},
+                        {"integrator", o.paper_integrator ? "paper" : "fast"}}},
                       {"gaps", per_gap}};
   io::write_text(dir / "fig8.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
@@ -123,8 +135,8 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
     plotted.push_back({fmt::format("{} sensor, gap {} cm", k % 2 ? "right" : "left", cm), cols[k],
                        render::series_color(k)});
   }
-  render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]", traces[0].time,
-                                       plotted, "closest approach"),
+  render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]",
+                                       traces[0].time, plotted, "closest approach"),
                     dir / "fig8.png");
 #endif
   return 0;

@@ -36,13 +36,18 @@ nlohmann::json describe(const World& w) {
   j["mass_kg"] = v.mass;
   j["volume_m3"] = v.volume;
   j["inertia_kg_m2"] = matrix(v.inertia);
-  j["lamb"] = {{"eccentricity", v.lamb.eccentricity}, {"alpha0", v.lamb.alpha0},
-               {"beta0", v.lamb.beta0}, {"k1", v.lamb.k1}, {"k2", v.lamb.k2},
+  j["lamb"] = {{"eccentricity", v.lamb.eccentricity},
+               {"alpha0", v.lamb.alpha0},
+               {"beta0", v.lamb.beta0},
+               {"k1", v.lamb.k1},
+               {"k2", v.lamb.k2},
                {"k_prime", v.lamb.k_prime}};
   j["added_mass"] = matrix(v.added_mass);
   j["virtual_mass"] = matrix(v.virtual_mass);
-  j["drag"] = {{"c_forward", v.c_forward}, {"c_side", v.c_side},
-               {"area_forward_m2", v.area_forward}, {"area_side_m2", v.area_side}};
+  j["drag"] = {{"c_forward", v.c_forward},
+               {"c_side", v.c_side},
+               {"area_forward_m2", v.area_forward},
+               {"area_side_m2", v.area_side}};
   j["thrusters"] = v.thrusters;
   j["thruster_matrix"] = thruster_matrix(v);
   j["obstacles"] = w.obstacles().size();

@@ -1,11 +1,11 @@
 // `snookie`: the command-line tool. Subcommands live in their own files.
 #include <malloc.h>
-
-#include <CLI/CLI.hpp>
-#include <exception>
-#include <cstdio>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 
 #include "commands.h"
 
@@ -32,12 +32,14 @@ int main(int argc, char** argv) {
   snookie::cli::add_sensor_options(*sensor, sensor_opts);
 
   snookie::cli::FigureOptions figure_opts;
-  CLI::App* figure = app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8, fig9)");
+  CLI::App* figure =
+      app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8, fig9)");
   snookie::cli::add_figure_options(*figure, figure_opts);
 
 #ifdef SNOOKIE_HAVE_RENDER
   snookie::cli::RenderOptions render_opts;
-  CLI::App* render = app.add_subcommand("render", "Images, videos and the dashboard of a run folder");
+  CLI::App* render =
+      app.add_subcommand("render", "Images, videos and the dashboard of a run folder");
   snookie::cli::add_render_options(*render, render_opts);
 #endif
 

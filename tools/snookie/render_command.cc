@@ -36,8 +36,8 @@ void render_video(render::Backend& backend, const RunRecord& run, const RenderOp
   so.coloring = o.color == "speed" ? render::PathColoring::kSpeed : render::PathColoring::kPhase;
   const render::Scene fixed = render::build_static_scene(run);
   const render::Bounds bounds = render::run_bounds(run);
-  const render::Camera overview =
-      render::perspective_camera(bounds, static_cast<double>(o.width) / o.height, o.azimuth, o.elevation);
+  const render::Camera overview = render::perspective_camera(
+      bounds, static_cast<double>(o.width) / o.height, o.azimuth, o.elevation);
   const long frames = frame_count(run, o);
   render::Progress progress("video", frames, !o.quiet);
   for (long k = 0; k < frames; ++k) {
@@ -45,8 +45,9 @@ void render_video(render::Backend& backend, const RunRecord& run, const RenderOp
     render::Scene scene = fixed;
     render::add_moment(scene, run, i, so);
     const render::Camera cam =
-        o.camera == "follow" ? render::follow_camera(run.position(i), math::rpy_from_quat(run.orientation(i)).z())
-                             : overview;
+        o.camera == "follow"
+            ? render::follow_camera(run.position(i), math::rpy_from_quat(run.orientation(i)).z())
+            : overview;
     Image frame = backend.draw(scene, cam, {o.width, o.height, o.samples});
     render::draw_hud(frame, run, i);
     video.add(frame);
@@ -56,7 +57,8 @@ void render_video(render::Backend& backend, const RunRecord& run, const RenderOp
   progress.finish();
 }
 
-void render_dashboard_video(const RunRecord& run, const RenderOptions& o, const std::filesystem::path& file) {
+void render_dashboard_video(const RunRecord& run, const RenderOptions& o,
+                            const std::filesystem::path& file) {
   render::VideoOptions vo;
   vo.width = o.width;
   vo.height = o.height;
@@ -88,7 +90,8 @@ void render_run_folder(const std::filesystem::path& dir, const std::string& name
   render::tune_allocator_for_rendering();
   std::unique_ptr<render::Backend> backend = render::make_backend();
   if (backend->available()) {
-    render::write_png(render::render_views(*backend, run, {o.width, o.height, o.samples, {}}), o.image);
+    render::write_png(render::render_views(*backend, run, {o.width, o.height, o.samples, {}}),
+                      o.image);
   }
   render::write_png(render::path_plot(run, o.width, o.height), o.path_plot);
   render::write_png(render::dashboard(run, INFINITY, {1600, 1000}), o.dashboard);
@@ -100,24 +103,34 @@ void render_run_folder(const std::filesystem::path& dir, const std::string& name
 }
 
 void add_render_options(CLI::App& app, RenderOptions& o) {
-  app.add_option("run_dir", o.run_dir, "A run folder written by `snookie run` or `snookie figure fig9`")
+  app.add_option("run_dir", o.run_dir,
+                 "A run folder written by `snookie run` or `snookie figure fig9`")
       ->required();
   app.add_option("--image", o.image, "Perspective, top and side views as PNG");
   app.add_option("--video", o.video, "MP4 of the run (ffmpeg, libx264)");
   app.add_option("--dashboard", o.dashboard, "The Fig.-4 dashboard as PNG");
   app.add_option("--dashboard-video", o.dashboard_video, "The dashboard as MP4, drawn over time");
   app.add_option("--path", o.path_plot, "The path seen from above with markers (Fig. 9) as PNG");
-  app.add_option("--width", o.width, "Image and video width [px]")->check(CLI::Range(16, 8192))->capture_default_str();
-  app.add_option("--height", o.height, "Image and video height [px]")->check(CLI::Range(16, 8192))->capture_default_str();
-  app.add_option("--samples", o.samples, "Multisampling (1 = off)")->check(CLI::Range(1, 16))->capture_default_str();
-  app.add_option("--fps", o.fps, "Video frame rate")->check(CLI::Range(1.0, 120.0))->capture_default_str();
+  app.add_option("--width", o.width, "Image and video width [px]")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  app.add_option("--height", o.height, "Image and video height [px]")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  app.add_option("--samples", o.samples, "Multisampling (1 = off)")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
+  app.add_option("--fps", o.fps, "Video frame rate")
+      ->check(CLI::Range(1.0, 120.0))
+      ->capture_default_str();
   app.add_option("--speedup", o.speedup, "Simulated seconds per video second")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   app.add_option("--camera", o.camera, "Video camera: follow the vehicle, or fixed")
       ->check(CLI::IsMember({"follow", "fixed"}))
       ->capture_default_str();
-  app.add_option("--azimuth", o.azimuth, "Perspective view (image, fixed video camera): direction from +x towards +y [deg]")
+  app.add_option("--azimuth", o.azimuth,
+                 "Perspective view (image, fixed video camera): direction from +x towards +y [deg]")
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
   app.add_option("--elevation", o.elevation, "Perspective view: angle above the horizontal [deg]")
@@ -131,12 +144,13 @@ void add_render_options(CLI::App& app, RenderOptions& o) {
 
 int render_command(const RenderOptions& o) {
   RenderOptions opt = o;
-  if (opt.image.empty() && opt.video.empty() && opt.dashboard.empty() && opt.dashboard_video.empty() &&
-      opt.path_plot.empty()) {
+  if (opt.image.empty() && opt.video.empty() && opt.dashboard.empty() &&
+      opt.dashboard_video.empty() && opt.path_plot.empty()) {
     opt.image = (std::filesystem::path(opt.run_dir) / "views.png").string();
   }
   if ((!opt.video.empty() || !opt.dashboard_video.empty()) && (opt.width % 2 || opt.height % 2)) {
-    spdlog::error("--width and --height must be even for a video (got {}x{})", opt.width, opt.height);
+    spdlog::error("--width and --height must be even for a video (got {}x{})", opt.width,
+                  opt.height);
     return kUsageError;
   }
   RunRecord run;
@@ -151,11 +165,13 @@ int render_command(const RenderOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<render::Backend> backend = render::make_backend();
     render::SceneOptions so;
-    so.coloring = opt.color == "speed" ? render::PathColoring::kSpeed : render::PathColoring::kPhase;
+    so.coloring =
+        opt.color == "speed" ? render::PathColoring::kSpeed : render::PathColoring::kPhase;
     if (!opt.image.empty()) {
-      render::write_png(render::render_views(*backend, run,
-                                             {opt.width, opt.height, opt.samples, so, opt.azimuth, opt.elevation}),
-                        opt.image);
+      render::write_png(
+          render::render_views(
+              *backend, run, {opt.width, opt.height, opt.samples, so, opt.azimuth, opt.elevation}),
+          opt.image);
       spdlog::info("wrote {}", opt.image);
     }
     if (!opt.path_plot.empty()) {

@@ -43,7 +43,8 @@ int run_command(const RunOptions& o) {
   std::optional<Simulation> simulation = simulation_or_report(o.world, o.set, options);
   if (!simulation) return kUsageError;
   Simulation& s = *simulation;
-  const fs::path out = o.out_dir.empty() ? fs::path("out") / fs::path(o.world).stem() : fs::path(o.out_dir);
+  const fs::path out =
+      o.out_dir.empty() ? fs::path("out") / fs::path(o.world).stem() : fs::path(o.out_dir);
   const std::unique_ptr<io::OutputDir> staged = stage_output_or_report(out);
   if (!staged) return kUsageError;
   try {
@@ -51,7 +52,9 @@ int run_command(const RunOptions& o) {
     s.write_run_folder(staged->staging().string(), wall);
 #ifdef SNOOKIE_HAVE_RENDER
     // Rendered before the folder is committed, so a failed render leaves no half-written run.
-    if (o.render) render_run_folder(staged->staging(), fs::absolute(out / "").parent_path().filename().string(), false);
+    if (o.render)
+      render_run_folder(staged->staging(), fs::absolute(out / "").parent_path().filename().string(),
+                        false);
 #endif
     staged->commit();
     return report_outcome(s, wall, out);

@@ -23,15 +23,18 @@ constexpr double kPaperStillWaterCelsius = 70;
 bool apply_params(const std::vector<std::string>& pairs, Thermistor& p, double& t_inf) {
   double t0_c = p.T0 - kKelvin, t_inf_c = t_inf - kKelvin;
   const std::map<std::string, double*> keys{
-      {"A", &p.A},   {"B", &p.B},       {"n", &p.n},       {"C", &p.C},         {"beta", &p.beta},
-      {"R0", &p.R0}, {"T0_c", &t0_c},   {"current", &p.current}, {"T_inf_c", &t_inf_c}};
+      {"A", &p.A},          {"B", &p.B},   {"n", &p.n},     {"C", &p.C},
+      {"beta", &p.beta},    {"R0", &p.R0}, {"T0_c", &t0_c}, {"current", &p.current},
+      {"T_inf_c", &t_inf_c}};
   for (const std::string& kv : pairs) {
     const auto eq = kv.find('=');
     const std::string key = kv.substr(0, eq);
     const auto it = keys.find(key);
     if (eq == std::string::npos || it == keys.end()) {
-      spdlog::error("--param '{}': expected KEY=VALUE with KEY one of A, B, n, C, beta, R0, T0_c, "
-                    "current, T_inf_c", kv);
+      spdlog::error(
+          "--param '{}': expected KEY=VALUE with KEY one of A, B, n, C, beta, R0, T0_c, "
+          "current, T_inf_c",
+          kv);
       return false;
     }
     char* end = nullptr;
@@ -78,14 +81,23 @@ int sensor_command(const SensorOptions& o) {
       rows.push_back(r);
     }
   } catch (const Error& e) {
-    const std::string key = e.key() == "water_temperature" ? "T_inf_c" : e.key() == "T0" ? "T0_c" : e.key();
+    const std::string key = e.key() == "water_temperature" ? "T_inf_c"
+                            : e.key() == "T0"              ? "T0_c"
+                                                           : e.key();
     spdlog::error("--param: key '{}': {}", key, e.message());
     return kUsageError;
   }
   const double T_still = still.temperature;
   nlohmann::json j;
-  j["params"] = {{"A", p.A}, {"B", p.B}, {"n", p.n}, {"C", p.C}, {"beta", p.beta}, {"R0", p.R0},
-                 {"T0_c", p.T0 - kKelvin}, {"current", p.current}, {"T_inf_c", t_inf - kKelvin}};
+  j["params"] = {{"A", p.A},
+                 {"B", p.B},
+                 {"n", p.n},
+                 {"C", p.C},
+                 {"beta", p.beta},
+                 {"R0", p.R0},
+                 {"T0_c", p.T0 - kKelvin},
+                 {"current", p.current},
+                 {"T_inf_c", t_inf - kKelvin}};
   j["still_water"] = {{"temperature_c", T_still - kKelvin},
                       {"voltage_v", still.voltage},
                       {"paper_claims_c", kPaperStillWaterCelsius}};
@@ -97,15 +109,17 @@ int sensor_command(const SensorOptions& o) {
   fmt::print("{:>9} {:>9} {:>10} {:>9} {:>12} {:>8}\n", "v [m/s]", "T [°C]", "R [Ω]", "U [V]",
              "dU/dv [V·s/m]", "τ [ms]");
   for (const auto& r : rows) {
-    const std::string dudv =
-        r["du_dv_v_per_m_s"].is_null() ? "-" : fmt::format("{:.4f}", r["du_dv_v_per_m_s"].get<double>());
+    const std::string dudv = r["du_dv_v_per_m_s"].is_null()
+                                 ? "-"
+                                 : fmt::format("{:.4f}", r["du_dv_v_per_m_s"].get<double>());
     fmt::print("{:9.3f} {:9.3f} {:10.3f} {:9.5f} {:>12} {:8.3f}\n", r["speed_m_s"].get<double>(),
                r["temperature_c"].get<double>(), r["resistance_ohm"].get<double>(),
                r["voltage_v"].get<double>(), dudv, 1e3 * r["time_constant_s"].get<double>());
   }
-  fmt::print("\nstill water (v = 0): T = {:.2f} °C, U = {:.4f} V. The paper (§III) says about {:.0f} °C;\n"
-             "its stated parameters give the value above (see docs/sensors.md).\n",
-             T_still - kKelvin, still.voltage, kPaperStillWaterCelsius);
+  fmt::print(
+      "\nstill water (v = 0): T = {:.2f} °C, U = {:.4f} V. The paper (§III) says about {:.0f} °C;\n"
+      "its stated parameters give the value above (see docs/sensors.md).\n",
+      T_still - kKelvin, still.voltage, kPaperStillWaterCelsius);
   return 0;
 }
 
