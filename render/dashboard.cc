@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/nearest_surface.h"
 #include "scene_builder.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::render {
 namespace {
@@ -148,8 +148,8 @@ void shade_obstacle_sections(Canvas& canvas, const Plot& plot, const model::Mode
       p[v] = yr.lo + (a.y1 - (py + 0.5)) / a.height() * (yr.hi - yr.lo);
       // Signed distance in pixels: a one-pixel antialiased edge.
       double d = std::numeric_limits<double>::infinity();
-      for (const world::Obstacle& o : model.obstacles)
-        d = std::min(d, world::nearest_surface(o.shape, p).distance);
+      for (const geometry::Obstacle& o : model.obstacles)
+        d = std::min(d, geometry::nearest_surface(o.shape, p).distance);
       const double pixel = (xr.hi - xr.lo) / a.width();
       const double cover = std::clamp(0.5 - d / pixel, 0.0, 1.0);
       if (cover > 0) canvas.blend(px, py, kObstacle, cover);

@@ -42,7 +42,7 @@ struct RunRecord {
   size_t index_at(double t) const;
 };
 
-// Loads a run folder; throws world::InputError for a broken world file, std::runtime_error for
+// Loads a run folder; throws Error for a broken world file, std::runtime_error for
 // missing or malformed run files.
 RunRecord load_run(const std::filesystem::path& dir);
 

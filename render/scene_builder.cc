@@ -5,8 +5,8 @@
 #include <variant>
 
 #include "control/wall_avoidance.h"
+#include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::render {
 namespace {
@@ -24,7 +24,9 @@ const Rgba kContact{230, 30, 30, 255};
 const Rgba kTrue{40, 220, 90, 255};
 
 // A bounding sphere small enough to frame (walls and huge obstacles are not).
-bool frameable(const world::BoundingSphere& b) { return std::isfinite(b.radius) && b.radius < 20; }
+bool frameable(const geometry::BoundingSphere& b) {
+  return std::isfinite(b.radius) && b.radius < 20;
+}
 
 double max_speed(const RunRecord& run) {
   double v = 0;
@@ -32,18 +34,18 @@ double max_speed(const RunRecord& run) {
   return std::max(v, 1e-6);
 }
 
-void add_obstacle(Scene& s, const world::Shape& shape, const Bounds& frame) {
-  if (const auto* w = std::get_if<world::Wall>(&shape)) {
+void add_obstacle(Scene& s, const geometry::Shape& shape, const Bounds& frame) {
+  if (const auto* w = std::get_if<geometry::Wall>(&shape)) {
     // The infinite wall where it crosses the framed region (grown by a metre).
     add_plane_in_box(s, w->point, w->normal, frame.lo - Vec3::Constant(1),
                      frame.hi + Vec3::Constant(1), kWall);
-  } else if (const auto* b = std::get_if<world::Box>(&shape)) {
+  } else if (const auto* b = std::get_if<geometry::Box>(&shape)) {
     add_box(s, b->center, b->rotation, b->half_extents, kRock);
-  } else if (const auto* c = std::get_if<world::Cylinder>(&shape)) {
+  } else if (const auto* c = std::get_if<geometry::Cylinder>(&shape)) {
     add_cylinder(s, c->center, c->axis, c->radius, c->length, kRock, 48);
-  } else if (const auto* sp = std::get_if<world::Sphere>(&shape)) {
+  } else if (const auto* sp = std::get_if<geometry::Sphere>(&shape)) {
     add_sphere(s, sp->center, sp->radius, kRock, 32);
-  } else if (const auto* m = std::get_if<world::Mesh>(&shape)) {
+  } else if (const auto* m = std::get_if<geometry::Mesh>(&shape)) {
     add_mesh(s, m->query->mesh(), kRock);
   }
 }
@@ -89,8 +91,8 @@ Bounds run_bounds(const RunRecord& run) {
     b.add(run.position(i) + Vec3::Constant(a));
     b.add(run.position(i) - Vec3::Constant(a));
   }
-  for (const world::Obstacle& o : run.model.obstacles) {
-    const world::BoundingSphere bs = world::bounding_sphere(o.shape);
+  for (const geometry::Obstacle& o : run.model.obstacles) {
+    const geometry::BoundingSphere bs = geometry::bounding_sphere(o.shape);
     if (!frameable(bs)) continue;
     // Only obstacles near the path: a far field of rocks should not shrink the view.
     const double reach = (b.centre() - bs.center).norm() - bs.radius;
@@ -117,7 +119,7 @@ Scene build_static_scene(const RunRecord& run) {
   for (double y = y0; y <= y1 + 1e-9; y += step)
     add_line(s, {x0, y, z_floor}, {x1, y, z_floor}, kGrid);
 
-  for (const world::Obstacle& ob : run.model.obstacles) add_obstacle(s, ob.shape, frame);
+  for (const geometry::Obstacle& ob : run.model.obstacles) add_obstacle(s, ob.shape, frame);
   // Shared by every frame's copy: a backend uploads it once per video.
   return freeze(std::move(s));
 }

@@ -1,6 +1,7 @@
 # The simulator library. Third-party walls: Bullet only in physics/, yaml-cpp only in world/,
 # assimp only in mesh/mesh_loader.cc.
 add_library(snookie_core STATIC
+  base/error.cc
   control/allocation.cc
   control/autopilot.cc
   control/imu.cc
@@ -9,6 +10,9 @@ add_library(snookie_core STATIC
   control/pd.cc
   control/wall_avoidance.cc
   flow/dipole.cc
+  geometry/nearest_surface.cc
+  geometry/obstacles.cc
+  geometry/shape_check.cc
   flow/mirror_images.cc
   hydro/added_mass.cc
   hydro/capsule.cc
@@ -28,6 +32,7 @@ add_library(snookie_core STATIC
   mesh/mesh_writer.cc
   mesh/shapes.cc
   mesh/triangle_mesh.cc
+  model/hull_clearance.cc
   model/model.cc
   model/vehicle.cc
   physics/bullet_world.cc
@@ -42,11 +47,7 @@ add_library(snookie_core STATIC
   sim/lateral_line.cc
   sim/record.cc
   sim/step.cc
-  world/input_error.cc
-  world/nearest_surface.cc
-  world/obstacles.cc
   world/overrides.cc
-  world/start_clearance.cc
   world/vehicle_file.cc
   world/world_file.cc
   world/world_writer.cc
@@ -55,7 +56,8 @@ add_library(snookie_core STATIC
 # Nearly every source parses Eigen (math/rotation.h); parsing it once saves minutes of CI.
 target_precompile_headers(snookie_core PRIVATE <Eigen/Dense> <Eigen/Geometry>)
 # Installed only as the implementation of snookie::snookie: its headers and flags stay in the tree.
-target_include_directories(snookie_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_include_directories(snookie_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(snookie_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt $<BUILD_INTERFACE:snookie_flags>
   PRIVATE PkgConfig::BULLET yaml-cpp assimp::assimp Threads::Threads)

@@ -16,6 +16,8 @@ add_executable(snookie_tests
   control/wall_avoidance_test.cc
   flow/dipole_test.cc
   flow/mirror_images_test.cc
+  geometry/nearest_surface_test.cc
+  geometry/shape_check_test.cc
   hydro/added_mass_test.cc
   hydro/capsule_test.cc
   hydro/drag_test.cc
@@ -31,6 +33,7 @@ add_executable(snookie_tests
   mesh/segment_distance_test.cc
   mesh/shapes_test.cc
   mesh/triangle_mesh_test.cc
+  model/hull_clearance_test.cc
   model/vehicle_test.cc
   physics/bullet_world_test.cc
   sensors/thermistor_bank_test.cc
@@ -45,9 +48,7 @@ add_executable(snookie_tests
   sim/step_test.cc
   tools/cli_test.cc
   world/malformed_test.cc
-  world/nearest_surface_test.cc
   world/overrides_test.cc
-  world/start_clearance_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc
   support/svd.cc

@@ -2,19 +2,12 @@
 #pragma once
 
 #include "math/rotation.h"
-#include "snookie/error.h"
 #include "snookie/types.h"
-#include "world/input_error.h"
 
 namespace snookie::api {
 
 inline Vec3 to_public(const math::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 inline math::Vec3 to_eigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
 inline Quat to_public(const math::Quat& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-
-// The public exception with the loader's location and message.
-inline Error to_public(const world::InputError& e) {
-  return Error(e.file(), e.line(), e.column(), e.key(), e.message());
-}
 
 }  // namespace snookie::api

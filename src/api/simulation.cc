@@ -8,10 +8,10 @@
 #include "api/access.h"
 #include "api/convert.h"
 #include "io/run_files.h"
+#include "model/hull_clearance.h"
 #include "sim/stages.h"
 #include "sim/step.h"
 #include "snookie/error.h"
-#include "world/start_clearance.h"
 #include "world/world_file.h"
 
 namespace snookie {
@@ -42,16 +42,10 @@ double checked_positive(const std::string& key, double x) {
   return x;
 }
 
-// As the world-file loader checks it (a world built in code has not been): a hull that starts
-// inside or touching an obstacle (within 1 µm, as the contacts count) is bad input.
+// As the world-file loader checks it (a world built in code has not been).
 void check_start_clearance(const model::Model& m) {
-  constexpr double kTouching = 1e-6;  // [m]
-  for (const world::Obstacle& o : m.obstacles) {
-    const double c = world::hull_clearance(m.vehicle, o.shape, m.start.p_WB, m.start.q_WB);
-    if (c > kTouching) continue;
-    throw Error("<world>", 0, 0, "start.position",
-                "the vehicle starts inside or touching obstacle '" + o.name + "' (hull clearance " +
-                    std::to_string(c) + " m); expected the hull clear of every obstacle");
+  if (const auto overlap = model::start_overlap(m)) {
+    throw Error("<world>", 0, 0, "start.position", model::start_overlap_message(*overlap));
   }
 }
 

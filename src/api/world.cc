@@ -8,6 +8,7 @@
 #include "api/access.h"
 #include "api/convert.h"
 #include "api/default_vehicle.h"
+#include "geometry/shape_check.h"
 #include "snookie/error.h"
 #include "world/world_file.h"
 
@@ -37,11 +38,7 @@ std::string with_default_vehicle(const std::string& rest) {
 
 model::Model load_text(const std::string& yaml, const std::string& name,
                        const std::string& base_dir) {
-  try {
-    return world::load_world_string(yaml, name, base_dir);
-  } catch (const world::InputError& e) {
-    throw api::to_public(e);
-  }
+  return world::load_world_string(yaml, name, base_dir);
 }
 
 const model::Model& default_model() {
@@ -52,44 +49,30 @@ const model::Model& default_model() {
 bool finite(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
-bool nonzero(const Vec3& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
 
 // The simulator's shape for a public one, checked as the world-file loader checks it.
-world::Shape to_internal(const Shape& shape, const std::string& key) {
-  auto fail = [&](const std::string& field, const std::string& what) {
-    throw Error("<world>", 0, 0, key + "." + field, what);
-  };
-  auto vec = [&](const std::string& field, const Vec3& v, bool must_be_nonzero) {
-    if (!finite(v)) fail(field, "expected three finite numbers");
-    if (must_be_nonzero && !nonzero(v)) fail(field, "expected a nonzero vector");
-    return api::to_eigen(v);
-  };
-  auto positive = [&](const std::string& field, double x) {
-    if (!(x > 0) || !std::isfinite(x)) fail(field, "expected a positive finite number");
-    return x;
-  };
+geometry::Shape to_internal(const Shape& shape, const std::string& key) {
+  geometry::Shape out;
   if (const Wall* w = std::get_if<Wall>(&shape)) {
-    return world::Wall{vec("point", w->point, false), vec("normal", w->normal, true).normalized()};
+    out = geometry::Wall{api::to_eigen(w->point), api::to_eigen(w->normal)};
+  } else if (const Box* b = std::get_if<Box>(&shape)) {
+    geometry::Box box;
+    box.center = api::to_eigen(b->center);
+    box.half_extents = 0.5 * api::to_eigen(b->size);
+    box.rotation = math::quat_from_rpy(b->rotation[0], b->rotation[1], b->rotation[2]);
+    out = box;
+  } else if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
+    out =
+        geometry::Cylinder{api::to_eigen(c->center), api::to_eigen(c->axis), c->radius, c->length};
+  } else if (const Sphere* s = std::get_if<Sphere>(&shape)) {
+    out = geometry::Sphere{api::to_eigen(s->center), s->radius};
+  } else {
+    throw Error("<world>", 0, 0, key + ".type", "expected a wall, box, cylinder or sphere");
   }
-  if (const Box* b = std::get_if<Box>(&shape)) {
-    world::Box box;
-    box.center = vec("center", b->center, false);
-    const math::Vec3 size = vec("size", b->size, false);
-    if (!(size.minCoeff() > 0)) fail("size", "expected three positive edge lengths [m]");
-    box.half_extents = 0.5 * size;
-    const math::Vec3 rpy = vec("rotation", b->rotation, false);
-    box.rotation = math::quat_from_rpy(rpy.x(), rpy.y(), rpy.z());
-    return box;
+  if (const auto problem = geometry::check_shape(out)) {
+    throw Error("<world>", 0, 0, key + "." + problem->field, problem->expected);
   }
-  if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
-    return world::Cylinder{vec("center", c->center, false), vec("axis", c->axis, true).normalized(),
-                           positive("radius", c->radius), positive("length", c->length)};
-  }
-  if (const Sphere* s = std::get_if<Sphere>(&shape)) {
-    return world::Sphere{vec("center", s->center, false), positive("radius", s->radius)};
-  }
-  fail("type", "expected a wall, box, cylinder or sphere");
-  return {};
+  return geometry::normalized(std::move(out));
 }
 
 // YAML scalars that read back exactly.
@@ -121,37 +104,37 @@ std::string mesh_entry(const std::string& name, const Mesh& m) {
 
 // Exhaustive: a new obstacle type in the simulator does not compile until the API has it.
 struct ToPublic {
-  Shape operator()(const world::Wall& w) const {
+  Shape operator()(const geometry::Wall& w) const {
     return Wall{api::to_public(w.point), api::to_public(w.normal)};
   }
-  Shape operator()(const world::Box& b) const {
+  Shape operator()(const geometry::Box& b) const {
     return Box{api::to_public(b.center), api::to_public(2 * b.half_extents),
                api::to_public(math::rpy_from_quat(b.rotation))};
   }
-  Shape operator()(const world::Cylinder& c) const {
+  Shape operator()(const geometry::Cylinder& c) const {
     return Cylinder{api::to_public(c.center), api::to_public(c.axis), c.radius, c.length};
   }
-  Shape operator()(const world::Sphere& s) const {
+  Shape operator()(const geometry::Sphere& s) const {
     return Sphere{api::to_public(s.center), s.radius};
   }
-  Shape operator()(const world::Mesh& m) const {
+  Shape operator()(const geometry::Mesh& m) const {
     return Mesh{m.file, api::to_public(m.position), api::to_public(math::rpy_from_quat(m.rotation)),
                 api::to_public(m.scale), m.units};
   }
 };
 
-Shape to_public(const world::Shape& shape) { return std::visit(ToPublic{}, shape); }
+Shape to_public(const geometry::Shape& shape) { return std::visit(ToPublic{}, shape); }
 
-void add_obstacle(model::Model& m, world::Obstacle o, const std::string& file, int line,
+void add_obstacle(model::Model& m, geometry::Obstacle o, const std::string& file, int line,
                   int column) {
-  for (const world::Obstacle& other : m.obstacles) {
+  for (const geometry::Obstacle& other : m.obstacles) {
     if (other.name == o.name) {
       throw Error(file, line, column, "obstacles[" + std::to_string(m.obstacles.size()) + "].name",
                   "duplicate obstacle name '" + o.name + "'");
     }
   }
   m.obstacles.push_back(std::move(o));
-  m.obstacle_bounds.push_back(world::bounding_sphere(m.obstacles.back().shape));
+  m.obstacle_bounds.push_back(geometry::bounding_sphere(m.obstacles.back().shape));
 }
 
 }  // namespace
@@ -178,22 +161,14 @@ std::vector<world::Override> internal_overrides(const std::vector<Override>& ove
 
 World World::load(const std::string& file, const std::vector<Override>& overrides) {
   World w;
-  try {
-    w.impl_->model = world::load_world(file, internal_overrides(overrides));
-  } catch (const world::InputError& e) {
-    throw api::to_public(e);
-  }
+  w.impl_->model = world::load_world(file, internal_overrides(overrides));
   return w;
 }
 
 World World::parse(const std::string& yaml, const std::string& name, const std::string& base_dir,
                    const std::vector<Override>& overrides) {
   World w;
-  try {
-    w.impl_->model = world::load_world_string(yaml, name, base_dir, internal_overrides(overrides));
-  } catch (const world::InputError& e) {
-    throw api::to_public(e);
-  }
+  w.impl_->model = world::load_world_string(yaml, name, base_dir, internal_overrides(overrides));
   return w;
 }
 
@@ -201,7 +176,7 @@ World& World::add(const std::string& name, const Shape& shape) {
   const std::string key = "obstacles[" + std::to_string(impl_->model.obstacles.size()) + "]";
   if (name.empty()) throw Error("<world>", 0, 0, key + ".name", "expected a non-empty name");
   if (const Mesh* mesh = std::get_if<Mesh>(&shape)) return add_yaml(mesh_entry(name, *mesh));
-  add_obstacle(impl_->model, world::Obstacle{name, to_internal(shape, key)}, "<world>", 0, 0);
+  add_obstacle(impl_->model, geometry::Obstacle{name, to_internal(shape, key)}, "<world>", 0, 0);
   return *this;
 }
 
@@ -255,8 +230,6 @@ World& World::set_vehicle_file(const std::string& file) {
     const model::VehicleParams params = world::load_vehicle(file);
     model::finalize(m, params);
     m.vehicle_file = file;
-  } catch (const world::InputError& e) {
-    throw api::to_public(e);
   } catch (const std::invalid_argument& e) {
     throw Error(file, 0, 0, "", e.what());
   }
@@ -265,7 +238,7 @@ World& World::set_vehicle_file(const std::string& file) {
 
 std::vector<Obstacle> World::obstacles() const {
   std::vector<Obstacle> out;
-  for (const world::Obstacle& o : impl_->model.obstacles) {
+  for (const geometry::Obstacle& o : impl_->model.obstacles) {
     out.push_back({o.name, to_public(o.shape)});
   }
   return out;

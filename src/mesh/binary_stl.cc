@@ -14,7 +14,7 @@
 
 #include "mesh/fd_io.h"
 #include "mesh/huge_pages.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
@@ -26,7 +26,7 @@ constexpr std::size_t kRecord = 50;  // normal, three corners, attribute byte co
 constexpr std::size_t kChunk = 1 << 14;
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& message) {
-  throw world::InputError(file.string(), 0, 0, "", message);
+  throw Error(file.string(), 0, 0, "", message);
 }
 
 class File {

@@ -16,7 +16,7 @@ namespace snookie::mesh {
 // order (in file coordinates, neither welded nor placed) and triangle i = (3i, 3i + 1, 3i + 2);
 // the normals and attribute bytes are ignored. Nothing when the file is not a binary STL by
 // assimp's own test (exactly 84 + 50 · count bytes) or holds no triangle: assimp then reads
-// it, or says why it cannot. Throws world::InputError naming `file` for more triangles than
+// it, or says why it cannot. Throws Error naming `file` for more triangles than
 // the limit allows or a corner that is not finite, with the messages of the assimp path.
 std::optional<TriangleMesh> read_binary_stl(const std::filesystem::path& file,
                                             const MeshLimits& limits);

@@ -22,13 +22,13 @@
 
 #include "mesh/fd_io.h"
 #include "mesh/importer_paths.h"  // generated: where this build's snookie-mesh-import is
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& message) {
-  throw world::InputError(file, 0, 0, "", message);
+  throw Error(file, 0, 0, "", message);
 }
 
 // The stream is a sequence of records, each a one-byte tag and a 64-bit count:

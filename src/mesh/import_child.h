@@ -2,7 +2,7 @@
 // compiled in) or fault on some malformed files (found by fuzzing;
 // tests/data/malformed_meshes/ply_face_past_vertices.ply), which would take the whole
 // simulator down. The child runs the importer and streams the vertices and triangles back
-// through a pipe; a child that dies, fails or overruns its deadline becomes an InputError
+// through a pipe; a child that dies, fails or overruns its deadline becomes an Error
 // naming the file. The importer itself is the caller's (mesh_loader.cc, behind assimp's wall).
 //
 // The child is a fresh program, snookie-mesh-import (mesh/import_main.cc), not a bare fork of

@@ -14,7 +14,7 @@
 
 #include "mesh/binary_stl.h"
 #include "mesh/import_child.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using math::Vec3;
 
 [[noreturn]] void fail(const std::string& file, const std::string& message) {
-  throw world::InputError(file, 0, 0, "", message);
+  throw Error(file, 0, 0, "", message);
 }
 
 // Triangulated, with points and lines split off and dropped; assimp checks its own output

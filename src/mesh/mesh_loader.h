@@ -25,11 +25,11 @@ std::optional<double> unit_length(const std::string& units);
 
 // Loads every triangle of every mesh in the file's scene graph (node transforms applied;
 // polygons triangulated; points and lines ignored), places it, and runs mesh::prepare.
-// Throws world::InputError naming the file for a missing or unreadable file, a file assimp
+// Throws Error naming the file for a missing or unreadable file, a file assimp
 // cannot parse, a file without triangles, or a mesh that fails validation. assimp runs in a
 // child process (snookie-mesh-import, mesh/import_child.h) that streams the triangles back
 // through a pipe, so that an importer that aborts or faults on a malformed file (assimp 5.2
-// does, on some binary PLY) gives an InputError naming the file and the signal rather than
+// does, on some binary PLY) gives an Error naming the file and the signal rather than
 // ending the program. Safe to call from several threads at once. A binary STL file
 // (by its extension and size) is read directly instead, to the same mesh (mesh/binary_stl.h).
 TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},

@@ -12,7 +12,7 @@
 
 #include "mesh/huge_pages.h"
 #include "mesh/ray_winding.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
@@ -45,7 +45,7 @@ std::uint64_t bits(double v) {
 }
 
 [[noreturn]] void fail(const TriangleMesh& mesh, const std::string& message) {
-  throw world::InputError(mesh.source.empty() ? mesh.name : mesh.source, 0, 0, "", message);
+  throw Error(mesh.source.empty() ? mesh.name : mesh.source, 0, 0, "", message);
 }
 
 }  // namespace

@@ -82,12 +82,12 @@ double winding_number(const TriangleMesh& mesh, const math::Vec3& p);
 // Volume enclosed by a closed mesh [m³]; negative when its triangles face inwards.
 double signed_volume(const TriangleMesh& mesh);
 
-// Throws world::InputError naming `source` unless the mesh has at least one triangle, finite
+// Throws Error naming `source` unless the mesh has at least one triangle, finite
 // vertices, indices in range and no more triangles than the limit allows.
 void validate(const TriangleMesh& mesh, const MeshLimits& limits = {});
 
 // Welds, drops degenerate triangles, validates and classifies: what every loaded mesh goes
-// through. Throws world::InputError when no triangle with an area is left.
+// through. Throws Error when no triangle with an area is left.
 void prepare(TriangleMesh& mesh, const MeshLimits& limits = {});
 
 }  // namespace snookie::mesh

@@ -14,8 +14,8 @@ void finalize(Model& model, const VehicleParams& params) {
   }
   model.mixer = control::make_mixer(model.vehicle.thruster_matrix, model.thrust_limits);
   model.obstacle_bounds.clear();
-  for (const world::Obstacle& o : model.obstacles) {
-    model.obstacle_bounds.push_back(world::bounding_sphere(o.shape));
+  for (const geometry::Obstacle& o : model.obstacles) {
+    model.obstacle_bounds.push_back(geometry::bounding_sphere(o.shape));
   }
 }
 

@@ -14,10 +14,10 @@
 #include "control/open_loop.h"
 #include "control/wall_avoidance.h"
 #include "flow/flow_model.h"
+#include "geometry/nearest_surface.h"
+#include "geometry/obstacles.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
-#include "world/nearest_surface.h"
-#include "world/obstacles.h"
 
 namespace snookie::model {
 
@@ -84,8 +84,8 @@ struct Model {
   Vehicle vehicle;
   Eigen::VectorXd thrust_limits;  // per thruster [N]
   StartState start;
-  std::vector<world::Obstacle> obstacles;
-  std::vector<world::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
+  std::vector<geometry::Obstacle> obstacles;
+  std::vector<geometry::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
   control::Schedule schedule;
   Mission mission;
   control::Mixer mixer;  // pseudo-inverse of the thruster matrix, priority mixing

@@ -226,25 +226,25 @@ struct BulletWorld::Impl {
     return add_shape(std::move(shape));
   }
 
-  void add_obstacle(int index, const world::Shape& shape) {
+  void add_obstacle(int index, const geometry::Shape& shape) {
     btTransform pose = btTransform::getIdentity();
     btCollisionShape* s = nullptr;
-    if (const auto* w = std::get_if<world::Wall>(&shape)) {
+    if (const auto* w = std::get_if<geometry::Wall>(&shape)) {
       s = add_shape(
           std::make_unique<btStaticPlaneShape>(to_bt(w->normal), w->normal.dot(w->point)));
-    } else if (const auto* b = std::get_if<world::Box>(&shape)) {
+    } else if (const auto* b = std::get_if<geometry::Box>(&shape)) {
       s = add_shape(std::make_unique<btBoxShape>(to_bt(b->half_extents)));
       pose.setOrigin(to_bt(b->center));
       pose.setRotation(to_bt(b->rotation));
-    } else if (const auto* c = std::get_if<world::Cylinder>(&shape)) {
+    } else if (const auto* c = std::get_if<geometry::Cylinder>(&shape)) {
       s = add_shape(
           std::make_unique<btCylinderShapeZ>(btVector3{c->radius, c->radius, c->length / 2}));
       pose.setOrigin(to_bt(c->center));
       pose.setRotation(to_bt(math::Quat::FromTwoVectors(math::Vec3::UnitZ(), c->axis)));
-    } else if (const auto* sp = std::get_if<world::Sphere>(&shape)) {
+    } else if (const auto* sp = std::get_if<geometry::Sphere>(&shape)) {
       s = add_shape(std::make_unique<btSphereShape>(sp->radius));
       pose.setOrigin(to_bt(sp->center));
-    } else if (const auto* m = std::get_if<world::Mesh>(&shape)) {
+    } else if (const auto* m = std::get_if<geometry::Mesh>(&shape)) {
       s = add_mesh(m->query);  // already in world coordinates: identity pose
     }
     // A box's or cylinder's margin (Bullet's default 4 cm) lies inside its extent and rounds its
@@ -252,8 +252,8 @@ struct BulletWorld::Impl {
     // nothing at 297 of 300 poses (224 of 300 on a cylinder's rims). Without, the distances are
     // the shapes' own; the hull's capsule keeps its radius as its margin, which is what GJK
     // needs. A sphere's margin is its radius: untouched.
-    if (std::holds_alternative<world::Box>(shape) ||
-        std::holds_alternative<world::Cylinder>(shape)) {
+    if (std::holds_alternative<geometry::Box>(shape) ||
+        std::holds_alternative<geometry::Cylinder>(shape)) {
       s->setMargin(0);
     }
     auto object = std::make_unique<btCollisionObject>();
@@ -261,7 +261,7 @@ struct BulletWorld::Impl {
     object->setWorldTransform(pose);
     object->setUserIndex(index);
     object->setActivationState(ISLAND_SLEEPING);  // static: no per-step bounding-box update
-    if (const auto* w = std::get_if<world::Wall>(&shape))
+    if (const auto* w = std::get_if<geometry::Wall>(&shape))
       walls.push_back({object.get(), w->point, w->normal});
     world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);

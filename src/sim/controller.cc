@@ -5,16 +5,16 @@
 
 #include "control/mixer.h"
 #include "control/open_loop.h"
+#include "geometry/nearest_surface.h"
 #include "hydro/drag.h"
 #include "sim/stages.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::sim {
 
 namespace {
 
 // Hull clearance: the least signed distance from the capsule's axis to each obstacle's surface
-// less the radius (world::nearest_surface_to_segment: exact while the axis is outside),
+// less the radius (geometry::nearest_surface_to_segment: exact while the axis is outside),
 // lowered from `bound` [m] (the run's minimum so far); returns min(bound, clearance).
 //
 // Two lower bounds skip obstacles that cannot lower the minimum, so that the result is the same
@@ -37,12 +37,12 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
     const double moved = (centre - last.centre).norm() + half * (axis - last.axis).norm();
     if (last.distance - moved - v.params.radius > best + kSlack) continue;
     if (cull) {
-      const world::BoundingSphere& b = m.obstacle_bounds[i];  // infinite for a wall
+      const geometry::BoundingSphere& b = m.obstacle_bounds[i];  // infinite for a wall
       const double s = std::clamp((b.center - centre).dot(axis), -half, half);
       const double lower = (centre + s * axis - b.center).norm() - b.radius - v.params.radius;
       if (lower > best + kSlack) continue;
     }
-    const world::SegmentDistance a = world::nearest_surface_to_segment(
+    const geometry::SegmentDistance a = geometry::nearest_surface_to_segment(
         m.obstacles[i].shape, centre - half * axis, centre + half * axis, last.hint);
     // Exact unless the axis is inside an obstacle (where a mesh's is sampled): then no bound.
     last.distance = a.distance > 0 ? a.distance : -std::numeric_limits<double>::infinity();

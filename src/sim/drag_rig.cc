@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/nearest_surface.h"
 #include "sensors/thermistor.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::sim {
 
@@ -15,12 +15,12 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
   std::vector<model::Sensor> sensors;
   for (const model::SensorSpec& s : rig.sensors)
     sensors.push_back(model::place_sensor(s, rig.sphere_radius));
-  world::Cylinder cylinder;
+  geometry::Cylinder cylinder;
   cylinder.center = math::Vec3(0, rig.cylinder_offset, 0);
   cylinder.axis = math::Vec3::UnitZ();
   cylinder.radius = rig.cylinder_radius;
   cylinder.length = 100;  // a tall cylinder: the rig's water column
-  const world::Shape shape = cylinder;
+  const geometry::Shape shape = cylinder;
 
   DragRigTrace out;
   const size_t n = sensors.size();
@@ -32,7 +32,7 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
     const double t = -rig.half_window + static_cast<double>(k) * rig.dt;
     flow::Nose nose{math::Vec3(rig.speed * t, 0, 0), math::Vec3(rig.speed, 0, 0),
                     rig.sphere_radius};
-    const world::SurfacePoint sp = world::nearest_surface(shape, nose.center);
+    const geometry::SurfacePoint sp = geometry::nearest_surface(shape, nose.center);
     const std::vector<flow::TangentPlane> planes{{0, sp.point, sp.normal}};
     out.t.push_back(t);
     for (size_t i = 0; i < n; ++i) {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "geometry/nearest_surface.h"
 #include "sensors/thermistor.h"
 #include "sim/stages.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::sim {
 
@@ -18,11 +18,11 @@ void find_nearby_obstacles(const model::Model& m, Data& d) {
   const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
   for (size_t i = 0; i < m.obstacles.size(); ++i) {
     if (cull) {  // skip what its bounding sphere puts out of reach
-      const world::BoundingSphere& b = m.obstacle_bounds[i];
+      const geometry::BoundingSphere& b = m.obstacle_bounds[i];
       if ((d.p_WN - b.center).squaredNorm() > (reach + b.radius) * (reach + b.radius)) continue;
     }
-    const world::SurfacePoint s =
-        world::nearest_surface(m.obstacles[i].shape, d.p_WN, d.surface_hint[i]);
+    const geometry::SurfacePoint s =
+        geometry::nearest_surface(m.obstacles[i].shape, d.p_WN, d.surface_hint[i]);
     if (s.distance > reach) continue;
     // The obstacle becomes its tangent plane at the point nearest N (§IV, generalised).
     d.nearby.push_back({static_cast<int>(i), s.point, s.normal});

@@ -14,7 +14,7 @@ struct Step {
 };
 
 [[noreturn]] void bad(const Override& o, const std::string& message) {
-  throw InputError(override_source(o), 0, 0, o.key, message);
+  throw Error(override_source(o), 0, 0, o.key, message);
 }
 
 std::vector<Step> parse_path(const Override& o) {
@@ -115,11 +115,10 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) apply(root, o);
 }
 
-InputError relocate(const InputError& e, const std::vector<Override>& overrides) {
+Error relocate(const Error& e, const std::vector<Override>& overrides) {
   // The last override wins where several set the same value.
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
-    if (within(e.key(), it->key))
-      return InputError(override_source(*it), 0, 0, e.key(), e.message());
+    if (within(e.key(), it->key)) return Error(override_source(*it), 0, 0, e.key(), e.message());
   }
   return e;
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace YAML {
 class Node;
@@ -26,12 +26,12 @@ struct Override {
 // The name messages give an override in place of a file: "<override mission.speed=0.2>".
 std::string override_source(const Override& o);
 
-// Sets every override in `root`, in order; throws InputError (file override_source) for a bad
+// Sets every override in `root`, in order; throws Error (file override_source) for a bad
 // key path or value.
 void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides);
 
 // An error the loader raised about a value an override set, located at that override instead
 // of the file; other errors unchanged.
-InputError relocate(const InputError& e, const std::vector<Override>& overrides);
+Error relocate(const Error& e, const std::vector<Override>& overrides);
 
 }  // namespace snookie::world

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <set>
 
+#include "geometry/shape_check.h"
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
+#include "model/hull_clearance.h"
 #include "world/imu_keys.h"
-#include "world/start_clearance.h"
 #include "world/vehicle_file.h"
 #include "world/yaml_reader.h"
 
@@ -16,6 +17,12 @@ namespace snookie::world {
 namespace {
 
 namespace fs = std::filesystem;
+using geometry::Box;
+using geometry::Cylinder;
+using geometry::Mesh;
+using geometry::Obstacle;
+using geometry::Sphere;
+using geometry::Wall;
 using math::Vec3;
 
 math::Quat rotation_from_deg(const Vec3& rpy_deg) {
@@ -83,7 +90,7 @@ Mesh read_mesh(MapReader& m, const fs::path& base_dir) {
   try {
     mesh.query = std::make_shared<const mesh::MeshQuery>(
         std::make_shared<const mesh::TriangleMesh>(mesh::load_mesh(path, placement)));
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     // The world's position of the `file` key, then the mesh file's own message.
     m.fail("file", e.what());
   }
@@ -99,15 +106,13 @@ Obstacle read_obstacle(MapReader m, const fs::path& base_dir) {
   if (type == "wall") {
     Wall w;
     m.read("point", w.point);
-    m.read("normal", w.normal, true, /*nonzero=*/true);
-    w.normal.normalize();
+    m.read("normal", w.normal);
     o.shape = w;
   } else if (type == "box") {
     Box b;
     m.read("center", b.center);
     Vec3 size;
     m.read("size", size);
-    if (!(size.minCoeff() > 0)) m.fail("size", "expected three positive edge lengths [m]");
     b.half_extents = 0.5 * size;
     Vec3 rpy = Vec3::Zero();
     m.read("rotation_deg", rpy, false);
@@ -116,21 +121,23 @@ Obstacle read_obstacle(MapReader m, const fs::path& base_dir) {
   } else if (type == "cylinder") {
     Cylinder c;
     m.read("center", c.center);
-    m.read("axis", c.axis, false, /*nonzero=*/true);
-    c.axis.normalize();
-    m.read("radius", c.radius, Range::kPositive);
-    m.read("length", c.length, Range::kPositive);
+    m.read("axis", c.axis, false);
+    m.read("radius", c.radius);
+    m.read("length", c.length);
     o.shape = c;
   } else if (type == "sphere") {
     Sphere s;
     m.read("center", s.center);
-    m.read("radius", s.radius, Range::kPositive);
+    m.read("radius", s.radius);
     o.shape = s;
   } else if (type == "mesh") {
     o.shape = read_mesh(m, base_dir);
   } else {
     m.fail("type", "expected one of wall, box, cylinder, sphere, mesh; got '" + type + "'");
   }
+  if (const auto problem = geometry::check_shape(o.shape))
+    m.fail(problem->field, problem->expected);
+  o.shape = geometry::normalized(std::move(o.shape));
   m.finish();
   return o;
 }
@@ -299,21 +306,14 @@ control::Schedule read_schedule(MapReader& parent, const std::vector<YAML::Node>
   return s;
 }
 
-// A hull that starts inside or touching an obstacle is an error at the start pose. Touching
-// allows 1 µm, as the contacts do (src/physics/bullet_world.cc).
+// A hull that starts inside or touching an obstacle is an error at the start pose.
 void check_start_clearance(MapReader& top, const model::Model& model) {
-  constexpr double kTouching = 1e-6;  // [m]
-  for (const Obstacle& o : model.obstacles) {
-    const double c = hull_clearance(model.vehicle, o.shape, model.start.p_WB, model.start.q_WB);
-    if (c > kTouching) continue;
-    const std::string message = fmt::format(
-        "the vehicle starts inside or touching obstacle '{}' (hull clearance {:.4g} m); expected "
-        "the hull clear of every obstacle",
-        o.name, c);
-    if (!top.has("start")) top.fail("start", message);
-    MapReader start = top.map("start");
-    start.fail("position", message);
-  }
+  const std::optional<model::StartOverlap> overlap = model::start_overlap(model);
+  if (!overlap) return;
+  const std::string message = start_overlap_message(*overlap);
+  if (!top.has("start")) top.fail("start", message);
+  MapReader start = top.map("start");
+  start.fail("position", message);
 }
 
 model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir,
@@ -410,7 +410,7 @@ model::Model load_world(const fs::path& world_file, const std::vector<Override>&
     model::Model m = read_world(root, world_file.string(), world_file.parent_path());
     m.world_file = world_file;
     return m;
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     throw relocate(e, overrides);
   }
 }
@@ -421,7 +421,7 @@ model::Model load_world_string(const std::string& yaml, const std::string& name,
   try {
     apply_overrides(root, overrides);
     return read_world(root, name, base_dir);
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     throw relocate(e, overrides);
   }
 }

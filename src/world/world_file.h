@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "model/model.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 #include "world/overrides.h"
 
 namespace snookie::world {
 
 // Loads a world file and the vehicle file it names (relative paths are relative to the world
-// file's folder), with `overrides` set over the file's values first. Throws InputError naming
+// file's folder), with `overrides` set over the file's values first. Throws Error naming
 // file, line, column and key for any bad input (an overridden value's error names the override).
 model::Model load_world(const std::filesystem::path& world_file,
                         const std::vector<Override>& overrides = {});

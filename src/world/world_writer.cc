@@ -12,6 +12,7 @@ namespace snookie::world {
 namespace {
 
 using math::Vec3;
+using namespace geometry;  // the obstacle shapes
 
 YAML::Emitter& vec(YAML::Emitter& e, const Vec3& v) {
   return e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;

@@ -28,10 +28,10 @@ std::string describe(const YAML::Node& n) {
 YAML::Node parse(const std::string& text, const std::string& name) {
   try {
     YAML::Node root = YAML::Load(text);
-    if (!root.IsDefined() || root.IsNull()) throw InputError(name, 0, 0, "", "the file is empty");
+    if (!root.IsDefined() || root.IsNull()) throw Error(name, 0, 0, "", "the file is empty");
     return root;
   } catch (const YAML::ParserException& e) {
-    throw InputError(name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+    throw Error(name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
 }
 
@@ -39,10 +39,10 @@ YAML::Node parse(const std::string& text, const std::string& name) {
 
 YAML::Node load_yaml_file(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "", "cannot open the file for reading");
+  if (!in) throw Error(file, 0, 0, "", "cannot open the file for reading");
   std::ostringstream s;
   s << in.rdbuf();
-  if (in.bad()) throw InputError(file, 0, 0, "", "cannot read the file");
+  if (in.bad()) throw Error(file, 0, 0, "", "cannot read the file");
   return parse(s.str(), file);
 }
 
@@ -53,15 +53,15 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& name) {
 MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) {
-    throw InputError(file_, line_of(node_), column_of(node_), path_,
-                     "expected a map of keys, got " + describe(node_));
+    throw Error(file_, line_of(node_), column_of(node_), path_,
+                "expected a map of keys, got " + describe(node_));
   }
   // yaml-cpp keeps both entries of a repeated key and lookups see only the first.
   std::set<std::string> seen;
   for (const auto& kv : node_) {
     if (!seen.insert(kv.first.Scalar()).second) {
-      throw InputError(file_, line_of(kv.first), column_of(kv.first), child_path(kv.first.Scalar()),
-                       "duplicate key (given more than once in this map)");
+      throw Error(file_, line_of(kv.first), column_of(kv.first), child_path(kv.first.Scalar()),
+                  "duplicate key (given more than once in this map)");
     }
   }
 }
@@ -89,9 +89,8 @@ void MapReader::fail_at(const YAML::Node& where, const std::string& key,
       }
     }
   }
-  throw InputError(file_, mark.line >= 0 ? mark.line + 1 : 0,
-                   mark.line >= 0 && mark.column >= 0 ? mark.column + 1 : 0, child_path(key),
-                   message);
+  throw Error(file_, mark.line >= 0 ? mark.line + 1 : 0,
+              mark.line >= 0 && mark.column >= 0 ? mark.column + 1 : 0, child_path(key), message);
 }
 
 bool MapReader::has(const std::string& key) {
@@ -222,8 +221,8 @@ void MapReader::finish() const {
     if (asked_.count(key)) continue;
     std::string expected;
     for (const std::string& k : asked_) expected += (expected.empty() ? "" : ", ") + k;
-    throw InputError(file_, line_of(kv.first), column_of(kv.first), child_path(key),
-                     "unknown key (expected one of: " + expected + ")");
+    throw Error(file_, line_of(kv.first), column_of(kv.first), child_path(key),
+                "unknown key (expected one of: " + expected + ")");
   }
 }
 

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "math/rotation.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::world {
 
 enum class Range { kAny, kPositive, kNonNegative };
 
-// Parses a whole file; a syntax error becomes an InputError at its position.
+// Parses a whole file; a syntax error becomes an Error at its position.
 YAML::Node load_yaml_file(const std::string& file);
 YAML::Node load_yaml_string(const std::string& text, const std::string& name);
 

@@ -1,5 +1,5 @@
 // snookie::Error: bad input through the public API carries the file, line, column and key, and
-// the very message the `snookie` tool prints (which world::InputError formats).
+// the very message the `snookie` tool prints (which Error formats).
 #include "snookie/error.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +64,7 @@ TEST(Error, EveryMalformedWorldRaisesTheToolsMessage) {
     int expected_line = -1;
     try {
       (void)world::load_world(file);
-    } catch (const world::InputError& e) {
+    } catch (const Error& e) {
       expected = e.what();
       expected_line = e.line();
     }

@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as a mesh file, loaded the way world files load meshes. The first
 // byte picks the file's extension (obj, stl, ply, off, gltf, glb), the rest is the file, written
 // to a scratch file and read by mesh::load_mesh, which runs assimp in its child process. Loading
-// must end in a mesh or an InputError (an importer that aborts is one); a loaded mesh then gets
+// must end in a mesh or an Error (an importer that aborts is one); a loaded mesh then gets
 // its tree built and a few queries, which must return finite distances equal to trying every
 // triangle.
 #include <unistd.h>
@@ -17,7 +17,7 @@
 
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace {
 
@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if ((p - n.point).squaredNorm() != snookie::mesh::smallest_distance2_brute_force(*mesh, p))
         std::abort();
     }
-  } catch (const snookie::world::InputError&) {
+  } catch (const snookie::Error&) {
   }
   return 0;
 }

@@ -1,6 +1,6 @@
 // The child-process import on its own, with importers written here instead of assimp: what the
 // importer streams arrives exactly, in any number of chunks; its errors, its crash and its
-// overrun each become an InputError naming the file.
+// overrun each become an Error naming the file.
 #include "mesh/import_child.h"
 
 #include <gtest/gtest.h>
@@ -16,17 +16,17 @@
 #include <thread>
 #include <vector>
 
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
 
-// The message of the InputError that importing with `import` raises, or "" when none.
+// The message of the Error that importing with `import` raises, or "" when none.
 std::string failure(const std::function<void(MeshStreamWriter&)>& import,
                     const MeshLimits& limits) {
   try {
     (void)import_in_child("dir/rock.obj", limits, import);
-  } catch (const world::InputError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -136,14 +136,14 @@ TEST(ImportChild, AnImporterPastItsDeadlineIsKilled) {
   EXPECT_NE(m.find("did not finish the file within 0.2 s"), std::string::npos) << m;
 }
 
-// The message of the InputError that starting `program` with `args` as the importer raises.
+// The message of the Error that starting `program` with `args` as the importer raises.
 std::string program_failure(const std::string& program, const std::vector<std::string>& args,
                             double timeout = 120) {
   MeshLimits limits;
   limits.import_timeout = timeout;
   try {
     (void)import_in_program("dir/rock.obj", limits, program, args);
-  } catch (const world::InputError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";

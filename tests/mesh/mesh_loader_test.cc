@@ -23,7 +23,7 @@
 #include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
@@ -312,8 +312,8 @@ TEST(MeshLoader, AnImporterPastItsTimeIsKilledAndTheFileNamed) {
   const auto start = std::chrono::steady_clock::now();
   try {
     (void)load_mesh(file, {}, limits);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const world::InputError& e) {
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("big.obj"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("did not finish the file within 0.001 s"),
               std::string::npos)
@@ -337,8 +337,8 @@ TEST(MeshLoader, AnImporterPastItsMemoryIsStoppedAndTheFileNamed) {
   const auto start = std::chrono::steady_clock::now();
   try {
     (void)load_mesh(file, {}, limits);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const world::InputError& e) {
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
     EXPECT_EQ(e.file(), file.string());
     EXPECT_NE(std::string(e.what()).find("needed more than the 1024 MiB it may take for a file"),
               std::string::npos)
@@ -373,7 +373,7 @@ TEST(MeshLoader, LoadsWhileOtherThreadsUseTheGlobalLocale) {
   for (int i = 0; i < 40 && error.empty(); ++i) {
     try {
       loaded += load_mesh(file, {}, limits).triangles.size() == 320U;
-    } catch (const world::InputError& e) {
+    } catch (const Error& e) {
       error = e.what();
     }
   }
@@ -418,7 +418,7 @@ TEST_P(MalformedMeshFile, FailsNamingTheFile) {
   try {
     (void)load_mesh(file, {}, limits);
     FAIL() << file << " loaded without an error";
-  } catch (const world::InputError& e) {
+  } catch (const Error& e) {
     EXPECT_EQ(e.file(), file.string());
     EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0U) << e.what();
     EXPECT_NE(std::string(e.what()).find(GetParam().fragment), std::string::npos) << e.what();

@@ -12,9 +12,9 @@
 #include <tuple>
 #include <vector>
 
+#include "geometry/nearest_surface.h"
 #include "mesh/segment_distance.h"
 #include "mesh/shapes.h"
-#include "world/nearest_surface.h"
 
 namespace snookie::mesh {
 namespace {
@@ -221,7 +221,7 @@ TEST(MeshQuery, IcosphereMatchesTheSphereWithinItsTessellationError) {
 TEST(MeshQuery, CubeMeshEqualsTheBoxPrimitive) {
   const Vec3 h(0.3, 0.5, 0.8);
   TriangleMesh m = box_mesh(h);
-  world::Box box;
+  geometry::Box box;
   box.center = Vec3(1, -2, 0.5);
   box.rotation = math::quat_from_rpy(0.3, -0.7, 2.1);
   box.half_extents = h;
@@ -233,7 +233,7 @@ TEST(MeshQuery, CubeMeshEqualsTheBoxPrimitive) {
   for (int i = 0; i < 5000; ++i) {
     const Vec3 local = uniform_in_box(rng, -2.5 * h, 2.5 * h);
     const Vec3 p = box.center + R * local;
-    const world::SurfacePoint want = world::nearest_surface(box, p);
+    const geometry::SurfacePoint want = geometry::nearest_surface(box, p);
     const NearestPoint got = q.nearest(p);
     EXPECT_NEAR(got.distance, want.distance, 1e-12) << local.transpose();
     // Inside, two faces can be nearly equally near: the point and normal are then either's.

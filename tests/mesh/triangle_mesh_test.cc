@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "mesh/shapes.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::mesh {
 namespace {
@@ -34,7 +34,7 @@ TriangleMesh soup(const TriangleMesh& m) {
 std::string error_of(TriangleMesh m) {
   try {
     prepare(m);
-  } catch (const world::InputError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -347,7 +347,7 @@ TEST(TriangleMesh, ValidationNamesTheProblem) {
   try {
     prepare(big, MeshLimits{10});
     ADD_FAILURE() << "12 triangles passed a limit of 10";
-  } catch (const world::InputError& e) {
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("the mesh has 12 triangles; expected at most 10"),
               std::string::npos);
   }

@@ -9,9 +9,9 @@
 #include <string>
 #include <variant>
 
+#include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
 #include "mesh/shapes.h"
-#include "world/nearest_surface.h"
 #include "world/world_file.h"
 
 namespace snookie::physics {
@@ -165,7 +165,7 @@ void append_sheet(mesh::TriangleMesh& m, const Vec3& corner, double side, int n)
 
 model::Model snookie_with_mesh(mesh::TriangleMesh m, const std::string& name = "mesh") {
   model::Model model = snookie_in_open_water();
-  world::Mesh shape;
+  geometry::Mesh shape;
   shape.query = std::make_shared<const mesh::MeshQuery>(
       std::make_shared<const mesh::TriangleMesh>(std::move(m)));
   model.obstacles.push_back({name, shape});
@@ -173,7 +173,7 @@ model::Model snookie_with_mesh(mesh::TriangleMesh m, const std::string& name = "
 }
 
 const mesh::MeshQuery& mesh_of(const model::Model& m, int obstacle) {
-  return *std::get<world::Mesh>(m.obstacles[obstacle].shape).query;
+  return *std::get<geometry::Mesh>(m.obstacles[obstacle].shape).query;
 }
 
 TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
@@ -186,7 +186,7 @@ TEST(BulletWorld, ContactsWithAWallAreReportedOnlyWhenTouching) {
         "vehicle: {file: vehicles/snookie.yaml}\nobstacles:\n"
         "  - {name: w, type: wall, point: [1, 0, 0], normal: [-1, 0, 0]}\n",
         "<test>", SNOOKIE_WORLDS_DIR);
-    std::get<world::Wall>(m.obstacles[0].shape).point.x() = x_wall;
+    std::get<geometry::Wall>(m.obstacles[0].shape).point.x() = x_wall;
     return m;
   };
   const double tip = 0.37;  // L/2
@@ -303,8 +303,8 @@ TEST(BulletWorld, TouchesOnTheRocksMeshesAreFoundAtTheirDepth) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   int meshes = 0;
-  for (const world::Obstacle& o : rocks.obstacles) {
-    const auto* shape = std::get_if<world::Mesh>(&o.shape);
+  for (const geometry::Obstacle& o : rocks.obstacles) {
+    const auto* shape = std::get_if<geometry::Mesh>(&o.shape);
     if (shape == nullptr) continue;
     ++meshes;
     model::Model m = snookie_in_open_water();
@@ -349,7 +349,7 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
       model::Model m = snookie_in_open_water();
       Vec3 p, n;
       if (box) {
-        world::Box b;
+        geometry::Box b;
         b.center = c, b.rotation = rot, b.half_extents = Vec3(0.3, 0.2, 0.4);
         // On an edge (two coordinates at their faces) or a corner (three), the direction a
         // random blend of those faces' normals.
@@ -366,7 +366,7 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
         n = rot * nl.normalized();
         m.obstacles.push_back({"box", b});
       } else {
-        world::Cylinder cyl;
+        geometry::Cylinder cyl;
         cyl.center = c, cyl.axis = rot * Vec3::UnitZ(), cyl.radius = 0.3, cyl.length = 0.8;
         const double angle = 3.14159 * u(rng), side = u(rng) > 0 ? 1 : -1,
                      w = 0.2 + std::abs(u(rng));
@@ -381,7 +381,8 @@ TEST(BulletWorld, TouchesAtBoxEdgesAndCylinderRimsAreFoundAtTheirDepth) {
         ++missed;
         continue;
       }
-      EXPECT_NEAR(reported, world::nearest_surface(m.obstacles[0].shape, nose).distance - a, 1e-9)
+      EXPECT_NEAR(reported, geometry::nearest_surface(m.obstacles[0].shape, nose).distance - a,
+                  1e-9)
           << t;
     }
     EXPECT_EQ(missed, 0);

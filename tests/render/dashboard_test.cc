@@ -13,10 +13,10 @@ namespace {
 // pixels the plot's linear map gives.
 TEST(Dashboard, ObstacleSectionsAreShadedWhereTheGeometryIs) {
   model::Model m;
-  world::Wall w;
+  geometry::Wall w;
   w.point = {1, 0, 0};
   w.normal = -math::Vec3::UnitX();
-  world::Cylinder c;
+  geometry::Cylinder c;
   c.center = {-1, 0, 0};
   c.axis = math::Vec3::UnitZ();
   c.radius = 0.5;

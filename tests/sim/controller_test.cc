@@ -8,8 +8,8 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/nearest_surface.h"
 #include "sim/step.h"
-#include "world/nearest_surface.h"
 #include "world/world_file.h"
 
 namespace snookie::sim {
@@ -35,7 +35,7 @@ TEST(WallAvoidance, Fig9WallsAreAvoided) {
     EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
     EXPECT_EQ(d.events[1].phase, control::Phase::kTurn);
     EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
-    const auto& wall = std::get<world::Wall>(m.obstacles[0].shape);
+    const auto& wall = std::get<geometry::Wall>(m.obstacles[0].shape);
     const double b = d.events[0].desired_bearing;
     EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(wall.normal), 0) << name;
     // The detection saw the wall in range: its true direction is the wall's inward normal.
@@ -91,13 +91,13 @@ TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
     m.mission.avoidance.enabled = false;
     const double a = m.vehicle.params.radius;
     const double x_nose = m.vehicle.r_GN.x();
-    const world::Shape& shape = m.obstacles.at(c.obstacle).shape;
+    const geometry::Shape& shape = m.obstacles.at(c.obstacle).shape;
     double x_contact = 0;
-    if (const auto* wall = std::get_if<world::Wall>(&shape)) {
+    if (const auto* wall = std::get_if<geometry::Wall>(&shape)) {
       ASSERT_EQ(wall->point.y(), 0) << c.name;
       x_contact = wall->point.x() - a / std::abs(wall->normal.x());
     } else {
-      const auto& cyl = std::get<world::Cylinder>(shape);
+      const auto& cyl = std::get<geometry::Cylinder>(shape);
       ASSERT_EQ(cyl.center.y(), 0) << c.name;
       x_contact = cyl.center.x() - cyl.radius - a;
     }
@@ -129,7 +129,7 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
   ASSERT_EQ(d.events.size(), 3u);  // reverse, turn, cruise: one manoeuvre in 30 s
   EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
   EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
-  const auto& end_wall = std::get<world::Wall>(m.obstacles[2].shape);
+  const auto& end_wall = std::get<geometry::Wall>(m.obstacles[2].shape);
   const double b = d.events[0].desired_bearing;
   EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(end_wall.normal), 0);
   EXPECT_GT(std::abs(b), 0.9 * std::numbers::pi);  // nearly straight back
@@ -220,10 +220,10 @@ simulation: {duration: 12, dt: 0.001}
       ++ticks;
       const double half = 0.5 * v.params.length - v.params.radius;
       const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
-      for (const world::Obstacle& o : m.obstacles) {
+      for (const geometry::Obstacle& o : m.obstacles) {
         int hint = -1;
-        const double a = world::nearest_surface_to_segment(o.shape, centre - half * axis,
-                                                           centre + half * axis, hint)
+        const double a = geometry::nearest_surface_to_segment(o.shape, centre - half * axis,
+                                                              centre + half * axis, hint)
                              .distance;
         expected = std::min(expected, a - v.params.radius);
       }

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
 #include "sim/step.h"
-#include "world/nearest_surface.h"
 #include "world/world_file.h"
 
 namespace snookie::sim {
@@ -429,13 +429,13 @@ TEST(LateralLine, EachMeshsQueryStartsFromItsOwnLastTriangle) {
     ASSERT_EQ(d.surface_hint.size(), 2U);
     for (std::size_t i = 0; i < 2; ++i) {
       const auto& shape = m.obstacles[i].shape;
-      const world::SurfacePoint cold = world::nearest_surface(shape, d.p_WN);
+      const geometry::SurfacePoint cold = geometry::nearest_surface(shape, d.p_WN);
       const flow::TangentPlane& plane = d.nearby[i];
       ASSERT_EQ(plane.obstacle, static_cast<int>(i));
       EXPECT_LT((plane.point - cold.point).norm(), 1e-12);
       EXPECT_LT((plane.normal - cold.normal).norm(), 1e-12);
       // The hint is a nearest triangle of this mesh, not of the other.
-      const mesh::MeshQuery& q = *std::get<world::Mesh>(shape).query;
+      const mesh::MeshQuery& q = *std::get<geometry::Mesh>(shape).query;
       const int t = d.surface_hint[i];
       ASSERT_GE(t, 0);
       const auto& tri = q.mesh().triangles[static_cast<std::size_t>(t)];

@@ -1,5 +1,5 @@
 // The corpus of malformed world files in tests/data/malformed: every one must fail to load
-// with an InputError that names the file, the line and the key, and says what was expected.
+// with an Error that names the file, the line and the key, and says what was expected.
 //
 // Each corpus file starts with comment lines that state what the error must say:
 //   # expect: <fragment>   (one or more) the message contains each fragment
@@ -19,10 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "world/input_error.h"
+#include "snookie/error.h"
 #include "world/world_file.h"
 
 namespace snookie::world {
+using namespace geometry;  // the obstacle shapes
 namespace {
 
 namespace fs = std::filesystem;
@@ -75,7 +76,7 @@ TEST_P(MalformedWorld, FailsWithALocatedMessage) {
   try {
     (void)load_world(file);
     FAIL() << file << " loaded without an error";
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     const std::string what = e.what();
     SCOPED_TRACE(what);
     for (const std::string& f : x.fragments) EXPECT_NE(what.find(f), std::string::npos) << f;
@@ -107,7 +108,7 @@ TEST_P(MalformedWorld, FailsWithALocatedMessage) {
       EXPECT_NE(what.find("key '" + *x.key + "': "), std::string::npos);
     }
   } catch (const std::exception& e) {
-    FAIL() << file << " threw something other than InputError: " << e.what();
+    FAIL() << file << " threw something other than Error: " << e.what();
   }
 }
 
@@ -128,7 +129,7 @@ TEST(MalformedCorpus, MissingWorldFileIsAnInputError) {
   try {
     (void)load_world(file);
     FAIL() << "loaded a file that does not exist";
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     EXPECT_EQ(e.file(), file.string());
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
   }

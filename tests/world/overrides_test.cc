@@ -9,20 +9,21 @@
 #include "world/world_file.h"
 
 namespace snookie::world {
+using namespace geometry;  // the obstacle shapes
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kWorld = fs::path(SNOOKIE_WORLDS_DIR) / "fig9_wall45.yaml";
 
-// The InputError of loading the fig9 world with `overrides`; fails the test when it loads.
-InputError error_of(const std::vector<Override>& overrides) {
+// The Error of loading the fig9 world with `overrides`; fails the test when it loads.
+Error error_of(const std::vector<Override>& overrides) {
   try {
     load_world(kWorld, overrides);
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     return e;
   }
   ADD_FAILURE() << "loaded without an error";
-  return InputError("", 0, 0, "", "");
+  return Error("", 0, 0, "", "");
 }
 
 TEST(Overrides, SetValuesAsIfTheFileHadThem) {
@@ -61,29 +62,29 @@ TEST(Overrides, AWholeMapReplacesTheFilesMap) {
 }
 
 TEST(Overrides, BadValuesNameTheOverrideNotTheFile) {
-  const InputError e = error_of({{"mission.speed", "fast"}});
+  const Error e = error_of({{"mission.speed", "fast"}});
   EXPECT_EQ(e.file(), "<override mission.speed=fast>");
   EXPECT_EQ(e.key(), "mission.speed");
   EXPECT_NE(e.message().find("expected a number"), std::string::npos) << e.what();
   EXPECT_EQ(e.line(), 0);
 
-  const InputError unknown = error_of({{"mission.sped", "0.2"}});
+  const Error unknown = error_of({{"mission.sped", "0.2"}});
   EXPECT_EQ(unknown.file(), "<override mission.sped=0.2>");
   EXPECT_NE(unknown.message().find("unknown key"), std::string::npos) << unknown.what();
 
   // A value inside an overridden map.
-  const InputError inner = error_of({{"mission", "{speed: -1e999}"}});
+  const Error inner = error_of({{"mission", "{speed: -1e999}"}});
   EXPECT_EQ(inner.file(), "<override mission={speed: -1e999}>");
   EXPECT_EQ(inner.key(), "mission.speed");
 }
 
 TEST(Overrides, ErrorsElsewhereStayInTheFile) {
   // The start moved into the wall: the error is about the override's key.
-  const InputError inside = error_of({{"start.position", "[1.0, 0, -2]"}});
+  const Error inside = error_of({{"start.position", "[1.0, 0, -2]"}});
   EXPECT_EQ(inside.file(), "<override start.position=[1.0, 0, -2]>");
   EXPECT_NE(inside.message().find("inside or touching"), std::string::npos) << inside.what();
   // A mission override cannot excuse the file's other keys: give a schedule too.
-  const InputError both = error_of({{"schedule", "[{t: 0, thrusters: [0, 0, 0, 0, 0, 0]}]"}});
+  const Error both = error_of({{"schedule", "[{t: 0, thrusters: [0, 0, 0, 0, 0, 0]}]"}});
   EXPECT_EQ(both.file(), kWorld.string());
   EXPECT_EQ(both.key(), "mission");
 }
@@ -91,21 +92,21 @@ TEST(Overrides, ErrorsElsewhereStayInTheFile) {
 TEST(Overrides, BadKeyPathsAreRejected) {
   for (const char* key : {"", ".speed", "mission.", "mission..speed", "[0]", "obstacles[x]",
                           "obstacles[]", "obstacles[0]x", "obstacles[99999999999]"}) {
-    const InputError e = error_of({{key, "1"}});
+    const Error e = error_of({{key, "1"}});
     EXPECT_EQ(e.file(), std::string("<override ") + key + "=1>");
     EXPECT_NE(e.message().find("key path"), std::string::npos) << key << ": " << e.what();
   }
-  const InputError range = error_of({{"obstacles[3].point", "[0, 0, 0]"}});
+  const Error range = error_of({{"obstacles[3].point", "[0, 0, 0]"}});
   EXPECT_NE(range.message().find("'obstacles' has 1 entries; no index 3"), std::string::npos)
       << range.what();
-  const InputError not_map = error_of({{"name.first", "x"}});
+  const Error not_map = error_of({{"name.first", "x"}});
   EXPECT_NE(not_map.message().find("'name' is not a map"), std::string::npos) << not_map.what();
-  const InputError not_list = error_of({{"mission[0]", "x"}});
+  const Error not_list = error_of({{"mission[0]", "x"}});
   EXPECT_NE(not_list.message().find("'mission' is not a list"), std::string::npos)
       << not_list.what();
-  const InputError empty = error_of({{"mission.speed", " "}});
+  const Error empty = error_of({{"mission.speed", " "}});
   EXPECT_NE(empty.message().find("with a value"), std::string::npos) << empty.what();
-  const InputError syntax = error_of({{"mission.speed", "[1, 2"}});
+  const Error syntax = error_of({{"mission.speed", "[1, 2"}});
   EXPECT_NE(syntax.message().find("not YAML"), std::string::npos) << syntax.what();
 }
 

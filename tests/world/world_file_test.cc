@@ -10,13 +10,14 @@
 #include <utility>
 #include <variant>
 
+#include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
-#include "world/input_error.h"
-#include "world/nearest_surface.h"
+#include "snookie/error.h"
 
 namespace snookie::world {
+using namespace geometry;  // the obstacle shapes
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,15 +55,15 @@ std::pair<int, int> position_of(const std::string& text, const std::string& toke
   return {line, column};
 }
 
-// The InputError that loading `yaml` throws (fails the test when there is none).
-InputError error_of(const std::string& yaml) {
+// The Error that loading `yaml` throws (fails the test when there is none).
+Error error_of(const std::string& yaml) {
   try {
     (void)load(yaml);
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     return e;
   }
-  ADD_FAILURE() << "no InputError for:\n" << yaml;
-  return InputError("", 0, 0, "", "");
+  ADD_FAILURE() << "no Error for:\n" << yaml;
+  return Error("", 0, 0, "", "");
 }
 
 void expect_vec(const Vec3& actual, const Vec3& expected, double tol = 1e-12) {
@@ -318,7 +319,7 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
         "    center: [0, 3, 0]\n"
         "    length: 2\n"
         "    radius: zero\n";
-    const InputError e = error_of(text);
+    const Error e = error_of(text);
     EXPECT_EQ(e.file(), "inline.yaml");
     EXPECT_EQ(e.key(), "obstacles[1].radius");
     EXPECT_EQ(std::pair(e.line(), e.column()), std::pair(8, 13));
@@ -333,7 +334,7 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
         "obstacles:\n"
         "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
         "  - {name: b, type: sphere, center: [0, 9, 5], radius: -2.5}\n";
-    const InputError e = error_of(text);
+    const Error e = error_of(text);
     EXPECT_EQ(e.key(), "obstacles[1].radius");
     EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "-2.5"));
     EXPECT_NE(std::string(e.what()).find("positive"), std::string::npos) << e.what();
@@ -345,7 +346,7 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
         "obstacles:\n"
         "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
         "  - {name: b, type: sphere, center: [0, 9, 5], radius: 1, colour: red}\n";
-    const InputError e = error_of(text);
+    const Error e = error_of(text);
     EXPECT_EQ(e.key(), "obstacles[1].colour");
     EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "colour"));
   }
@@ -360,7 +361,7 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
         "    thrusters:\n"
         "      - {name: t0, position: [0, 0, 0], direction: [1, 0, 0], max_force: 3}\n"
         "      - {name: t1, position: [0, 0, 0], direction: [1, 0, 0], max_force: -7}\n";
-    const InputError e = error_of(text);
+    const Error e = error_of(text);
     EXPECT_EQ(e.key(), "vehicle.definition.thrusters[1].max_force");
     EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "-7"));
   }
@@ -372,14 +373,14 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
         "schedule:\n"
         "  - {t: 0, surge: 1}\n"
         "  - {t: 1, surge: fast}\n";
-    const InputError e = error_of(text);
+    const Error e = error_of(text);
     EXPECT_EQ(e.key(), "schedule[1].surge");
     EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "fast"));
     const std::string text2 =
         "vehicle: {file: vehicles/snookie.yaml}\n"
         "start:\n"
         "  position: [0, 0, deep]\n";
-    const InputError e2 = error_of(text2);
+    const Error e2 = error_of(text2);
     EXPECT_EQ(e2.key(), "start.position");
     EXPECT_EQ(std::pair(e2.line(), e2.column()), position_of(text2, "deep"));
   }
@@ -391,7 +392,7 @@ TEST(WorldFile, ErrorsInAVehicleFileNameTheVehicleFile) {
     (void)load_world_string("vehicle: {file: zero_thruster_direction.yaml}\n", "world.yaml",
                             vehicles);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     EXPECT_EQ(fs::path(e.file()).filename(), "zero_thruster_direction.yaml") << e.what();
     EXPECT_EQ(e.key(), "thrusters[1].direction");
     EXPECT_GT(e.line(), 0);

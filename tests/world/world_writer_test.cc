@@ -12,6 +12,7 @@
 #include "world/world_file.h"
 
 namespace snookie::world {
+using namespace geometry;  // the obstacle shapes
 namespace {
 
 namespace fs = std::filesystem;

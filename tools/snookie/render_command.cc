@@ -11,7 +11,7 @@
 #include "render/run_record.h"
 #include "render/video.h"
 #include "render/views.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 
 namespace snookie::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "world/nearest_surface.h"
+#include "geometry/nearest_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include "mesh/shapes.h"
 #include "mesh/triangle_mesh.h"
 
-namespace snookie::world {
+namespace snookie::geometry {
 namespace {
 
 using math::Vec3;
@@ -415,4 +415,4 @@ TEST(NearestSurface, LeastDistanceAlongASegmentForEveryShape) {
 }
 
 }  // namespace
-}  // namespace snookie::world
+}  // namespace snookie::geometry

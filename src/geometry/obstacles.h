@@ -12,7 +12,7 @@ namespace snookie::mesh {
 class MeshQuery;
 }
 
-namespace snookie::world {
+namespace snookie::geometry {
 
 // An infinite plane through `point`; `normal` (unit) points into the water.
 struct Wall {
@@ -61,4 +61,4 @@ struct Obstacle {
 // The obstacle type's name as world files spell it ("wall", "box", "cylinder", "sphere", "mesh").
 const char* shape_type_name(const Shape& shape);
 
-}  // namespace snookie::world
+}  // namespace snookie::geometry

@@ -4,10 +4,10 @@
 // closed mesh, unsigned with the normal facing the point for an open one.
 #pragma once
 
+#include "geometry/obstacles.h"
 #include "math/rotation.h"
-#include "world/obstacles.h"
 
-namespace snookie::world {
+namespace snookie::geometry {
 
 struct SurfacePoint {
   math::Vec3 point = math::Vec3::Zero();    // nearest point on the surface [m]
@@ -44,4 +44,4 @@ struct BoundingSphere {
 };
 BoundingSphere bounding_sphere(const Shape& shape);
 
-}  // namespace snookie::world
+}  // namespace snookie::geometry

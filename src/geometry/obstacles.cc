@@ -1,6 +1,6 @@
-#include "world/obstacles.h"
+#include "geometry/obstacles.h"
 
-namespace snookie::world {
+namespace snookie::geometry {
 
 const char* shape_type_name(const Shape& shape) {
   struct Name {
@@ -13,4 +13,4 @@ const char* shape_type_name(const Shape& shape) {
   return std::visit(Name{}, shape);
 }
 
-}  // namespace snookie::world
+}  // namespace snookie::geometry

@@ -1,6 +1,6 @@
 // The hull's clearance from obstacles at the start pose, and the load error for a hull that
 // starts inside or touching one.
-#include "world/start_clearance.h"
+#include "model/hull_clearance.h"
 
 #include <gtest/gtest.h>
 
@@ -12,20 +12,22 @@
 
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
-#include "world/input_error.h"
+#include "snookie/error.h"
 #include "world/world_file.h"
 
-namespace snookie::world {
+namespace snookie::model {
 namespace {
 
 namespace fs = std::filesystem;
 using math::Vec3;
+using geometry::Sphere;
+using geometry::Wall;
 
 // Snookie: a = 0.125 m, L = 0.74 m, so the axis segment runs ±0.245 m about the centre.
 constexpr double kA = 0.125, kHalfSegment = 0.245;
 
 model::Model snookie() {
-  return load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
+  return world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
                            SNOOKIE_WORLDS_DIR);
 }
 
@@ -55,8 +57,8 @@ TEST(StartClearance, SphereBesideTheHullIsMeasuredFromTheAxis) {
 
 std::string load_error(const std::string& yaml, const fs::path& dir) {
   try {
-    (void)load_world_string(yaml, "world.yaml", dir);
-  } catch (const InputError& e) {
+    (void)world::load_world_string(yaml, "world.yaml", dir);
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -95,4 +97,4 @@ TEST(StartClearance, HullStartingInsideOrTouchingAMeshIsAnError) {
 }
 
 }  // namespace
-}  // namespace snookie::world
+}  // namespace snookie::model

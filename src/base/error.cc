@@ -1,6 +1,6 @@
-#include "world/input_error.h"
+#include "snookie/error.h"
 
-namespace snookie::world {
+namespace snookie {
 namespace {
 
 std::string format(const std::string& file, int line, int column, const std::string& key,
@@ -16,7 +16,7 @@ std::string format(const std::string& file, int line, int column, const std::str
 
 }  // namespace
 
-InputError::InputError(std::string file, int line, int column, std::string key, std::string message)
+Error::Error(std::string file, int line, int column, std::string key, std::string message)
     : std::runtime_error(format(file, line, column, key, message)),
       file_(std::move(file)),
       key_(std::move(key)),
@@ -24,4 +24,4 @@ InputError::InputError(std::string file, int line, int column, std::string key, 
       line_(line),
       column_(column) {}
 
-}  // namespace snookie::world
+}  // namespace snookie

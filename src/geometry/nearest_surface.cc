@@ -1,4 +1,4 @@
-#include "world/nearest_surface.h"
+#include "geometry/nearest_surface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "mesh/mesh_query.h"
 #include "mesh/segment_distance.h"
 
-namespace snookie::world {
+namespace snookie::geometry {
 namespace {
 
 using math::Vec3;
@@ -210,4 +210,4 @@ SurfacePoint nearest_surface(const Shape& shape, const Vec3& p, int& hint) {
   return std::visit([&](const auto& s) { return query(s, p, hint); }, shape);
 }
 
-}  // namespace snookie::world
+}  // namespace snookie::geometry
