@@ -7,6 +7,7 @@
 #include "control/wall_avoidance.h"
 #include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
+#include "snookie/outcome.h"
 
 namespace snookie::render {
 namespace {
@@ -64,8 +65,8 @@ Rgba phase_color(int phase) {
 }
 
 const char* phase_label(int phase) {
-  // trajectory.csv stores control::Phase as its number.
-  return control::phase_name(static_cast<control::Phase>(std::clamp(phase, 0, 2)));
+  // trajectory.csv stores Phase as its number.
+  return phase_name(static_cast<Phase>(std::clamp(phase, 0, 2)));
 }
 
 Rgba speed_color(double f) {

@@ -2,6 +2,8 @@
 # assimp only in mesh/mesh_loader.cc.
 add_library(snookie_core STATIC
   base/error.cc
+  base/outcome.cc
+  base/types.cc
   control/allocation.cc
   control/autopilot.cc
   control/imu.cc

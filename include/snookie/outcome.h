@@ -1,6 +1,7 @@
 // How a run ended: collision outcome, clearance and the wall-avoidance events (paper §VI).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,10 +23,11 @@ enum class Phase { kCruise, kReverse, kTurn };
 const char* phase_name(Phase p);  // "cruise", "reverse", "turn"
 
 struct Contact {
-  std::string obstacle;  // the obstacle's name
-  double time = 0;       // [s]
-  Vec3 point{};          // contact point on the obstacle, world frame [m]
-  double depth = 0;      // penetration [m], >= 0
+  std::string obstacle;     // the obstacle's name
+  int obstacle_index = -1;  // its place in the world's list of obstacles
+  double time = 0;          // [s]
+  Vec3 point{};             // contact point on the obstacle, world frame [m]
+  double depth = 0;         // penetration [m], >= 0
 };
 
 // A transition of the avoidance state machine. The first kReverse is the wall detection.
@@ -45,9 +47,9 @@ struct Outcome {
   Result result = Result::kOk;
   std::optional<Contact> first_contact;
   long contact_steps = 0;  // physics steps with at least one hull contact
-  // Smallest hull-to-obstacle distance seen at the controller's ticks [m]; infinity when the
-  // world has no obstacle or no controller runs (open-loop schedule).
-  double min_clearance = 0;
+  // Smallest hull-to-obstacle distance seen at the controller's ticks, and at contacts between
+  // them [m]; infinity when the world has no obstacle.
+  double min_clearance = std::numeric_limits<double>::infinity();
   std::vector<AvoidanceEvent> events;
   // Where the full reverse after the first detection brought the vehicle to rest (centre of
   // gravity), and the path length of the centre of gravity from the start to the detection and

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "snookie/types.h"
+
 namespace snookie {
 
 // Constants of eqs (1)-(4); the defaults are the paper's (Snookie's sensors).
@@ -53,7 +55,7 @@ struct DragRig {
   double half_window = 5;             // simulated from t = -half_window to +half_window [s]
   double dt = 1e-3;                   // [s]
   double water_temperature = 293.15;  // [K]
-  bool paper_integrator = false;      // the paper's 0.01 ms Euler steps instead of the default
+  SensorIntegrator integrator = SensorIntegrator::kFast;  // kPaper: the paper's 0.01 ms Euler steps
   std::vector<RigSensor> sensors;
 };
 

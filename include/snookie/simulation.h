@@ -41,11 +41,6 @@ struct Sample {
   Phase phase = Phase::kCruise;
 };
 
-enum class SensorIntegrator {
-  kFast,   // closed-form thermistor step (default)
-  kPaper,  // the paper's explicit Euler at 0.01 ms (§III)
-};
-
 // Overrides of the vehicle's parameters; unset members keep the world's.
 struct VehicleOverrides {
   std::optional<double> mass;        // [kg]

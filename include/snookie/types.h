@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
 
 namespace snookie {
 
@@ -16,5 +18,14 @@ using Mat3 = std::array<std::array<double, 3>, 3>;
 using Mat6 = std::array<std::array<double, 6>, 6>;
 // A wrench (Fx, Fy, Fz, Mx, My, Mz) [N, N m].
 using Wrench = std::array<double, 6>;
+
+// How the thermistors are integrated over a physics step (world files: sensors.integrator).
+enum class SensorIntegrator {
+  kFast,   // closed-form thermistor step (default)
+  kPaper,  // the paper's explicit Euler at 0.01 ms (§III)
+};
+const char* integrator_name(SensorIntegrator i);  // "fast", "paper"
+// The integrator a name spells; none for another name.
+std::optional<SensorIntegrator> integrator_from_name(std::string_view name);
 
 }  // namespace snookie

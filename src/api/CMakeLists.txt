@@ -10,7 +10,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${SNOOKIE_DEFAUL
 
 add_library(snookie_api STATIC
   controller.cc
-  outcome.cc
   sensor.cc
   simulation.cc
   world.cc

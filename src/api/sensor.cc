@@ -76,7 +76,7 @@ DragRigTrace run_drag_rig(const DragRig& rig) {
   r.half_window = rig.half_window;
   r.dt = rig.dt;
   r.water_temperature = rig.water_temperature;
-  r.paper_integrator = rig.paper_integrator;
+  r.integrator = rig.integrator;
   for (size_t i = 0; i < rig.sensors.size(); ++i) {
     const RigSensor& s = rig.sensors[i];
     const std::string key = "sensors[" + std::to_string(i) + "]";

@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "api/access.h"
-#include "api/convert.h"
 #include "io/run_files.h"
+#include "math/arrays.h"
 #include "model/hull_clearance.h"
 #include "sim/stages.h"
 #include "sim/step.h"
@@ -66,9 +66,7 @@ model::Model apply(const World& world, const SimulationOptions& o) {
     m.sim.record_interval = r;
   }
   if (o.sensor_integrator) {
-    m.sensors.integrator = *o.sensor_integrator == SensorIntegrator::kPaper
-                               ? model::SensorSettings::Integrator::kPaper
-                               : model::SensorSettings::Integrator::kFast;
+    m.sensors.integrator = *o.sensor_integrator;
   }
 
   const MissionOverrides& mo = o.mission;
@@ -98,7 +96,7 @@ model::Model apply(const World& world, const SimulationOptions& o) {
     if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) {
       bad_option("vehicle.cg_offset", "expected three finite numbers [m]");
     }
-    p.cg_offset = api::to_eigen(c);
+    p.cg_offset = math::from_array(c);
   }
   if (vo.c_forward) p.c_forward = checked_positive("vehicle.c_forward", *vo.c_forward);
   if (vo.c_side) p.c_side = checked_positive("vehicle.c_side", *vo.c_side);
@@ -190,13 +188,13 @@ State Simulation::state() const {
   const math::Vec3 rpy = math::rpy_from_quat(d.q_WB);  // as the exact IMU gives them
   State st;
   st.time = d.t;
-  st.position = api::to_public(d.p_WB);
-  st.orientation = api::to_public(d.q_WB);
+  st.position = math::to_array(d.p_WB);
+  st.orientation = math::to_array(d.q_WB);
   st.roll = rpy.x();
   st.pitch = rpy.y();
   st.yaw = rpy.z();
-  st.velocity = api::to_public(d.v_B);
-  st.angular_velocity = api::to_public(d.w_B);
+  st.velocity = math::to_array(d.v_B);
+  st.angular_velocity = math::to_array(d.w_B);
   return st;
 }
 
@@ -212,23 +210,11 @@ std::vector<double> Simulation::thrust() const {
 
 namespace {
 
-Phase to_public(control::Phase p) {
-  switch (p) {
-    case control::Phase::kCruise:
-      return Phase::kCruise;
-    case control::Phase::kReverse:
-      return Phase::kReverse;
-    case control::Phase::kTurn:
-      return Phase::kTurn;
-  }
-  return Phase::kCruise;
-}
-
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 }  // namespace
 
-Phase Simulation::phase() const { return to_public(impl_->data.phase); }
+Phase Simulation::phase() const { return impl_->data.phase; }
 
 SetPoints Simulation::set_points() const {
   const control::SetPoints& sp = impl_->data.set_points;
@@ -246,34 +232,10 @@ const Outcome& Simulation::outcome() const {
   Impl& s = *impl_;
   const sim::Data& d = s.data;
   if (s.outcome_step == d.step_count) return s.outcome;
-  Outcome& o = s.outcome;
-  o.result = d.outcome == sim::Outcome::kCollision  ? Result::kCollision
-             : d.outcome == sim::Outcome::kDiverged ? Result::kDiverged
-                                                    : Result::kOk;
-  o.first_contact.reset();
-  if (d.first_contact) {
-    const sim::Contact& c = *d.first_contact;
-    o.first_contact = Contact{s.model.obstacles[static_cast<size_t>(c.obstacle)].name, c.time,
-                              api::to_public(c.point_W), c.depth};
-  }
-  o.contact_steps = d.contact_steps;
-  o.min_clearance = d.min_clearance;
-  o.events.clear();
-  for (const sim::AvoidanceEvent& e : d.events) {
-    o.events.push_back(AvoidanceEvent{
-        e.time, to_public(e.phase), api::to_public(e.p_WB), api::to_public(e.estimated_direction),
-        api::to_public(e.true_direction), e.angle_error, e.desired_bearing});
-  }
-  o.stop_point.reset();
-  if (d.stop_point) o.stop_point = api::to_public(*d.stop_point);
-  o.path_to_detection = d.path_at_detection;
-  o.path_detection_to_stop = d.path_to_stop;
-  o.diverged_reason = d.diverged_reason;
-  o.time = d.t;
-  o.distance_travelled = d.distance_travelled;
-  o.max_speed = d.max_speed;
+  s.outcome = d.outcome;
+  s.outcome.time = d.t;
   s.outcome_step = d.step_count;
-  return o;
+  return s.outcome;
 }
 
 std::vector<Sample> Simulation::trajectory() const {
@@ -282,20 +244,20 @@ std::vector<Sample> Simulation::trajectory() const {
   for (const sim::Sample& r : impl_->data.trajectory) {
     Sample x;
     x.time = r.t;
-    x.position = api::to_public(r.p_WB);
-    x.orientation = api::to_public(r.q_WB);
+    x.position = math::to_array(r.p_WB);
+    x.orientation = math::to_array(r.q_WB);
     x.roll = r.rpy.x();
     x.pitch = r.rpy.y();
     x.yaw = r.rpy.z();
-    x.velocity = api::to_public(r.v_B);
-    x.angular_velocity = api::to_public(r.w_B);
+    x.velocity = math::to_array(r.v_B);
+    x.angular_velocity = math::to_array(r.w_B);
     x.thrust = to_vector(r.thrust);
     x.sensor_speed = to_vector(r.sensor_speed);
     x.sensor_temperature = to_vector(r.sensor_temperature);
     x.sensor_voltage = to_vector(r.sensor_voltage);
     x.sensor_plane_distance = to_vector(r.sensor_plane_distance);
     x.sensor_filtered = to_vector(r.sensor_filtered);
-    x.phase = to_public(r.phase);
+    x.phase = r.phase;
     out.push_back(std::move(x));
   }
   return out;

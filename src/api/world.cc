@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "api/access.h"
-#include "api/convert.h"
 #include "api/default_vehicle.h"
 #include "geometry/shape_check.h"
+#include "math/arrays.h"
 #include "snookie/error.h"
 #include "world/world_file.h"
 
@@ -54,18 +54,18 @@ bool finite(const Vec3& v) {
 geometry::Shape to_internal(const Shape& shape, const std::string& key) {
   geometry::Shape out;
   if (const Wall* w = std::get_if<Wall>(&shape)) {
-    out = geometry::Wall{api::to_eigen(w->point), api::to_eigen(w->normal)};
+    out = geometry::Wall{math::from_array(w->point), math::from_array(w->normal)};
   } else if (const Box* b = std::get_if<Box>(&shape)) {
     geometry::Box box;
-    box.center = api::to_eigen(b->center);
-    box.half_extents = 0.5 * api::to_eigen(b->size);
+    box.center = math::from_array(b->center);
+    box.half_extents = 0.5 * math::from_array(b->size);
     box.rotation = math::quat_from_rpy(b->rotation[0], b->rotation[1], b->rotation[2]);
     out = box;
   } else if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
-    out =
-        geometry::Cylinder{api::to_eigen(c->center), api::to_eigen(c->axis), c->radius, c->length};
+    out = geometry::Cylinder{math::from_array(c->center), math::from_array(c->axis), c->radius,
+                             c->length};
   } else if (const Sphere* s = std::get_if<Sphere>(&shape)) {
-    out = geometry::Sphere{api::to_eigen(s->center), s->radius};
+    out = geometry::Sphere{math::from_array(s->center), s->radius};
   } else {
     throw Error("<world>", 0, 0, key + ".type", "expected a wall, box, cylinder or sphere");
   }
@@ -105,21 +105,21 @@ std::string mesh_entry(const std::string& name, const Mesh& m) {
 // Exhaustive: a new obstacle type in the simulator does not compile until the API has it.
 struct ToPublic {
   Shape operator()(const geometry::Wall& w) const {
-    return Wall{api::to_public(w.point), api::to_public(w.normal)};
+    return Wall{math::to_array(w.point), math::to_array(w.normal)};
   }
   Shape operator()(const geometry::Box& b) const {
-    return Box{api::to_public(b.center), api::to_public(2 * b.half_extents),
-               api::to_public(math::rpy_from_quat(b.rotation))};
+    return Box{math::to_array(b.center), math::to_array(2 * b.half_extents),
+               math::to_array(math::rpy_from_quat(b.rotation))};
   }
   Shape operator()(const geometry::Cylinder& c) const {
-    return Cylinder{api::to_public(c.center), api::to_public(c.axis), c.radius, c.length};
+    return Cylinder{math::to_array(c.center), math::to_array(c.axis), c.radius, c.length};
   }
   Shape operator()(const geometry::Sphere& s) const {
-    return Sphere{api::to_public(s.center), s.radius};
+    return Sphere{math::to_array(s.center), s.radius};
   }
   Shape operator()(const geometry::Mesh& m) const {
-    return Mesh{m.file, api::to_public(m.position), api::to_public(math::rpy_from_quat(m.rotation)),
-                api::to_public(m.scale), m.units};
+    return Mesh{m.file, math::to_array(m.position), math::to_array(math::rpy_from_quat(m.rotation)),
+                math::to_array(m.scale), m.units};
   }
 };
 
@@ -217,10 +217,10 @@ World& World::set_start(const Start& s) {
   if (!std::isfinite(s.roll) || !std::isfinite(s.pitch) || !std::isfinite(s.heading)) {
     throw Error("<world>", 0, 0, "start", "expected finite angles");
   }
-  st.p_WB = api::to_eigen(s.position);
+  st.p_WB = math::from_array(s.position);
   st.q_WB = math::quat_from_rpy(s.roll, s.pitch, s.heading);
-  st.v_B = api::to_eigen(s.velocity);
-  st.w_B = api::to_eigen(s.angular_velocity);
+  st.v_B = math::from_array(s.velocity);
+  st.w_B = math::from_array(s.angular_velocity);
   return *this;
 }
 
@@ -247,8 +247,8 @@ std::vector<Obstacle> World::obstacles() const {
 Start World::start() const {
   const model::StartState& st = impl_->model.start;
   const math::Vec3 rpy = math::rpy_from_quat(st.q_WB);
-  return Start{api::to_public(st.p_WB), rpy.x(), rpy.y(), rpy.z(), api::to_public(st.v_B),
-               api::to_public(st.w_B)};
+  return Start{math::to_array(st.p_WB), rpy.x(), rpy.y(), rpy.z(), math::to_array(st.v_B),
+               math::to_array(st.w_B)};
 }
 
 VehicleInfo World::vehicle() const {
@@ -259,8 +259,8 @@ VehicleInfo World::vehicle() const {
   info.length = v.params.length;
   info.mass = v.mass;
   info.volume = v.volume;
-  info.nose_center = api::to_public(v.r_GN);
-  info.buoyancy_center = api::to_public(v.r_GB);
+  info.nose_center = math::to_array(v.r_GN);
+  info.buoyancy_center = math::to_array(v.r_GB);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) info.inertia[i][j] = v.inertia(i, j);
   }

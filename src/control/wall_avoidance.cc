@@ -4,18 +4,6 @@
 
 namespace snookie::control {
 
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::kCruise:
-      return "cruise";
-    case Phase::kReverse:
-      return "reverse";
-    case Phase::kTurn:
-      return "turn";
-  }
-  return "?";
-}
-
 const char* criterion_name(DetectionCriterion c) {
   return c == DetectionCriterion::kNorm ? "norm" : "both";
 }

@@ -33,9 +33,6 @@ struct AvoidanceParams {
   double rearm_delay = 6.0;
 };
 
-enum class Phase { kCruise, kReverse, kTurn };
-const char* phase_name(Phase p);
-
 // Exponential high-pass filter, impulse-invariant form: after a unit step of the input at a
 // sample, the output at the samples that follow is exactly exp(-t/τ).
 //   y_k = exp(-h/τ) y_{k-1} + (u_k - u_{k-1})

@@ -54,46 +54,50 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
 nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wall_seconds) {
   using nlohmann::json;
   auto vec = [](const math::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
+  auto arr = [](const snookie::Vec3& v) { return json::array({v[0], v[1], v[2]}); };
   json j;
-  j["outcome"] = sim::outcome_name(d.outcome);
-  if (d.first_contact) {
-    const sim::Contact& c = *d.first_contact;
+  j["outcome"] = result_name(d.outcome.result);
+  if (d.outcome.first_contact) {
+    const Contact& c = *d.outcome.first_contact;
     j["first_contact"] = {{"time_s", c.time},
-                          {"obstacle", m.obstacles.at(static_cast<size_t>(c.obstacle)).name},
-                          {"point_m", vec(c.point_W)},
+                          {"obstacle", c.obstacle},
+                          {"point_m", arr(c.point)},
                           {"depth_m", c.depth}};
   } else {
     j["first_contact"] = nullptr;
   }
-  j["contact_steps"] = d.contact_steps;
-  if (d.outcome == sim::Outcome::kDiverged) j["diverged"] = d.diverged_reason;
+  j["contact_steps"] = d.outcome.contact_steps;
+  if (d.outcome.result == Result::kDiverged) j["diverged"] = d.outcome.diverged_reason;
   j["simulated_s"] = d.t;
   j["steps"] = d.step_count;
   j["dt_s"] = m.sim.dt;
-  j["distance_travelled_m"] = d.distance_travelled;
-  j["max_speed_m_s"] = d.max_speed;
+  j["distance_travelled_m"] = d.outcome.distance_travelled;
+  j["max_speed_m_s"] = d.outcome.max_speed;
   j["final"] = {{"position_m", vec(d.p_WB)},
                 {"rpy_rad", vec(math::rpy_from_quat(d.q_WB))},
                 {"velocity_body_m_s", vec(d.v_B)}};
   if (m.mission.enabled && m.mission.avoidance.enabled) {
     json events = json::array();
-    for (const sim::AvoidanceEvent& e : d.events) {
+    for (const AvoidanceEvent& e : d.outcome.events) {
       json ev = {
-          {"time_s", e.time}, {"phase", control::phase_name(e.phase)}, {"position_m", vec(e.p_WB)}};
-      if (e.phase == control::Phase::kReverse) {  // a detection
-        ev["estimated_direction"] = vec(e.estimated_direction);
-        ev["true_direction"] = vec(e.true_direction);
+          {"time_s", e.time}, {"phase", phase_name(e.phase)}, {"position_m", arr(e.position)}};
+      if (e.phase == Phase::kReverse) {  // a detection
+        ev["estimated_direction"] = arr(e.estimated_direction);
+        ev["true_direction"] = arr(e.true_direction);
         ev["angle_to_true_deg"] = math::rad_to_deg(e.angle_error);
         ev["desired_bearing_deg"] = math::rad_to_deg(e.desired_bearing);
       }
       events.push_back(ev);
     }
-    j["avoidance"] = {{"events", events},
-                      {"stop_point_m", d.stop_point ? vec(*d.stop_point) : json(nullptr)},
-                      {"path_to_stop_m", d.stop_point ? json(d.path_to_stop) : json(nullptr)},
-                      {"reverse_speed_m_s", m.mission.avoidance.reverse_speed}};
+    j["avoidance"] = {
+        {"events", events},
+        {"stop_point_m", d.outcome.stop_point ? arr(*d.outcome.stop_point) : json(nullptr)},
+        {"path_to_stop_m",
+         d.outcome.stop_point ? json(d.outcome.path_detection_to_stop) : json(nullptr)},
+        {"reverse_speed_m_s", m.mission.avoidance.reverse_speed}};
   }
-  j["min_clearance_m"] = std::isfinite(d.min_clearance) ? json(d.min_clearance) : json(nullptr);
+  j["min_clearance_m"] =
+      std::isfinite(d.outcome.min_clearance) ? json(d.outcome.min_clearance) : json(nullptr);
   j["wall_clock_s"] = wall_seconds;
   j["real_time_factor"] = wall_seconds > 0 ? d.t / wall_seconds : 0.0;
   return j;

@@ -2,10 +2,6 @@
 
 namespace snookie::model {
 
-const char* integrator_name(SensorSettings::Integrator i) {
-  return i == SensorSettings::Integrator::kPaper ? "paper" : "fast";
-}
-
 void finalize(Model& model, const VehicleParams& params) {
   model.vehicle = build_vehicle(params, model.water.density);
   model.thrust_limits.resize(static_cast<Eigen::Index>(params.thrusters.size()));

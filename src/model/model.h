@@ -18,6 +18,7 @@
 #include "geometry/obstacles.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
+#include "snookie/types.h"
 
 namespace snookie::model {
 
@@ -53,11 +54,10 @@ struct SimParams {
 
 // How the lateral line is simulated.
 struct SensorSettings {
-  enum class Integrator { kFast, kPaper } integrator = Integrator::kFast;
+  SensorIntegrator integrator = SensorIntegrator::kFast;
   double obstacle_range = 1.0;  // obstacles within this distance of the nose surface count [m]
   std::shared_ptr<const flow::FlowModel> flow = std::make_shared<flow::MirrorSphereFlow>();
 };
-const char* integrator_name(SensorSettings::Integrator i);
 
 // A set-point change of the mission at time `t`; unset members keep their value.
 struct SetPointChange {

@@ -88,8 +88,8 @@ void resistances(const ThermistorBank& b, const Eigen::VectorXd& T, Eigen::Vecto
   R.array() = b.r_ref * (-b.beta / T.array()).exp();  // eq (4)
 }
 
-void step_bank(const ThermistorBank& b, bool paper, const Eigen::VectorXd& speed, double T_inf,
-               double dt, Eigen::VectorXd& T, Eigen::VectorXd& R) {
+void step_bank(const ThermistorBank& b, SensorIntegrator integrator, const Eigen::VectorXd& speed,
+               double T_inf, double dt, Eigen::VectorXd& T, Eigen::VectorXd& R) {
   const int n_sub = substeps(dt);
   const double h = dt / n_sub;
   const int pieces = (n_sub % 2 == 0) ? 2 : 1;  // step_fast: two halves of dt
@@ -107,7 +107,7 @@ void step_bank(const ThermistorBank& b, bool paper, const Eigen::VectorXd& speed
     const Block g = A + B * (n * v.log()).exp();  // eq (1): A + B|v|ⁿ; 0ⁿ = exp(-inf) = 0
     Block r;                                      // R(t) [Ω]
     bool fallback = false;
-    if (paper) {  // §III: explicit Euler at 0.01 ms
+    if (integrator == SensorIntegrator::kPaper) {  // §III: explicit Euler at 0.01 ms
       for (int i = 0; i < n_sub; ++i) {
         t += h * inv_C * (i2 * r_ref * (-beta / t).exp() - g * (t - T_inf));
       }

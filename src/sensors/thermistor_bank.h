@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sensors/thermistor.h"
+#include "snookie/types.h"
 
 namespace snookie::sensors {
 
@@ -28,9 +29,11 @@ struct ThermistorBank {
 void resistances(const ThermistorBank& bank, const Eigen::VectorXd& T, Eigen::VectorXd& R);
 
 // One physics step of dt for every sensor, speeds held constant: T [K] is updated in place and
-// R [Ω] set to R(T). `paper` selects step_paper's scheme, else step_fast's; `fast` carries R
-// through the step by eq (4)'s ratio R(T')/R(T) rather than recomputing it (a few ulp apart).
-void step_bank(const ThermistorBank& bank, bool paper, const Eigen::VectorXd& speed, double T_inf,
-               double dt, Eigen::VectorXd& T, Eigen::VectorXd& R);
+// R [Ω] set to R(T). `integrator` kPaper selects step_paper's scheme, else step_fast's; `fast`
+// carries R through the step by eq (4)'s ratio R(T')/R(T) rather than recomputing it (a few ulp
+// apart).
+void step_bank(const ThermistorBank& bank, SensorIntegrator integrator,
+               const Eigen::VectorXd& speed, double T_inf, double dt, Eigen::VectorXd& T,
+               Eigen::VectorXd& R);
 
 }  // namespace snookie::sensors

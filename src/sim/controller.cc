@@ -7,6 +7,7 @@
 #include "control/open_loop.h"
 #include "geometry/nearest_surface.h"
 #include "hydro/drag.h"
+#include "math/arrays.h"
 #include "sim/stages.h"
 
 namespace snookie::sim {
@@ -52,12 +53,12 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
   return best;
 }
 
-void record_event(Data& d, control::Phase phase) {
+void record_event(Data& d, Phase phase) {
   AvoidanceEvent e;
   e.time = d.t;
   e.phase = phase;
-  e.p_WB = d.p_WB;
-  d.events.push_back(e);
+  e.position = math::to_array(d.p_WB);
+  d.outcome.events.push_back(e);
   d.phase = phase;
 }
 
@@ -76,7 +77,7 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
   d.last_voltage = d.sensor_voltage;
 
   switch (d.phase) {
-    case control::Phase::kCruise: {
+    case Phase::kCruise: {
       if (d.t < d.armed_from) {
         d.filtered_voltage.setZero();  // re-armed with a fresh filter: the manoeuvre is forgotten
         return false;
@@ -87,42 +88,43 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
       const math::Vec3 d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
       const math::Vec3 mirrored = control::mirror_velocity(d.q_WB * d.v_B, d_est);
       d.pending_bearing = std::atan2(mirrored.y(), mirrored.x());
-      record_event(d, control::Phase::kReverse);
-      AvoidanceEvent& e = d.events.back();
-      e.estimated_direction = d_est.normalized();
+      record_event(d, Phase::kReverse);
+      AvoidanceEvent& e = d.outcome.events.back();
+      const math::Vec3 estimated = d_est.normalized();
+      e.estimated_direction = math::to_array(estimated);
       e.desired_bearing = d.pending_bearing;
       // The nearest obstacle's tangent plane gives the true direction to the wall.
       double nearest = std::numeric_limits<double>::infinity();
+      math::Vec3 truth = math::Vec3::Zero();
       for (const flow::TangentPlane& tp : d.nearby) {
         const double dist = tp.normal.dot(d.p_WN - tp.point);
         if (dist < nearest) {
           nearest = dist;
-          e.true_direction = -tp.normal;
+          truth = -tp.normal;
         }
       }
-      if (e.true_direction.norm() > 0) {
-        e.angle_error =
-            std::acos(std::clamp(e.estimated_direction.dot(e.true_direction), -1.0, 1.0));
-      }
-      d.path_at_detection = d.distance_travelled;
+      e.true_direction = math::to_array(truth);
+      if (truth.norm() > 0) e.angle_error = std::acos(std::clamp(estimated.dot(truth), -1.0, 1.0));
+      d.outcome.path_to_detection = d.outcome.distance_travelled;
       return true;
     }
-    case control::Phase::kReverse:
-      if (!d.stop_point && d.v_B.x() <= 0) {
-        d.stop_point = d.p_WB;
-        d.path_to_stop = d.distance_travelled - d.path_at_detection;
+    case Phase::kReverse:
+      if (!d.outcome.stop_point && d.v_B.x() <= 0) {
+        d.outcome.stop_point = math::to_array(d.p_WB);
+        d.outcome.path_detection_to_stop =
+            d.outcome.distance_travelled - d.outcome.path_to_detection;
       }
       if (d.v_B.x() > -p.reverse_speed) return true;
       d.set_points.speed = 0;  // stop reversing, turn towards the mirrored velocity
       d.set_points.bearing = d.pending_bearing;
-      record_event(d, control::Phase::kTurn);
+      record_event(d, Phase::kTurn);
       return false;
-    case control::Phase::kTurn:
+    case Phase::kTurn:
       if (std::abs(control::heading_error(d.set_points.bearing, d.imu.yaw)) < p.bearing_tolerance &&
           std::abs(d.imu.r) < p.rate_tolerance) {
         d.set_points.speed = p.cruise_speed;
         d.armed_from = d.t + p.rearm_delay;
-        record_event(d, control::Phase::kCruise);
+        record_event(d, Phase::kCruise);
       }
       return false;
   }
@@ -147,7 +149,7 @@ void external_tick(const model::Model& m, Data& d) {
   d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
   d.external_controller(d.t, d.imu, d.sensor_voltage, d.commands);
   control::commands_to_forces(m.mixer, d.commands, d.thrust);
-  if (!m.obstacles.empty()) d.min_clearance = hull_clearance(m, d, d.min_clearance);
+  if (!m.obstacles.empty()) d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
 }
 
 // The autopilot at its own rate; the thrust is held between its ticks.
@@ -173,7 +175,7 @@ void autopilot_tick(const model::Model& m, Data& d) {
   // gives surge what is left.
   if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
-  if (!m.obstacles.empty()) d.min_clearance = hull_clearance(m, d, d.min_clearance);
+  if (!m.obstacles.empty()) d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
 }
 
 }  // namespace
@@ -184,7 +186,7 @@ void control(const model::Model& m, Data& d) {
   // An open-loop run has no controller; its clearance is measured at the controller's rate too.
   double tick = 0;
   if (!m.obstacles.empty() && controller_due(m, d, tick))
-    d.min_clearance = hull_clearance(m, d, d.min_clearance);
+    d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
   const control::SchedulePiece* piece = control::piece_at(m.schedule, d.t);
   if (piece == nullptr) {
     d.thrust.setZero();

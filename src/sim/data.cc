@@ -5,18 +5,6 @@
 
 namespace snookie::sim {
 
-const char* outcome_name(Outcome o) {
-  switch (o) {
-    case Outcome::kOk:
-      return "ok";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kDiverged:
-      return "diverged";
-  }
-  return "?";
-}
-
 Data::Data() = default;
 Data::~Data() = default;
 Data::Data(Data&&) noexcept = default;

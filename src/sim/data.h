@@ -14,22 +14,13 @@
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/model.h"
+#include "snookie/outcome.h"
 
 namespace snookie::physics {
 class BulletWorld;
 }
 
 namespace snookie::sim {
-
-enum class Outcome { kOk, kCollision, kDiverged };
-const char* outcome_name(Outcome o);
-
-struct Contact {
-  double time = 0;                          // [s]
-  int obstacle = -1;                        // index into Model::obstacles
-  math::Vec3 point_W = math::Vec3::Zero();  // on the obstacle [m]
-  double depth = 0;                         // penetration [m], >= 0
-};
 
 // One recorded row of the trajectory.
 struct Sample {
@@ -38,21 +29,8 @@ struct Sample {
   math::Quat q_WB;
   Eigen::VectorXd thrust;
   Eigen::VectorXd sensor_speed, sensor_temperature, sensor_voltage, sensor_plane_distance;
-  control::Phase phase = control::Phase::kCruise;  // avoidance state machine
+  Phase phase = Phase::kCruise;     // avoidance state machine
   Eigen::VectorXd sensor_filtered;  // high-pass filtered voltages (empty without a mission) [V]
-};
-
-// A transition of the avoidance state machine (§VI).
-struct AvoidanceEvent {
-  double time = 0;                                 // [s]
-  control::Phase phase = control::Phase::kCruise;  // the phase entered
-  math::Vec3 p_WB = math::Vec3::Zero();            // [m]
-  // At detection: the population vector (world axes), the true direction to the nearest
-  // obstacle (-normal of its tangent plane; zero when none is in range) and their angle.
-  math::Vec3 estimated_direction = math::Vec3::Zero();
-  math::Vec3 true_direction = math::Vec3::Zero();
-  double angle_error = 0;      // [rad]
-  double desired_bearing = 0;  // of the mirrored velocity [rad]
 };
 
 // A controller in place of the autopilot (and of an open-loop schedule), run by stage 4 at
@@ -115,31 +93,21 @@ struct Data {
   // Wall avoidance (§VI).
   Eigen::VectorXd filtered_voltage;  // high-pass filtered U [V]
   Eigen::VectorXd last_voltage;      // U at the previous controller tick [V]
-  control::Phase phase = control::Phase::kCruise;
+  Phase phase = Phase::kCruise;
   double armed_from = 0;       // detection allowed from this time [s]
   double pending_bearing = 0;  // bearing of the mirrored velocity [rad]
-  std::vector<AvoidanceEvent> events;
-  std::optional<math::Vec3> stop_point;            // where the reverse brought the hull to rest
-  double path_at_detection = 0, path_to_stop = 0;  // path length [m]
-  double min_clearance = std::numeric_limits<double>::infinity();  // hull to obstacles [m]
-  Eigen::VectorXd thrust;  // per-thruster force [N], held between ticks
+  Eigen::VectorXd thrust;      // per-thruster force [N], held between ticks
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();
   math::Vec6 tau_drag = math::Vec6::Zero();
   math::Vec6 tau_restoring = math::Vec6::Zero();
   math::Vec6 nu_dot = math::Vec6::Zero();  // (V̇, Ω̇) in the body frame
 
-  // Stage 6: contacts of this step, and the collision outcome of the run.
-  std::vector<Contact> contacts;
-  std::optional<Contact> first_contact;
-  long contact_steps = 0;  // steps with at least one contact
-
-  // Run status and metrics.
-  Outcome outcome = Outcome::kOk;
+  // How the run goes so far, as users read it (snookie/outcome.h): the collision outcome and
+  // first contact (stage 6), the clearance (measured with the controller's ticks), the
+  // avoidance events (stage 4), divergence, and path metrics; `time` is left to readers (t).
+  Outcome outcome;
   bool done = false;
-  std::string diverged_reason;    // set with Outcome::kDiverged
-  double distance_travelled = 0;  // path length of G [m]
-  double max_speed = 0;           // [m/s]
 
   // Stage 7: recorded samples.
   std::vector<Sample> trajectory;

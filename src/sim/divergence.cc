@@ -35,8 +35,8 @@ void check_divergence(const model::Model& m, Data& d) {
                       lim.max_distance);
   }
   if (why.empty()) return;
-  d.outcome = Outcome::kDiverged;
-  d.diverged_reason = fmt::format("diverged at t = {:.6f} s: {}", d.t, why);
+  d.outcome.result = Result::kDiverged;
+  d.outcome.diverged_reason = fmt::format("diverged at t = {:.6f} s: {}", d.t, why);
   d.done = true;
 }
 

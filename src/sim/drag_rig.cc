@@ -43,7 +43,7 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
       if (k == 0) {
         T[i] = sensors::steady_temperature(p, speed, rig.water_temperature);
       } else {
-        T[i] = rig.paper_integrator
+        T[i] = rig.integrator == SensorIntegrator::kPaper
                    ? sensors::step_paper(p, T[i], speed, rig.water_temperature, rig.dt)
                    : sensors::step_fast(p, T[i], speed, rig.water_temperature, rig.dt);
       }

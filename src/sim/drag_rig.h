@@ -8,6 +8,7 @@
 
 #include "flow/flow_model.h"
 #include "model/vehicle.h"
+#include "snookie/types.h"
 
 namespace snookie::sim {
 
@@ -21,7 +22,7 @@ struct DragRig {
   double half_window = 5;             // simulate from t = -half_window to +half_window [s]
   double dt = 1e-3;                   // [s]
   double water_temperature = 293.15;  // T∞ [K]
-  bool paper_integrator = false;
+  SensorIntegrator integrator = SensorIntegrator::kFast;
   std::vector<model::SensorSpec> sensors;  // on the sphere; azimuth 0 = facing the cylinder (+y)
 };
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "math/arrays.h"
 #include "physics/bullet_world.h"
 #include "sim/stages.h"
 
@@ -22,17 +23,19 @@ void integrate(const model::Model& m, Data& d) {
   d.world->step(m.sim.dt, a_W, alpha_W);
 
   // Contacts were found at the positions this step started from.
-  d.contacts.clear();
-  for (const physics::ContactPoint& c : d.world->contacts()) {
-    d.contacts.push_back({t_before, c.obstacle, c.point_W, std::max(0.0, -c.distance)});
+  const std::vector<physics::ContactPoint>& contacts = d.world->contacts();
+  for (const physics::ContactPoint& c : contacts) {
     // Between the controller's ticks, where the clearance is measured, a contact lowers it.
-    d.min_clearance = std::min(d.min_clearance, c.distance);
+    d.outcome.min_clearance = std::min(d.outcome.min_clearance, c.distance);
   }
-  if (!d.contacts.empty()) {
-    ++d.contact_steps;
-    if (!d.first_contact) {
-      d.first_contact = d.contacts.front();
-      d.outcome = Outcome::kCollision;
+  if (!contacts.empty()) {
+    ++d.outcome.contact_steps;
+    if (!d.outcome.first_contact) {
+      const physics::ContactPoint& c = contacts.front();
+      d.outcome.first_contact =
+          Contact{m.obstacles[static_cast<size_t>(c.obstacle)].name, c.obstacle, t_before,
+                  math::to_array(c.point_W), std::max(0.0, -c.distance)};
+      d.outcome.result = Result::kCollision;
       if (m.sim.stop_on_contact) d.done = true;
     }
   }
@@ -44,8 +47,8 @@ void integrate(const model::Model& m, Data& d) {
   d.w_B = s.q_WB.conjugate() * s.w_W;
   ++d.step_count;
   d.t = static_cast<double>(d.step_count) * m.sim.dt;  // no drift from summing dt
-  d.distance_travelled += (d.p_WB - p_before).norm();
-  d.max_speed = std::max(d.max_speed, d.v_B.norm());
+  d.outcome.distance_travelled += (d.p_WB - p_before).norm();
+  d.outcome.max_speed = std::max(d.outcome.max_speed, d.v_B.norm());
 }
 
 }  // namespace snookie::sim

@@ -73,9 +73,8 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
 
 void update_sensors(const model::Model& m, Data& d) {
   const sensors::ThermistorBank& bank = m.vehicle.thermistors;
-  const bool paper = m.sensors.integrator == model::SensorSettings::Integrator::kPaper;
   // eqs (1)-(4) for all sensors at once; eq (1) takes |v_s|, which the bank applies.
-  sensors::step_bank(bank, paper, d.sensor_speed, m.water.temperature, m.sim.dt,
+  sensors::step_bank(bank, m.sensors.integrator, d.sensor_speed, m.water.temperature, m.sim.dt,
                      d.sensor_temperature, d.sensor_resistance);
   d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5): U = R·I
 }

@@ -143,12 +143,10 @@ Obstacle read_obstacle(MapReader m, const fs::path& base_dir) {
 }
 
 void read_sensor_settings(MapReader m, model::SensorSettings& s) {
-  std::string integrator = model::integrator_name(s.integrator);
+  std::string integrator = integrator_name(s.integrator);
   m.read("integrator", integrator, false);
-  if (integrator == "fast") {
-    s.integrator = model::SensorSettings::Integrator::kFast;
-  } else if (integrator == "paper") {
-    s.integrator = model::SensorSettings::Integrator::kPaper;
+  if (const auto i = integrator_from_name(integrator)) {
+    s.integrator = *i;
   } else {
     m.fail("integrator", "expected fast or paper; got '" + integrator + "'");
   }

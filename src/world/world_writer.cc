@@ -136,7 +136,7 @@ std::string resolved_world_yaml(const model::Model& m) {
   e << YAML::EndSeq;
 
   e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "integrator" << YAML::Value << model::integrator_name(m.sensors.integrator);
+  e << YAML::Key << "integrator" << YAML::Value << integrator_name(m.sensors.integrator);
   e << YAML::Key << "obstacle_range" << YAML::Value << m.sensors.obstacle_range;
   e << YAML::Key << "flow_model" << YAML::Value << m.sensors.flow->name() << YAML::EndMap;
 

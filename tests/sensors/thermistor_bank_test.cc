@@ -39,7 +39,8 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
       }
       for (int step = 0; step < 300; ++step) {  // 0.3 s with the flow changing every step
         for (int i = 0; i < n; ++i) v[i] = step < 150 ? speed(rng) : 0.1 * i;
-        step_bank(bank, paper, v, kTInf, 1e-3, T, R);
+        step_bank(bank, paper ? SensorIntegrator::kPaper : SensorIntegrator::kFast, v, kTInf, 1e-3,
+                  T, R);
         for (int i = 0; i < n; ++i) {
           const auto k = static_cast<size_t>(i);
           T_ref[k] = paper ? step_paper(ps[k], T_ref[k], v[i], kTInf, 1e-3)
@@ -72,7 +73,7 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForOtherStepLengths) {
     for (int i = 0; i < 8; ++i) T[i] = T_ref[static_cast<size_t>(i)] = 330.0 + i;
     for (int step = 0; step < 100; ++step) {
       for (int i = 0; i < 8; ++i) v[i] = speed(rng);
-      step_bank(bank, false, v, kTInf, dt, T, R);
+      step_bank(bank, SensorIntegrator::kFast, v, kTInf, dt, T, R);
       for (int i = 0; i < 8; ++i) {
         const auto k = static_cast<size_t>(i);
         T_ref[k] = step_fast(ps[k], T_ref[k], v[i], kTInf, dt);
@@ -94,7 +95,7 @@ TEST(ThermistorBank, FallsBackToTheScalarCodeOutsideThePolynomialRange) {
   const ThermistorBank bank = ThermistorBank::from(ps);
   Eigen::VectorXd T = Eigen::VectorXd::Constant(3, 320.0), R(3),
                   v = Eigen::VectorXd::Constant(3, 0.1);
-  step_bank(bank, false, v, kTInf, 1e-3, T, R);
+  step_bank(bank, SensorIntegrator::kFast, v, kTInf, 1e-3, T, R);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(T[i], step_fast(ps[static_cast<size_t>(i)], 320.0, 0.1, kTInf, 1e-3), 1e-9) << i;
   }

@@ -101,7 +101,7 @@ output: {record_interval: 25}
   double max_rate = 0, max_pitch = 0;
   while (d.step_count < 25000) {
     step(m, d);
-    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    ASSERT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
     ts.push_back(d.t);
     zs.push_back(-d.p_WB.z());
     max_rate = std::max(max_rate, std::abs(d.v_B.z()));
@@ -158,7 +158,7 @@ output: {record_interval: 20}
   double max_v = 0, max_munk = 0, max_n = 0;
   while (d.step_count < 20000) {
     step(m, d);
-    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    ASSERT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
     ts.push_back(d.t);
     ys.push_back(math::rpy_from_quat(d.q_WB).z());
     max_v = std::max(max_v, std::abs(d.v_B.y()));
@@ -299,7 +299,7 @@ output: {record_interval: 12}
   Data d = make_data(m);
   while (d.step_count < 12000) {
     step(m, d);
-    ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    ASSERT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
   }
   const double k = 0.5 * m.water.density * m.vehicle.params.c_forward * kPi *
                    m.vehicle.params.radius * m.vehicle.params.radius;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "math/arrays.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/shapes.h"
 #include "sim/step.h"
@@ -56,15 +57,15 @@ std::string num(double x) {
 // 0.5 mm of one step; 1e-9 s absorbs rounding when gap/speed falls on the grid).
 // `slack` [m] allows for surfaces Bullet places differently from the analytic shape.
 void expect_contact_time(const Data& d, double gap, double slack = 0) {
-  ASSERT_TRUE(d.first_contact.has_value());
-  EXPECT_EQ(d.outcome, Outcome::kCollision);
+  ASSERT_TRUE(d.outcome.first_contact.has_value());
+  EXPECT_EQ(d.outcome.result, Result::kCollision);
   const double t_expected = gap / kSpeed;
-  EXPECT_GE(d.first_contact->time, t_expected - 1e-9) << "expected " << t_expected;
-  EXPECT_LE(d.first_contact->time, t_expected + kDt + slack / kSpeed + 1e-9)
+  EXPECT_GE(d.outcome.first_contact->time, t_expected - 1e-9) << "expected " << t_expected;
+  EXPECT_LE(d.outcome.first_contact->time, t_expected + kDt + slack / kSpeed + 1e-9)
       << "expected " << t_expected;
   // Penetration at the first contact is less than one step's travel.
-  EXPECT_GE(d.first_contact->depth, 0);
-  EXPECT_LE(d.first_contact->depth, kSpeed * kDt + 1e-9);
+  EXPECT_GE(d.outcome.first_contact->depth, 0);
+  EXPECT_LE(d.outcome.first_contact->depth, kSpeed * kDt + 1e-9);
 }
 
 TEST(Collision, WallAheadIsHitAtGapOverSpeed) {
@@ -77,17 +78,19 @@ TEST(Collision, WallAheadIsHitAtGapOverSpeed) {
   Data d = make_data(m);
   run(m, d);
   expect_contact_time(d, gap);
-  ASSERT_TRUE(d.first_contact);
-  ASSERT_EQ(d.first_contact->obstacle, 1);
-  EXPECT_EQ(m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name, "front_wall");
+  ASSERT_TRUE(d.outcome.first_contact);
+  ASSERT_EQ(d.outcome.first_contact->obstacle_index, 1);
+  EXPECT_EQ(m.obstacles[static_cast<size_t>(d.outcome.first_contact->obstacle_index)].name,
+            "front_wall");
+  EXPECT_EQ(d.outcome.first_contact->obstacle, "front_wall");
   // The point is on the wall plane, in front of the nose tip on the hull axis (y = z = 0).
-  const Vec3 p = d.first_contact->point_W;
+  const Vec3 p = math::from_array(d.outcome.first_contact->point);
   EXPECT_NEAR(p.x(), x_wall, 1e-9);
   EXPECT_NEAR(p.y(), 0, 1e-6);
   EXPECT_NEAR(p.z(), 0, 1e-6);
   // Without stop_on_contact the run goes on to its duration; the wall holds the hull.
   EXPECT_NEAR(d.t, m.sim.duration, 1e-9);
-  EXPECT_GT(d.contact_steps, 1);
+  EXPECT_GT(d.outcome.contact_steps, 1);
   EXPECT_LT(d.p_WB.x() + kHalfLength, x_wall + kSpeed * kDt + 1e-6);
 }
 
@@ -98,9 +101,9 @@ TEST(Collision, WallAlongsideAtAClearanceIsNoContact) {
                                   num(-(kRadius + 0.005)) + ", 0], normal: [0, 1, 0]}");
   Data d = make_data(m);
   run(m, d);
-  EXPECT_EQ(d.outcome, Outcome::kOk);
-  EXPECT_FALSE(d.first_contact.has_value());
-  EXPECT_EQ(d.contact_steps, 0);
+  EXPECT_EQ(d.outcome.result, Result::kOk);
+  EXPECT_FALSE(d.outcome.first_contact.has_value());
+  EXPECT_EQ(d.outcome.contact_steps, 0);
   EXPECT_NEAR(d.t, m.sim.duration, 1e-9);
   EXPECT_NEAR(d.p_WB.x(), kSpeed * m.sim.duration, 1e-9);  // nothing slowed the hull
 }
@@ -113,12 +116,12 @@ TEST(Collision, StopOnContactEndsTheRun) {
   Data d = make_data(m);
   run(m, d);
   expect_contact_time(d, gap);
-  ASSERT_TRUE(d.first_contact);
+  ASSERT_TRUE(d.outcome.first_contact);
   EXPECT_TRUE(d.done);
   // The run ends with the step in which the contact was found (it started at the contact time).
-  EXPECT_NEAR(d.t, d.first_contact->time + kDt, 1e-9);
+  EXPECT_NEAR(d.t, d.outcome.first_contact->time + kDt, 1e-9);
   EXPECT_LT(d.t, 1.0);
-  EXPECT_EQ(d.contact_steps, 1);
+  EXPECT_EQ(d.outcome.contact_steps, 1);
 }
 
 struct Ahead {
@@ -155,12 +158,13 @@ TEST(Collision, ObstaclesDeadAheadAreHitAtTheAnalyticTime) {
     Data d = make_data(m);
     run(m, d);
     expect_contact_time(d, c.gap, c.slack);
-    if (!d.first_contact) continue;
-    EXPECT_EQ(d.first_contact->obstacle, 0);
+    if (!d.outcome.first_contact) continue;
+    EXPECT_EQ(d.outcome.first_contact->obstacle_index, 0);
     // The point is on the obstacle, on the hull axis, at the surface the nose reached.
-    EXPECT_NEAR(d.first_contact->point_W.x(), kHalfLength + c.gap, kSpeed * kDt + c.slack + 1e-6);
-    EXPECT_NEAR(d.first_contact->point_W.y(), 0, 1e-3);
-    EXPECT_NEAR(d.first_contact->point_W.z(), 0, 1e-3);
+    EXPECT_NEAR(d.outcome.first_contact->point[0], kHalfLength + c.gap,
+                kSpeed * kDt + c.slack + 1e-6);
+    EXPECT_NEAR(d.outcome.first_contact->point[1], 0, 1e-3);
+    EXPECT_NEAR(d.outcome.first_contact->point[2], 0, 1e-3);
   }
 }
 
@@ -191,10 +195,10 @@ schedule:
     step(m, d);
   }
   ASSERT_GT(touched_at, 0) << "the hull never reached the wall";
-  ASSERT_TRUE(d.first_contact.has_value());
-  EXPECT_EQ(m.obstacles[static_cast<size_t>(d.first_contact->obstacle)].name, "wall");
+  ASSERT_TRUE(d.outcome.first_contact.has_value());
+  EXPECT_EQ(d.outcome.first_contact->obstacle, "wall");
   // Contacts are found at the start of a step; allow one step either way.
-  EXPECT_NEAR(d.first_contact->time, touched_at, 1.5 * m.sim.dt);
+  EXPECT_NEAR(d.outcome.first_contact->time, touched_at, 1.5 * m.sim.dt);
 }
 
 // Mesh obstacles: a closed slab mesh and an icosphere dead ahead are hit when the nose covers
@@ -239,15 +243,15 @@ TEST(Collision, MeshObstaclesAheadStopTheHullWithoutBounceBack) {
     const long steps = std::lround(m.sim.duration / m.sim.dt);
     while (!d.done && d.step_count < steps) {
       step(m, d);
-      if (d.first_contact) {
+      if (d.outcome.first_contact) {
         worst_back = std::min(worst_back, d.v_B.x());
         furthest = std::max(furthest, d.p_WB.x() + kHalfLength);
       }
     }
     expect_contact_time(d, c.gap, c.slack);
-    ASSERT_TRUE(d.first_contact);
-    EXPECT_EQ(d.first_contact->obstacle, 0);
-    EXPECT_GT(d.contact_steps, 100);  // held at the surface for the rest of the run
+    ASSERT_TRUE(d.outcome.first_contact);
+    EXPECT_EQ(d.outcome.first_contact->obstacle_index, 0);
+    EXPECT_GT(d.outcome.contact_steps, 100);  // held at the surface for the rest of the run
     EXPECT_GT(worst_back, -1e-3) << "bounce-back velocity [m/s]";
     EXPECT_LT(std::abs(d.v_B.x()), 1e-3);
     // The nose went no further than one step beyond the surface.
@@ -277,13 +281,13 @@ TEST(Collision, MinimumClearanceUnderABarBetweenAxisPointsIsTheGap) {
     Data d = make_data(m);
     run(m, d);
     if (rise == 0) {
-      EXPECT_EQ(d.outcome, Outcome::kOk);
-      EXPECT_NEAR(d.min_clearance, gap, 1e-9);
+      EXPECT_EQ(d.outcome.result, Result::kOk);
+      EXPECT_NEAR(d.outcome.min_clearance, gap, 1e-9);
     } else {
-      EXPECT_EQ(d.outcome, Outcome::kCollision);
-      EXPECT_GT(d.contact_steps, 100);
-      EXPECT_LT(d.min_clearance, 1e-6);
-      EXPECT_GT(d.min_clearance, -1e-4);
+      EXPECT_EQ(d.outcome.result, Result::kCollision);
+      EXPECT_GT(d.outcome.contact_steps, 100);
+      EXPECT_LT(d.outcome.min_clearance, 1e-6);
+      EXPECT_GT(d.outcome.min_clearance, -1e-4);
     }
   }
 }

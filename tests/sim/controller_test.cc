@@ -9,6 +9,7 @@
 #include <string>
 
 #include "geometry/nearest_surface.h"
+#include "math/arrays.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -28,23 +29,25 @@ TEST(WallAvoidance, Fig9WallsAreAvoided) {
     ASSERT_TRUE(m.mission.avoidance.enabled) << name;
     Data d = make_data(m);
     run(m, d);
-    EXPECT_EQ(d.outcome, Outcome::kOk) << name;
-    EXPECT_FALSE(d.first_contact.has_value()) << name;
-    EXPECT_GT(d.min_clearance, 0.01) << name;  // centimetres to spare
-    ASSERT_GE(d.events.size(), 3u) << name;    // reverse, turn, cruise
-    EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
-    EXPECT_EQ(d.events[1].phase, control::Phase::kTurn);
-    EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
+    EXPECT_EQ(d.outcome.result, Result::kOk) << name;
+    EXPECT_FALSE(d.outcome.first_contact.has_value()) << name;
+    EXPECT_GT(d.outcome.min_clearance, 0.01) << name;  // centimetres to spare
+    ASSERT_GE(d.outcome.events.size(), 3u) << name;    // reverse, turn, cruise
+    EXPECT_EQ(d.outcome.events[0].phase, Phase::kReverse);
+    EXPECT_EQ(d.outcome.events[1].phase, Phase::kTurn);
+    EXPECT_EQ(d.outcome.events[2].phase, Phase::kCruise);
     const auto& wall = std::get<geometry::Wall>(m.obstacles[0].shape);
-    const double b = d.events[0].desired_bearing;
+    const double b = d.outcome.events[0].desired_bearing;
     EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(wall.normal), 0) << name;
     // The detection saw the wall in range: its true direction is the wall's inward normal.
-    EXPECT_NEAR((d.events[0].true_direction + wall.normal).norm(), 0, 1e-9) << name;
+    EXPECT_NEAR((math::from_array(d.outcome.events[0].true_direction) + wall.normal).norm(), 0,
+                1e-9)
+        << name;
     // Full reverse from 0.1 m/s: the closed form μ11 V²/(2F) ln-corrected for drag is
     // 6.3 mm (Step.StoppingTimeAndDistanceUnderFullReverse); the mixer keeps depth and
     // attitude, so allow 20%.
-    ASSERT_TRUE(d.stop_point.has_value()) << name;
-    EXPECT_NEAR(d.path_to_stop, 6.3e-3, 1.3e-3) << name;
+    ASSERT_TRUE(d.outcome.stop_point.has_value()) << name;
+    EXPECT_NEAR(d.outcome.path_detection_to_stop, 6.3e-3, 1.3e-3) << name;
   }
 }
 
@@ -58,20 +61,20 @@ TEST(WallAvoidance, ObstaclesStraightAheadNeedTheNormCriterion) {
     ASSERT_EQ(m.mission.avoidance.criterion, control::DetectionCriterion::kNorm) << name;
     Data d = make_data(m);
     run(m, d);
-    EXPECT_EQ(d.outcome, Outcome::kOk) << name;
-    EXPECT_GT(d.min_clearance, 0.1) << name;
-    ASSERT_GE(d.events.size(), 3u) << name;
-    EXPECT_EQ(d.events[0].phase, control::Phase::kReverse) << name;
+    EXPECT_EQ(d.outcome.result, Result::kOk) << name;
+    EXPECT_GT(d.outcome.min_clearance, 0.1) << name;
+    ASSERT_GE(d.outcome.events.size(), 3u) << name;
+    EXPECT_EQ(d.outcome.events[0].phase, Phase::kReverse) << name;
     // Turned away: the desired bearing's angle to the obstacle's outward normal at the nearest
     // point (-x for both) is below 90°.
-    const double b = d.events[0].desired_bearing;
+    const double b = d.outcome.events[0].desired_bearing;
     EXPECT_GT(-std::cos(b), 0.9) << name;
 
     m.mission.avoidance.criterion = control::DetectionCriterion::kBoth;
     Data paper = make_data(m);
     run(m, paper);
-    EXPECT_EQ(paper.outcome, Outcome::kCollision) << name;
-    EXPECT_TRUE(paper.events.empty()) << name;
+    EXPECT_EQ(paper.outcome.result, Result::kCollision) << name;
+    EXPECT_TRUE(paper.outcome.events.empty()) << name;
   }
 }
 
@@ -103,12 +106,12 @@ TEST(WallAvoidance, WithoutAvoidanceTheHullHitsTheWallWhenPredicted) {
     }
     Data d = make_data(m);
     run(m, d);
-    EXPECT_EQ(d.outcome, Outcome::kCollision) << c.name;
-    ASSERT_TRUE(d.first_contact.has_value()) << c.name;
-    EXPECT_EQ(d.first_contact->obstacle, static_cast<int>(c.obstacle)) << c.name;
+    EXPECT_EQ(d.outcome.result, Result::kCollision) << c.name;
+    ASSERT_TRUE(d.outcome.first_contact.has_value()) << c.name;
+    EXPECT_EQ(d.outcome.first_contact->obstacle_index, static_cast<int>(c.obstacle)) << c.name;
     // The speed loop holds 0.1 m/s to well under 1 mm/s: 10 ms is ample.
-    EXPECT_NEAR(d.first_contact->time, (x_contact - x_nose) / 0.1, 0.01) << c.name;
-    EXPECT_TRUE(d.events.empty()) << c.name;
+    EXPECT_NEAR(d.outcome.first_contact->time, (x_contact - x_nose) / 0.1, 0.01) << c.name;
+    EXPECT_TRUE(d.outcome.events.empty()) << c.name;
   }
 }
 
@@ -123,14 +126,14 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
   ASSERT_DOUBLE_EQ(m.mission.avoidance.reverse_speed, 0.05);
   Data d = make_data(m);
   run(m, d);
-  EXPECT_EQ(d.outcome, Outcome::kOk);
-  EXPECT_FALSE(d.first_contact.has_value());
-  EXPECT_GT(d.min_clearance, 0.01);
-  ASSERT_EQ(d.events.size(), 3u);  // reverse, turn, cruise: one manoeuvre in 30 s
-  EXPECT_EQ(d.events[0].phase, control::Phase::kReverse);
-  EXPECT_EQ(d.events[2].phase, control::Phase::kCruise);
+  EXPECT_EQ(d.outcome.result, Result::kOk);
+  EXPECT_FALSE(d.outcome.first_contact.has_value());
+  EXPECT_GT(d.outcome.min_clearance, 0.01);
+  ASSERT_EQ(d.outcome.events.size(), 3u);  // reverse, turn, cruise: one manoeuvre in 30 s
+  EXPECT_EQ(d.outcome.events[0].phase, Phase::kReverse);
+  EXPECT_EQ(d.outcome.events[2].phase, Phase::kCruise);
   const auto& end_wall = std::get<geometry::Wall>(m.obstacles[2].shape);
-  const double b = d.events[0].desired_bearing;
+  const double b = d.outcome.events[0].desired_bearing;
   EXPECT_GT(math::Vec3(std::cos(b), std::sin(b), 0).dot(end_wall.normal), 0);
   EXPECT_GT(std::abs(b), 0.9 * std::numbers::pi);  // nearly straight back
   EXPECT_LT(d.p_WB.x(), 0);                        // out of the corridor
@@ -138,10 +141,11 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
   m.mission.avoidance.reverse_speed = 0.5;
   Data paper = make_data(m);
   run(m, paper);
-  EXPECT_EQ(paper.outcome, Outcome::kCollision);
-  ASSERT_GE(paper.events.size(), 4u);
-  EXPECT_EQ(paper.events[3].phase, control::Phase::kReverse);
-  EXPECT_LT(paper.events[3].p_WB.x(), 0);  // the second detection fires outside the corridor
+  EXPECT_EQ(paper.outcome.result, Result::kCollision);
+  ASSERT_GE(paper.outcome.events.size(), 4u);
+  EXPECT_EQ(paper.outcome.events[3].phase, Phase::kReverse);
+  EXPECT_LT(paper.outcome.events[3].position[0],
+            0);  // the second detection fires outside the corridor
 }
 
 // Issue requirement for the thermistor integrators: `fast` agrees with the paper's 0.01 ms
@@ -149,8 +153,8 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
 // detection, so both runs also take the same decisions at the same ticks.
 TEST(WallAvoidance, FastAndPaperSensorsAgreeOverTheClosedLoopRun) {
   model::Model fast = fig9("fig9_wall45"), paper = fig9("fig9_wall45");
-  fast.sensors.integrator = model::SensorSettings::Integrator::kFast;
-  paper.sensors.integrator = model::SensorSettings::Integrator::kPaper;
+  fast.sensors.integrator = SensorIntegrator::kFast;
+  paper.sensors.integrator = SensorIntegrator::kPaper;
   Data df = make_data(fast), dp = make_data(paper);
   double worst = 0;
   const long steps = std::lround(fast.sim.duration / fast.sim.dt);
@@ -160,8 +164,9 @@ TEST(WallAvoidance, FastAndPaperSensorsAgreeOverTheClosedLoopRun) {
     worst = std::max(worst, (df.sensor_voltage - dp.sensor_voltage).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-5);  // 0.01 mV
-  ASSERT_EQ(df.events.size(), dp.events.size());
-  for (size_t i = 0; i < df.events.size(); ++i) EXPECT_EQ(df.events[i].time, dp.events[i].time);
+  ASSERT_EQ(df.outcome.events.size(), dp.outcome.events.size());
+  for (size_t i = 0; i < df.outcome.events.size(); ++i)
+    EXPECT_EQ(df.outcome.events[i].time, dp.outcome.events[i].time);
   std::printf("fast vs paper over the closed-loop fig9 run: max |dU| = %.3g uV\n", worst * 1e6);
 }
 
@@ -229,10 +234,10 @@ simulation: {duration: 12, dt: 0.001}
       }
     }
     step(m, d);
-    ASSERT_EQ(d.min_clearance, expected) << "t = " << d.t;
+    ASSERT_EQ(d.outcome.min_clearance, expected) << "t = " << d.t;
   }
   EXPECT_GT(ticks, 1000);
-  EXPECT_LT(d.min_clearance, 0.5);  // the near obstacles, not the floor, set it
+  EXPECT_LT(d.outcome.min_clearance, 0.5);  // the near obstacles, not the floor, set it
 }
 
 }  // namespace

@@ -29,12 +29,13 @@ double time_in(const std::string& message) {
 }
 
 void expect_diverged(const Data& d, const std::string& quantity) {
-  EXPECT_EQ(d.outcome, Outcome::kDiverged);
-  EXPECT_STREQ(outcome_name(d.outcome), "diverged");
+  EXPECT_EQ(d.outcome.result, Result::kDiverged);
+  EXPECT_STREQ(result_name(d.outcome.result), "diverged");
   EXPECT_TRUE(d.done);
-  EXPECT_NE(d.diverged_reason.find(quantity), std::string::npos) << d.diverged_reason;
+  EXPECT_NE(d.outcome.diverged_reason.find(quantity), std::string::npos)
+      << d.outcome.diverged_reason;
   // The message's time is the time of the state that failed the check (printed to 1 µs).
-  EXPECT_NEAR(time_in(d.diverged_reason), d.t, 1e-6) << d.diverged_reason;
+  EXPECT_NEAR(time_in(d.outcome.diverged_reason), d.t, 1e-6) << d.outcome.diverged_reason;
 }
 
 // Full thrust from rest with a low speed limit. The speed follows V_T tanh(t/τ) (see
@@ -50,7 +51,8 @@ schedule:
   Data d = make_data(m);
   run(m, d);
   expect_diverged(d, "speed");
-  EXPECT_NE(d.diverged_reason.find("limit 0.2 m/s"), std::string::npos) << d.diverged_reason;
+  EXPECT_NE(d.outcome.diverged_reason.find("limit 0.2 m/s"), std::string::npos)
+      << d.outcome.diverged_reason;
   // F = 4 × 7 N and k = ½ρ c_fd A_f with the paper's numbers (§II, §V-C).
   const double f = 28, k = 0.5 * 1000 * 0.3 * std::numbers::pi * 0.125 * 0.125;
   const double tau = m.vehicle.mu(0, 0) / std::sqrt(f * k), v_t = std::sqrt(f / k);
@@ -113,7 +115,7 @@ schedule:
     SCOPED_TRACE(component);
     Data d = make_data(m);
     for (int k = 0; k < 100; ++k) step(m, d);
-    ASSERT_EQ(d.outcome, Outcome::kOk);
+    ASSERT_EQ(d.outcome.result, Result::kOk);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (component < 3) {
       d.v_B[component] = nan;
@@ -124,7 +126,8 @@ schedule:
     expect_diverged(d, "is not finite");
     EXPECT_EQ(d.step_count, 101);
     EXPECT_NEAR(d.t, 0.101, 1e-12);
-    EXPECT_NE(d.diverged_reason.find("t = 0.101000 s"), std::string::npos) << d.diverged_reason;
+    EXPECT_NE(d.outcome.diverged_reason.find("t = 0.101000 s"), std::string::npos)
+        << d.outcome.diverged_reason;
   }
 }
 
@@ -139,8 +142,8 @@ schedule:
 )");
   Data d = make_data(m);
   run(m, d);
-  EXPECT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
-  EXPECT_TRUE(d.diverged_reason.empty());
+  EXPECT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
+  EXPECT_TRUE(d.outcome.diverged_reason.empty());
   EXPECT_NEAR(d.t, 2.0, 1e-9);
 }
 

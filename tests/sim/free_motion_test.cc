@@ -91,7 +91,7 @@ output: {record_interval: 1}
     drift.linear = std::max(drift.linear, (i.linear - i0.linear).norm() / i0.linear.norm());
     drift.angular = std::max(drift.angular, (i.angular - i0.angular).norm() / i0.angular.norm());
   }
-  EXPECT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+  EXPECT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
   EXPECT_NEAR(d.t, 10.0, 1e-9);
   if (turned) *turned = d.q_WB.angularDistance(m.start.q_WB);
   return drift;
@@ -419,7 +419,7 @@ Errors compare_with_bullet(const model::Model& m, const std::vector<State>& ref,
   Errors e;
   for (size_t n = static_cast<size_t>(stride); n < ref.size(); n += static_cast<size_t>(stride)) {
     step(m, d);
-    EXPECT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+    EXPECT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
     const State& x = ref[n];
     e.position = std::max(e.position, (d.p_WB - x.segment<3>(0)).norm());
     e.orientation = std::max(e.orientation, d.q_WB.angularDistance(quat_of(x)));

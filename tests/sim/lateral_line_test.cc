@@ -259,8 +259,8 @@ TEST(LateralLine, MirroredPassesSwapLeftAndRight) {
   for (long k = 0; k < steps; ++k) {
     step(left, dl);
     step(right, dr);
-    ASSERT_EQ(dl.outcome, Outcome::kOk);
-    ASSERT_EQ(dr.outcome, Outcome::kOk);
+    ASSERT_EQ(dl.outcome.result, Result::kOk);
+    ASSERT_EQ(dr.outcome.result, Result::kOk);
     for (const auto& [a, b] : pairs) {
       const int la = sensor_index(left, a), lb = sensor_index(left, b);
       worst = std::max({worst, std::abs(dl.sensor_voltage[la] - dr.sensor_voltage[lb]),
@@ -278,7 +278,7 @@ TEST(LateralLine, MirroredPassesSwapLeftAndRight) {
   // the swap error), and the pass changes the signals.
   EXPECT_GT(largest_asymmetry, 1e-4);
   EXPECT_GT(largest_change, 1e-4);
-  EXPECT_FALSE(dl.first_contact.has_value());
+  EXPECT_FALSE(dl.outcome.first_contact.has_value());
   std::printf("mirrored passes: max swap difference %.3g V, left-right asymmetry %.3g V\n", worst,
               largest_asymmetry);
 }
@@ -305,8 +305,8 @@ schedule:
 
 TEST(LateralLine, FastAndPaperIntegratorsAgreeAlongAWall) {
   const model::Model fast = load(turning_run("fast")), paper = load(turning_run("paper"));
-  ASSERT_EQ(fast.sensors.integrator, model::SensorSettings::Integrator::kFast);
-  ASSERT_EQ(paper.sensors.integrator, model::SensorSettings::Integrator::kPaper);
+  ASSERT_EQ(fast.sensors.integrator, SensorIntegrator::kFast);
+  ASSERT_EQ(paper.sensors.integrator, SensorIntegrator::kPaper);
   Data df = make_data(fast), dp = make_data(paper);
   double worst = 0, min_gap = 1e9, span_lo = 1e9, span_hi = -1e9;
   const long steps = std::lround(fast.sim.duration / fast.sim.dt);
@@ -395,7 +395,7 @@ TEST(LateralLine, MeshSlabFeelsLikeTheWallInItsFacePlane) {
                       (ds.p_WB - dw.p_WB).norm()});
     largest_change = std::max(largest_change, (dw.sensor_speed - v0).cwiseAbs().maxCoeff());
   }
-  EXPECT_FALSE(ds.first_contact.has_value());
+  EXPECT_FALSE(ds.outcome.first_contact.has_value());
   // The same plane up to rounding of the rotation: 1e-12 m/s.
   EXPECT_LT(worst, 1e-12);
   EXPECT_NEAR((ds.sensor_voltage - dw.sensor_voltage).cwiseAbs().maxCoeff(), 0, 1e-12);

@@ -48,7 +48,7 @@ schedule:
 )");
   Data d = make_data(m);
   run(m, d);
-  ASSERT_EQ(d.outcome, Outcome::kOk) << d.diverged_reason;
+  ASSERT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
   ASSERT_NEAR(d.t, 20.0, 1e-9);
 
   const double v_terminal = std::sqrt(2 * kForwardThrust / (kRho * kCForward * kAreaForward));

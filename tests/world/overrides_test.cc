@@ -50,7 +50,7 @@ TEST(Overrides, CreateMissingMapsAndTheLastOneWins) {
   const model::Model m = load_world(kWorld, {{"sensors.integrator", "paper"},
                                              {"water.temperature_c", "15"},
                                              {"water.temperature_c", "12"}});
-  EXPECT_EQ(m.sensors.integrator, model::SensorSettings::Integrator::kPaper);
+  EXPECT_EQ(m.sensors.integrator, SensorIntegrator::kPaper);
   EXPECT_DOUBLE_EQ(m.water.temperature, 273.15 + 12);
 }
 

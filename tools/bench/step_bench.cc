@@ -58,8 +58,8 @@ BENCHMARK(BM_Step);
 // 5 puts 4 obstacles in range, each adding a mirror image per sensor).
 void BM_SensorStage(benchmark::State& state) {
   Model m = ten_obstacle_model();
-  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
-                                        : snookie::model::SensorSettings::Integrator::kFast;
+  m.sensors.integrator =
+      state.range(0) ? snookie::SensorIntegrator::kPaper : snookie::SensorIntegrator::kFast;
   m.sensors.obstacle_range = static_cast<double>(state.range(1));
   snookie::sim::Data d = snookie::sim::make_data(m);
   for (auto _ : state) {
@@ -96,7 +96,7 @@ void run_whole(benchmark::State& state, const Model& m) {
     snookie::sim::Data d = snookie::sim::make_data(m);
     snookie::sim::run(m, d);
     benchmark::DoNotOptimize(d.p_WB);
-    benchmark::DoNotOptimize(d.min_clearance);
+    benchmark::DoNotOptimize(d.outcome.min_clearance);
   }
   state.counters["real_time_factor"] = benchmark::Counter(
       m.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -105,8 +105,8 @@ void run_whole(benchmark::State& state, const Model& m) {
 // A 60 s open-loop run among the 10 obstacles; real_time_factor = simulated / wall seconds.
 void BM_Run60s(benchmark::State& state) {
   Model m = ten_obstacle_model();
-  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
-                                        : snookie::model::SensorSettings::Integrator::kFast;
+  m.sensors.integrator =
+      state.range(0) ? snookie::SensorIntegrator::kPaper : snookie::SensorIntegrator::kFast;
   m.sim.record_interval = 0.01;
   m.sim.duration = 60;
   run_whole(state, m);
@@ -117,8 +117,8 @@ BENCHMARK(BM_Run60s)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillise
 // paper (1) sensor integration; real_time_factor = simulated / wall seconds.
 void BM_Fig9ClosedLoop(benchmark::State& state) {
   Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/fig9_wall45.yaml");
-  m.sensors.integrator = state.range(0) ? snookie::model::SensorSettings::Integrator::kPaper
-                                        : snookie::model::SensorSettings::Integrator::kFast;
+  m.sensors.integrator =
+      state.range(0) ? snookie::SensorIntegrator::kPaper : snookie::SensorIntegrator::kFast;
   run_whole(state, m);
 }
 BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);

@@ -23,6 +23,10 @@
 namespace snookie::cli {
 namespace {
 
+SensorIntegrator integrator(const FigureOptions& o) {
+  return o.paper_integrator ? SensorIntegrator::kPaper : SensorIntegrator::kFast;
+}
+
 // A sensor on the sphere's equator (polar 90° from the direction of motion), its preferred
 // direction along the meridian, backwards. Azimuth 0 faces the cylinder (+y).
 RigSensor equator_sensor(const std::string& name, double azimuth_deg, const Thermistor& p) {
@@ -58,7 +62,7 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   rig.speed = 0.1;
   rig.cylinder_offset =
       cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
-  rig.paper_integrator = o.paper_integrator;
+  rig.integrator = integrator(o);
   Thermistor p;
   p.R0 = 1790;
   p.current = 0.018;
@@ -74,7 +78,7 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
                         {"sensor_gap_m", 0.015},
                         {"R0_ohm", 1790},
                         {"current_a", 0.018},
-                        {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                        {"integrator", integrator_name(integrator(o))}}},
                       {"sensor", summary_json(s)}};
   io::write_text(dir / "fig7.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
@@ -103,7 +107,7 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
     rig.cylinder_radius = 0.045;
     rig.cylinder_offset =
         cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
-    rig.paper_integrator = o.paper_integrator;
+    rig.integrator = integrator(o);
     rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
     traces.push_back(run_drag_rig(rig));
     const TraceSummary l = summarize(traces.back().time, traces.back().voltage[0]);
@@ -125,7 +129,7 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
                        {{"sphere_radius_m", 0.125},
                         {"speed_m_s", 0.1},
                         {"cylinder_diameter_m", 0.09},
-                        {"integrator", o.paper_integrator ? "paper" : "fast"}}},
+                        {"integrator", integrator_name(integrator(o))}}},
                       {"gaps", per_gap}};
   io::write_text(dir / "fig8.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
@@ -145,7 +149,7 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
 // Fig. 9: the closed-loop avoidance run; the run folder plus the figure's numbers.
 int fig9(const FigureOptions& o, const std::filesystem::path& dir) {
   SimulationOptions options;
-  if (o.paper_integrator) options.sensor_integrator = SensorIntegrator::kPaper;
+  options.sensor_integrator = integrator(o);
   std::optional<Simulation> simulation = simulation_or_report(o.world, o.set, options);
   if (!simulation) return kUsageError;
   Simulation& s = *simulation;

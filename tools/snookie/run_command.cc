@@ -23,7 +23,8 @@ void add_run_options(CLI::App& app, RunOptions& o) {
   app.add_option("world", o.world, "World file (YAML)")->required();
   app.add_option("-o,--out", o.out_dir, "Run folder to write (default: out/<world name>)");
   app.add_option("--sensor-integrator", o.sensor_integrator,
-                 "Thermistor integrator: fast, or paper (0.01 ms Euler steps); overrides the world")
+                 "Thermistor integrator: fast, or paper (0.01 ms Euler steps); the same as "
+                 "--set sensors.integrator=...")
       ->check(CLI::IsMember({"fast", "paper"}));
   add_overrides_option(app, o.set);
 #ifdef SNOOKIE_HAVE_RENDER
@@ -35,12 +36,10 @@ void add_run_options(CLI::App& app, RunOptions& o) {
 // A client of the public API: the Simulation runs, the tool logs and writes the run folder.
 int run_command(const RunOptions& o) {
   namespace fs = std::filesystem;
-  SimulationOptions options;
-  if (!o.sensor_integrator.empty()) {
-    options.sensor_integrator =
-        o.sensor_integrator == "paper" ? SensorIntegrator::kPaper : SensorIntegrator::kFast;
-  }
-  std::optional<Simulation> simulation = simulation_or_report(o.world, o.set, options);
+  // --sensor-integrator X is --set sensors.integrator=X, given last.
+  std::vector<std::string> set = o.set;
+  if (!o.sensor_integrator.empty()) set.push_back("sensors.integrator=" + o.sensor_integrator);
+  std::optional<Simulation> simulation = simulation_or_report(o.world, set, {});
   if (!simulation) return kUsageError;
   Simulation& s = *simulation;
   const fs::path out =
