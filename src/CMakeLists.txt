@@ -40,15 +40,19 @@ add_library(snookie_core STATIC
   physics/bullet_world.cc
   sensors/thermistor.cc
   sensors/thermistor_bank.cc
-  sim/controller.cc
+  sim/clearance.cc
+  sim/control.cc
   sim/data.cc
   sim/divergence.cc
   sim/drag_rig.cc
-  sim/dynamics.cc
   sim/integrate.cc
-  sim/lateral_line.cc
+  sim/imu.cc
+  sim/nearby_obstacles.cc
   sim/record.cc
+  sim/sensor_flow.cc
+  sim/sensors.cc
   sim/step.cc
+  sim/wrench.cc
   world/overrides.cc
   world/vehicle_file.cc
   world/world_file.cc

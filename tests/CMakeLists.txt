@@ -40,11 +40,13 @@ add_executable(snookie_tests
   sensors/thermistor_test.cc
   sim/autopilot_loop_test.cc
   sim/collision_test.cc
-  sim/controller_test.cc
+  sim/clearance_test.cc
+  sim/control_test.cc
   sim/divergence_test.cc
   sim/drag_rig_test.cc
   sim/free_motion_test.cc
-  sim/lateral_line_test.cc
+  sim/imu_test.cc
+  sim/sensor_flow_test.cc
   sim/step_test.cc
   tools/cli_test.cc
   world/malformed_test.cc

@@ -79,11 +79,13 @@ struct Data {
   Eigen::VectorXd sensor_resistance;   // [Ω]
   Eigen::VectorXd sensor_voltage;      // U = R·I [V]
 
+  // Stage 3, the IMU, keeps the controller's clock.
+  long next_control_step = 0;  // step at which the controller runs next
+  double tick = 0;             // this step's tick interval [s]; 0 when the controller does not run
+  control::ImuReading imu;     // the last reading, taken at the last tick
   // Stage 4: controller.
   control::SetPoints set_points;  // in force now
   size_t next_change = 0;         // first Mission::changes entry not yet applied
-  long next_control_step = 0;     // step at which the controller runs next
-  control::ImuReading imu;        // the last reading the controller saw
   control::AutopilotState autopilot;
   math::Vec6 desired_wrench = math::Vec6::Zero();  // autopilot output, body axes [N, N m]
   control::Rng rng{0};                             // sensor noise

@@ -14,14 +14,18 @@ void compute_sensor_flow(const model::Model& m, Data& d);
 void update_sensors(const model::Model& m, Data& d);
 // Thermistors at their steady state for the current flow (start of a run).
 void settle_sensors(const model::Model& m, Data& d);
+// 3: the IMU, read at the controller's ticks; sets d.tick (0 between ticks).
+void read_imu(const model::Model& m, Data& d);
 
-// 4: thruster forces for this step: an external controller or the autopilot at its rate, or the
-// open-loop schedule.
+// 4: thruster forces for this step: an external controller or the autopilot at its ticks, or
+// the open-loop schedule.
 void control(const model::Model& m, Data& d);
 // 5: thrust + drag (eqs 15-16) + restoring wrench, then ν̇ from Kirchhoff's equations (12-14).
 void compute_wrench(const model::Model& m, Data& d);
 // 6: Bullet advances the hull by one step with ν̇; contacts give the collision outcome.
 void integrate(const model::Model& m, Data& d);
+// At the controller's ticks: the hull's least clearance from the obstacles, an outcome metric.
+void measure_clearance(const model::Model& m, Data& d);
 // Ends the run as diverged when the state is non-finite or beyond the model's limits.
 void check_divergence(const model::Model& m, Data& d);
 // 7: appends a trajectory sample when the record interval has elapsed.

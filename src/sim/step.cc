@@ -10,6 +10,8 @@ void step(const model::Model& m, Data& d) {
   find_nearby_obstacles(m, d);  // 1. tangent planes of the obstacles near the nose
   compute_sensor_flow(m, d);    // 2. dipole + mirror images (6); v_s along each sensor (7)
   update_sensors(m, d);         // 3. thermistors (1)-(4) over the step; U = R·I (5)
+  read_imu(m, d);               //    the IMU, at the controller's ticks
+  measure_clearance(m, d);      //    the hull's clearance at those ticks (an outcome metric)
   control(m, d);                // 4. thruster forces: autopilot, external controller or schedule
   compute_wrench(m, d);         // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
   integrate(m, d);              // 6. Bullet advances the hull; contacts give the outcome

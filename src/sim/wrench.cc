@@ -1,3 +1,4 @@
+// Stage 5: the wrench on the hull (thrust, drag, restoring) and the accelerations it gives.
 #include "hydro/drag.h"
 #include "hydro/kirchhoff.h"
 #include "hydro/restoring.h"

@@ -1,33 +1,10 @@
-// Stages 1-3: obstacles near the nose, the flow at the sensors, the thermistors.
+// Stage 2: the flow velocity along each sensor (eqs 6-7).
 #include <algorithm>
 #include <limits>
 
-#include "geometry/nearest_surface.h"
-#include "sensors/thermistor.h"
 #include "sim/stages.h"
 
 namespace snookie::sim {
-
-void find_nearby_obstacles(const model::Model& m, Data& d) {
-  const model::Vehicle& v = m.vehicle;
-  d.p_WN = d.p_WB + d.q_WB * v.r_GN;
-  d.v_WN = d.q_WB * (d.v_B + d.w_B.cross(v.r_GN));  // N moves with G plus Ω × r_GN
-  d.nearby.clear();
-  if (d.surface_hint.size() != m.obstacles.size()) d.surface_hint.assign(m.obstacles.size(), -1);
-  const double reach = v.params.radius + m.sensors.obstacle_range;
-  const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
-    if (cull) {  // skip what its bounding sphere puts out of reach
-      const geometry::BoundingSphere& b = m.obstacle_bounds[i];
-      if ((d.p_WN - b.center).squaredNorm() > (reach + b.radius) * (reach + b.radius)) continue;
-    }
-    const geometry::SurfacePoint s =
-        geometry::nearest_surface(m.obstacles[i].shape, d.p_WN, d.surface_hint[i]);
-    if (s.distance > reach) continue;
-    // The obstacle becomes its tangent plane at the point nearest N (§IV, generalised).
-    d.nearby.push_back({static_cast<int>(i), s.point, s.normal});
-  }
-}
 
 void compute_sensor_flow(const model::Model& m, Data& d) {
   const model::Vehicle& v = m.vehicle;
@@ -68,30 +45,6 @@ void compute_sensor_flow(const model::Model& m, Data& d) {
     }
     d.sensor_speed.segment(start, count) = speed.head(count).matrix();
     d.sensor_plane_distance.segment(start, count) = nearest.head(count).matrix();
-  }
-}
-
-void update_sensors(const model::Model& m, Data& d) {
-  const sensors::ThermistorBank& bank = m.vehicle.thermistors;
-  // eqs (1)-(4) for all sensors at once; eq (1) takes |v_s|, which the bank applies.
-  sensors::step_bank(bank, m.sensors.integrator, d.sensor_speed, m.water.temperature, m.sim.dt,
-                     d.sensor_temperature, d.sensor_resistance);
-  d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5): U = R·I
-}
-
-void settle_sensors(const model::Model& m, Data& d) {
-  find_nearby_obstacles(m, d);
-  compute_sensor_flow(m, d);
-  const auto n = d.sensor_speed.size();
-  d.sensor_temperature.resize(n);
-  d.sensor_resistance.resize(n);
-  d.sensor_voltage.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
-    d.sensor_temperature[i] =
-        sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
-    d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);
-    d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
   }
 }
 

@@ -1,3 +1,5 @@
+// Stage 4: the controller: the autopilot with wall avoidance (§VI), an external controller, or
+// the open-loop schedule.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -5,7 +7,6 @@
 
 #include "control/mixer.h"
 #include "control/open_loop.h"
-#include "geometry/nearest_surface.h"
 #include "hydro/drag.h"
 #include "math/arrays.h"
 #include "sim/stages.h"
@@ -13,45 +14,6 @@
 namespace snookie::sim {
 
 namespace {
-
-// Hull clearance: the least signed distance from the capsule's axis to each obstacle's surface
-// less the radius (geometry::nearest_surface_to_segment: exact while the axis is outside),
-// lowered from `bound` [m] (the run's minimum so far); returns min(bound, clearance).
-//
-// Two lower bounds skip obstacles that cannot lower the minimum, so that the result is the same
-// as querying every obstacle. An obstacle inside a bounding sphere (c, ρ) is nowhere nearer to
-// a point p than |p - c| - ρ (for p inside the obstacle too: the signed distance is then
-// -depth >= |p - c| - ρ). And the signed distance changes no faster than the point moves, so
-// an obstacle is no nearer to the axis than at its last query less the farthest any axis point
-// has moved since. One whose bound is farther than radius + bound is not queried. The slack
-// keeps rounding in the bounds from skipping an obstacle at exactly the minimum.
-double hull_clearance(const model::Model& m, Data& d, double bound) {
-  constexpr double kSlack = 1e-6;  // [m]
-  const model::Vehicle& v = m.vehicle;
-  const double half = 0.5 * v.params.length - v.params.radius;
-  const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
-  const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
-  if (d.axis_distance.size() != m.obstacles.size()) d.axis_distance.assign(m.obstacles.size(), {});
-  double best = bound;
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
-    Data::AxisDistance& last = d.axis_distance[i];
-    const double moved = (centre - last.centre).norm() + half * (axis - last.axis).norm();
-    if (last.distance - moved - v.params.radius > best + kSlack) continue;
-    if (cull) {
-      const geometry::BoundingSphere& b = m.obstacle_bounds[i];  // infinite for a wall
-      const double s = std::clamp((b.center - centre).dot(axis), -half, half);
-      const double lower = (centre + s * axis - b.center).norm() - b.radius - v.params.radius;
-      if (lower > best + kSlack) continue;
-    }
-    const geometry::SegmentDistance a = geometry::nearest_surface_to_segment(
-        m.obstacles[i].shape, centre - half * axis, centre + half * axis, last.hint);
-    // Exact unless the axis is inside an obstacle (where a mesh's is sampled): then no bound.
-    last.distance = a.distance > 0 ? a.distance : -std::numeric_limits<double>::infinity();
-    last.centre = centre, last.axis = axis;
-    best = std::min(best, a.distance - v.params.radius);
-  }
-  return best;
-}
 
 void record_event(Data& d, Phase phase) {
   AvoidanceEvent e;
@@ -131,32 +93,19 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
   return false;
 }
 
-// Whether the controller runs in this step; if so, schedules its next tick and returns the
-// interval it really runs at (1/rate rounded to whole steps) [s] in `tick`.
-bool controller_due(const model::Model& m, Data& d, double& tick) {
-  if (d.step_count < d.next_control_step) return false;
-  const long steps_per_tick = std::max(1L, std::lround(1.0 / (m.mission.control_rate * m.sim.dt)));
-  d.next_control_step += steps_per_tick;
-  tick = static_cast<double>(steps_per_tick) * m.sim.dt;
-  return true;
-}
-
 // A controller from outside the library, at the same rate; its commands are held between ticks.
 void external_tick(const model::Model& m, Data& d) {
-  double tick = 0;
-  if (!controller_due(m, d, tick)) return;
+  if (d.tick == 0) return;
   if (d.commands.size() != d.thrust.size()) d.commands = Eigen::VectorXd::Zero(d.thrust.size());
-  d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
   d.external_controller(d.t, d.imu, d.sensor_voltage, d.commands);
   control::commands_to_forces(m.mixer, d.commands, d.thrust);
-  if (!m.obstacles.empty()) d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
 }
 
 // The autopilot at its own rate; the thrust is held between its ticks.
 void autopilot_tick(const model::Model& m, Data& d) {
   // The depth and speed differences are divided by the real tick interval.
-  double tick = 0;
-  if (!controller_due(m, d, tick)) return;
+  const double tick = d.tick;
+  if (tick == 0) return;
   const auto& changes = m.mission.changes;
   while (d.next_change < changes.size() && changes[d.next_change].t <= d.t + 0.5 * m.sim.dt) {
     const model::SetPointChange& c = changes[d.next_change++];
@@ -165,7 +114,6 @@ void autopilot_tick(const model::Model& m, Data& d) {
     if (c.bearing) d.set_points.bearing = *c.bearing;
     if (c.pitch) d.set_points.pitch = *c.pitch;
   }
-  d.imu = control::read_imu(d.p_WB, d.q_WB, d.w_B, m.mission.imu_noise, d.rng);
   const hydro::DragParams& drag = m.vehicle.drag;
   const double feedforward = 0.5 * m.water.density * drag.c_forward * drag.area_forward;
   const bool full_reverse = m.mission.avoidance.enabled && avoid_walls(m, d, tick);
@@ -175,7 +123,6 @@ void autopilot_tick(const model::Model& m, Data& d) {
   // gives surge what is left.
   if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
-  if (!m.obstacles.empty()) d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
 }
 
 }  // namespace
@@ -183,10 +130,6 @@ void autopilot_tick(const model::Model& m, Data& d) {
 void control(const model::Model& m, Data& d) {
   if (d.external_controller) return external_tick(m, d);
   if (m.mission.enabled) return autopilot_tick(m, d);
-  // An open-loop run has no controller; its clearance is measured at the controller's rate too.
-  double tick = 0;
-  if (!m.obstacles.empty() && controller_due(m, d, tick))
-    d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
   const control::SchedulePiece* piece = control::piece_at(m.schedule, d.t);
   if (piece == nullptr) {
     d.thrust.setZero();

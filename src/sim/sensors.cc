@@ -1,0 +1,33 @@
+// Stage 3: the thermistors over the step (eqs 1-5), and their steady state at the start.
+#include <cmath>
+
+#include "sensors/thermistor.h"
+#include "sim/stages.h"
+
+namespace snookie::sim {
+
+void update_sensors(const model::Model& m, Data& d) {
+  const sensors::ThermistorBank& bank = m.vehicle.thermistors;
+  // eqs (1)-(4) for all sensors at once; eq (1) takes |v_s|, which the bank applies.
+  sensors::step_bank(bank, m.sensors.integrator, d.sensor_speed, m.water.temperature, m.sim.dt,
+                     d.sensor_temperature, d.sensor_resistance);
+  d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5): U = R·I
+}
+
+void settle_sensors(const model::Model& m, Data& d) {
+  find_nearby_obstacles(m, d);
+  compute_sensor_flow(m, d);
+  const auto n = d.sensor_speed.size();
+  d.sensor_temperature.resize(n);
+  d.sensor_resistance.resize(n);
+  d.sensor_voltage.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
+    d.sensor_temperature[i] =
+        sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
+    d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);
+    d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
+  }
+}
+
+}  // namespace snookie::sim
