@@ -7,6 +7,7 @@ option(SNOOKIE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SNOOKIE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SNOOKIE_WERROR "Treat warnings as errors" OFF)
 option(SNOOKIE_BUILD_FUZZ "Build the libFuzzer targets (clang only; see docs/fuzzing.md)" OFF)
+option(SNOOKIE_SHARED "Build libsnookie as a shared library (else static)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,8 +53,16 @@ find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 
+# Installed programs find libsnookie in the prefix's library folder, wherever the prefix is.
+include(GNUInstallDirs)
+file(RELATIVE_PATH _bin_to_lib "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_bin_to_lib}")
+
 add_subdirectory(src)
-add_subdirectory(src/api)
+# Code that only tests, benchmarks, fuzzing and tools/make-assets use: the reference queries,
+# shape makers and mesh writers (snookie_testing).
+add_subdirectory(tests/support)
 if(SNOOKIE_BUILD_RENDER)
   add_subdirectory(render)
 endif()

@@ -8,9 +8,8 @@ set(SNOOKIE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/snookie")
 set(SNOOKIE_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/snookie")
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/snookie" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-# The API library is static, so its implementation library goes with it.
-set_target_properties(snookie_core PROPERTIES EXPORT_NAME core)
-install(TARGETS snookie_api snookie_core EXPORT snookieTargets
+install(TARGETS snookie_lib EXPORT snookieTargets
+        LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
         ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS snookie RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # Started by the library to read mesh files (src/mesh/import_child.h); found from a program in
@@ -22,14 +21,12 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION "${SNOOKIE_INSTALL
 
 install(EXPORT snookieTargets NAMESPACE snookie:: DESTINATION "${SNOOKIE_INSTALL_CMAKEDIR}")
 
-# Consumers link the private dependencies of the static libraries: the package re-finds them.
-# assimp only once the core links it (mesh obstacles).
-get_target_property(_snookie_core_libs snookie_core LINK_LIBRARIES)
-set(SNOOKIE_NEEDS_ASSIMP OFF)
-set(SNOOKIE_PC_REQUIRES "bullet-float64 yaml-cpp fmt")
-if("assimp::assimp" IN_LIST _snookie_core_libs OR "assimp" IN_LIST _snookie_core_libs)
-  set(SNOOKIE_NEEDS_ASSIMP ON)
-  string(APPEND SNOOKIE_PC_REQUIRES " assimp")
+# A shared libsnookie keeps its dependencies to itself; a static one hands them to its
+# consumers, and then the package finds them again (and snookie.pc requires them).
+if(SNOOKIE_SHARED)
+  set(SNOOKIE_PC_REQUIRES "")
+else()
+  set(SNOOKIE_PC_REQUIRES "bullet-float64 yaml-cpp fmt assimp nettle")
 endif()
 
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/snookieConfig.cmake.in"

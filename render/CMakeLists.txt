@@ -24,7 +24,7 @@ add_library(snookie_render STATIC
 target_include_directories(snookie_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(snookie_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(snookie_render PRIVATE SNOOKIE_FONT_FILE="${SNOOKIE_FONT_FILE}")
-target_link_libraries(snookie_render PUBLIC snookie_core PRIVATE PNG::PNG)
+target_link_libraries(snookie_render PUBLIC snookie_lib PRIVATE PNG::PNG)
 
 if(SNOOKIE_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -31,7 +31,6 @@ add_executable(snookie_tests
   mesh/mesh_query_test.cc
   mesh/ray_winding_test.cc
   mesh/segment_distance_test.cc
-  mesh/shapes_test.cc
   mesh/triangle_mesh_test.cc
   model/hull_clearance_test.cc
   model/vehicle_test.cc
@@ -53,9 +52,9 @@ add_executable(snookie_tests
   world/overrides_test.cc
   world/world_file_test.cc
   world/world_writer_test.cc
-  support/svd.cc
+  support/shapes_test.cc
 )
-target_link_libraries(snookie_tests PRIVATE snookie_api snookie_core GTest::gtest_main)
+target_link_libraries(snookie_tests PRIVATE snookie_testing GTest::gtest_main)
 # Nearly every test parses GoogleTest and Eigen; parsing them once saves minutes of CI.
 target_precompile_headers(snookie_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <Eigen/Geometry>)
 if(SNOOKIE_BUILD_RENDER)
@@ -74,6 +73,13 @@ endif()
 target_compile_definitions(snookie_tests PRIVATE
   SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds"
   SNOOKIE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SNOOKIE_CLI="$<TARGET_FILE:snookie>")
-add_dependencies(snookie_tests snookie)
+  SNOOKIE_CLI="$<TARGET_FILE:snookie>"
+  SNOOKIE_VERSION_STRING="${PROJECT_VERSION}")
+add_dependencies(snookie_tests snookie snookie_mesh_import)
 gtest_discover_tests(snookie_tests DISCOVERY_TIMEOUT 60)
+
+# The layer check (tools/check-layers.py) on the tree, and on a copy with planted violations.
+add_test(NAME CheckLayers.TheTreeKeepsItsLayers
+         COMMAND python3 "${PROJECT_SOURCE_DIR}/tools/check-layers.py" "${PROJECT_SOURCE_DIR}")
+add_test(NAME CheckLayers.FailsOnEachPlantedInclude
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh")

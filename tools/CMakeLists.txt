@@ -6,7 +6,8 @@ add_executable(snookie
   snookie/sensor_command.cc
   snookie/figure_command.cc
 )
-target_link_libraries(snookie PRIVATE snookie_api snookie_core CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(snookie PRIVATE snookie_lib CLI11::CLI11 spdlog::spdlog)
+add_dependencies(snookie snookie_mesh_import)  # reads meshes with it
 if(SNOOKIE_BUILD_RENDER)
   target_sources(snookie PRIVATE snookie/render_command.cc)
   target_link_libraries(snookie PRIVATE snookie_render)
@@ -17,13 +18,13 @@ target_compile_definitions(snookie PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_
 
 # Writes the meshes in assets/ (`make_assets assets` from the source folder).
 add_executable(make_assets make-assets/make_assets.cc)
-target_link_libraries(make_assets PRIVATE snookie_core)
+target_link_libraries(make_assets PRIVATE snookie_testing)
 add_dependencies(make_assets snookie_mesh_import)  # it reads back what it wrote
 
 if(SNOOKIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(snookie_bench bench/step_bench.cc)
-  target_link_libraries(snookie_bench PRIVATE snookie_core benchmark::benchmark)
+  target_link_libraries(snookie_bench PRIVATE snookie_lib benchmark::benchmark)
   target_compile_definitions(snookie_bench PRIVATE
     SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   if(SNOOKIE_BUILD_RENDER)
@@ -33,7 +34,7 @@ if(SNOOKIE_BUILD_BENCH)
       SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   endif()
   add_executable(snookie_mesh_bench bench/mesh_bench.cc)
-  target_link_libraries(snookie_mesh_bench PRIVATE snookie_core benchmark::benchmark)
+  target_link_libraries(snookie_mesh_bench PRIVATE snookie_testing benchmark::benchmark)
   # Both load meshes, which starts snookie-mesh-import.
   add_dependencies(snookie_bench snookie_mesh_import)
   add_dependencies(snookie_mesh_bench snookie_mesh_import)

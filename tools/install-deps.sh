@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev          # linear algebra
   libyaml-cpp-dev        # world and vehicle files
   nlohmann-json3-dev     # summary.json
+  nettle-dev             # SHA-256 of the resolved world in summary.json
+  clang-format           # the formatting check of .ci/run
   libcli11-dev           # command line
   libspdlog-dev libfmt-dev  # logging and formatting
   libgtest-dev libgmock-dev # tests

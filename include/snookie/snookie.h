@@ -14,4 +14,5 @@
 #include "snookie/sensor.h"
 #include "snookie/simulation.h"
 #include "snookie/types.h"
+#include "snookie/version.h"
 #include "snookie/world.h"

@@ -270,9 +270,10 @@ void Simulation::write_run_folder(const std::string& folder, double wall_seconds
   const std::filesystem::path dir(folder);
   std::filesystem::create_directories(dir);
   io::write_trajectory_csv(dir / "trajectory.csv", s.model, s.data);
-  io::write_text(dir / "world.resolved.yaml", world::resolved_world_yaml(s.model));
+  const std::string resolved = world::resolved_world_yaml(s.model);
+  io::write_text(dir / "world.resolved.yaml", resolved);
   io::write_text(dir / "summary.json",
-                 io::run_summary(s.model, s.data, wall_seconds).dump(2) + "\n");
+                 io::run_summary(s.model, s.data, wall_seconds, resolved).dump(2) + "\n");
 }
 
 const model::Model& Access::model(const Simulation& s) { return s.impl_->model; }

@@ -82,7 +82,10 @@ std::string yaml_number(double x) {
   return buf;
 }
 std::string yaml_vec(const Vec3& v) {
-  return "[" + yaml_number(v[0]) + ", " + yaml_number(v[1]) + ", " + yaml_number(v[2]) + "]";
+  // Appended piecewise: gcc 12 at -O3 warns falsely on "literal" + std::string (GCC PR 105329).
+  std::string s = "[";
+  ((((s += yaml_number(v[0])) += ", ") += yaml_number(v[1])) += ", ") += yaml_number(v[2]);
+  return s += "]";
 }
 std::string yaml_string(const std::string& s) {
   std::string q = "\"";

@@ -6,6 +6,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/digest.h"
+#include "snookie/version.h"
+
 namespace snookie::io {
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
@@ -51,7 +54,8 @@ void write_trajectory_csv(const std::filesystem::path& file, const model::Model&
   write_text(file, s);
 }
 
-nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wall_seconds) {
+nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wall_seconds,
+                           const std::string& resolved_world) {
   using nlohmann::json;
   auto vec = [](const math::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
   auto arr = [](const snookie::Vec3& v) { return json::array({v[0], v[1], v[2]}); };
@@ -100,6 +104,8 @@ nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wal
       std::isfinite(d.outcome.min_clearance) ? json(d.outcome.min_clearance) : json(nullptr);
   j["wall_clock_s"] = wall_seconds;
   j["real_time_factor"] = wall_seconds > 0 ? d.t / wall_seconds : 0.0;
+  j["snookie"] = {{"version", version()}, {"revision", revision()}};
+  j["world_sha256"] = sha256_hex(resolved_world);
   return j;
 }
 

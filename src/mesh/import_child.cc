@@ -1,5 +1,6 @@
 #include "mesh/import_child.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -174,7 +175,7 @@ class Child {
 
 // The pipe's two ends, close-on-exec, its write end above the standard three descriptors so
 // that a spawn's dup2 onto the child's standard output always makes a copy.
-std::array<int, 2> open_pipe(const std::string& file) {
+std::array<int, 2> open_pipe_impl(const std::string& file) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) {
     fail(file, fmt::format("cannot start the mesh importer: pipe: {}", std::strerror(errno)));
@@ -197,7 +198,7 @@ std::array<int, 2> open_pipe(const std::string& file) {
   return {fds[0], fds[1]};
 }
 
-// Reads the mesh the child `pid` streams into `read_fd` (see import_in_child).
+// Reads the mesh the child `pid` streams into `read_fd`.
 TriangleMesh receive(const std::string& file, const MeshLimits& limits, pid_t pid, int read_fd) {
   Child child(pid, read_fd);
 
@@ -331,28 +332,51 @@ std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* co
   return r;
 }
 
+std::vector<std::string> mesh_importer_candidates() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> candidates;
+  auto add = [&](const fs::path& dir) {
+    candidates.push_back((dir / kImporterName).lexically_normal().string());
+    candidates.push_back(
+        (dir / ".." / "libexec" / "snookie" / kImporterName).lexically_normal().string());
+  };
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) add(self.parent_path());
+  // The library's own folder: an installed libsnookie.so finds the helper of its own install,
+  // whatever program uses it and wherever the prefix was moved.
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<const void*>(&mesh_importer_candidates), &info) != 0 &&
+      info.dli_fname != nullptr) {
+    const fs::path library = fs::weakly_canonical(info.dli_fname, ec);
+    if (!ec && library != self) {
+      candidates.push_back((library.parent_path() / ".." / "libexec" / "snookie" / kImporterName)
+                               .lexically_normal()
+                               .string());
+    }
+  }
+  candidates.emplace_back(kMeshImporterBuilt);
+  candidates.emplace_back(kMeshImporterInstalled);
+  return candidates;
+}
+
 const std::string& mesh_importer_program() {
   static const std::string program = [] {
     if (const char* chosen = std::getenv("SNOOKIE_MESH_IMPORTER"); chosen && *chosen)
       return std::string(chosen);
-    namespace fs = std::filesystem;
-    std::vector<std::string> candidates;
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-      candidates.push_back((self.parent_path() / kImporterName).string());
-      candidates.push_back((self.parent_path() / ".." / "libexec" / "snookie" / kImporterName)
-                               .lexically_normal()
-                               .string());
-    }
-    candidates.emplace_back(kMeshImporterBuilt);
-    candidates.emplace_back(kMeshImporterInstalled);
-    for (const std::string& c : candidates) {
+    for (const std::string& c : mesh_importer_candidates()) {
       if (is_executable_file(c)) return c;
     }
     return std::string();
   }();
   return program;
+}
+
+std::string missing_importer_message() {
+  std::string where;
+  for (const std::string& c : mesh_importer_candidates()) where += (where.empty() ? "" : ", ") + c;
+  return "cannot read the mesh: the mesh importer snookie-mesh-import was not found (looked for " +
+         where + "); expected it installed beside snookie, or named by SNOOKIE_MESH_IMPORTER";
 }
 
 MeshStreamWriter::MeshStreamWriter(int fd) : fd_(fd) {
@@ -392,27 +416,16 @@ void MeshStreamWriter::send(char tag, std::uint64_t count, const void* data, std
   if (!write_record(fd_, tag, count, data, size)) ::_exit(3);
 }
 
-TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
-                             const std::function<void(MeshStreamWriter&)>& import) {
-  const auto fds = open_pipe(file);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const int err = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    fail(file, fmt::format("cannot start the mesh importer: fork: {}", std::strerror(err)));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    serve_import(fds[1], limits, import);
-  }
-  ::close(fds[1]);
-  return receive(file, limits, pid, fds[0]);
+std::array<int, 2> open_import_pipe(const std::string& file) { return open_pipe_impl(file); }
+
+TriangleMesh receive_import(const std::string& file, const MeshLimits& limits, int pid,
+                            int read_fd) {
+  return receive(file, limits, static_cast<pid_t>(pid), read_fd);
 }
 
 TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits,
                                const std::string& program, const std::vector<std::string>& args) {
-  const auto fds = open_pipe(file);
+  const auto fds = open_import_pipe(file);
   int err = 0;
   const pid_t pid = spawn_importer(program, args, fds[1], err);
   ::close(fds[1]);

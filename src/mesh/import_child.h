@@ -10,8 +10,9 @@
 // moment stays held in the child for ever. The C++ library's locale lock is one that assimp's
 // streams take whenever the program has set a global locale: loads from a program whose other
 // threads were busy with streams hung until their deadline (the test
-// MeshLoader.LoadsWhileOtherThreadsUseTheGlobalLocale). Only when no snookie-mesh-import can be
-// found is the import run in a bare fork, which is safe in a program of one thread.
+// MeshLoader.LoadsWhileOtherThreadsUseTheGlobalLocale). A program that cannot find
+// snookie-mesh-import cannot load mesh files (other than binary STL, read here): the error says
+// where it was looked for.
 #pragma once
 
 #include <array>
@@ -53,17 +54,20 @@ class MeshStreamWriter {
   std::vector<std::int32_t> tris_;
 };
 
-// The file's vertices (in file coordinates, not placed) and triangles as `import` streams them
-// in a child process; `import` throws ImportError (or any std::exception) when it cannot read
-// the file. The child is killed past limits.import_timeout, and cannot grow its address space
-// by more than limits.import_memory where import_memory_is_limited(). The child is a bare fork
-// of this process: safe only in a program of one thread (see above).
-TriangleMesh import_in_child(const std::string& file, const MeshLimits& limits,
-                             const std::function<void(MeshStreamWriter&)>& import);
+// The pipe a child streams a mesh into: both ends close-on-exec, the write end above the
+// standard descriptors.
+std::array<int, 2> open_import_pipe(const std::string& file);
+// The parent's side of an import: the file's vertices (in file coordinates, not placed) and
+// triangles as the child `pid` streams them into `read_fd` (the pipe's read end; the caller has
+// closed its write end), the child then reaped. The child is killed past limits.import_timeout;
+// a child that dies, fails or sends too little becomes an Error naming the file.
+TriangleMesh receive_import(const std::string& file, const MeshLimits& limits, int pid,
+                            int read_fd);
 
-// The same with `program` (snookie-mesh-import) started with `args` as the child, streaming
-// into its standard output (serve_import there), its signals at their defaults. Its limits are
-// its own: limits.import_timeout is applied here.
+// The file's vertices and triangles as snookie-mesh-import (`program`) reads them, started with
+// `args` as the child, streaming into its standard output (serve_import there), its signals at
+// their defaults. Its limits (memory, coordinates, triangles) are its own: limits.import_timeout
+// is applied here.
 TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits,
                                const std::string& program, const std::vector<std::string>& args);
 
@@ -72,7 +76,7 @@ TriangleMesh import_in_program(const std::string& file, const MeshLimits& limits
 [[noreturn]] void serve_import(int fd, const MeshLimits& limits,
                                const std::function<void(MeshStreamWriter&)>& import);
 
-// The arguments import_in_child passes to snookie-mesh-import after the program's name, and
+// The arguments import_in_program is given for snookie-mesh-import after the program's name, and
 // their reading there: the protocol's version, the limits the child applies, and the file.
 std::vector<std::string> importer_arguments(const std::string& file, const MeshLimits& limits);
 // The file and limits from those arguments; nothing when they are not this version's.
@@ -82,12 +86,16 @@ struct ImporterRequest {
 };
 std::optional<ImporterRequest> parse_importer_arguments(int argc, const char* const* argv);
 
-// The snookie-mesh-import that import_in_child starts: the file named by the environment
-// variable SNOOKIE_MESH_IMPORTER if set (as it is: one that cannot be run is an error), else the
-// first that exists of: beside the running program, in ../libexec/snookie from it, in this
-// build's tree, in the install prefix it was configured for. Empty when there is none. Looked up
-// once.
+// The snookie-mesh-import that load_mesh starts: the file named by the environment variable
+// SNOOKIE_MESH_IMPORTER if set (as it is: one that cannot be run is an error), else the first
+// of mesh_importer_candidates() that exists. Empty when there is none. Looked up once.
 const std::string& mesh_importer_program();
+// Where it is looked for, in order: beside the running program and in ../libexec/snookie from
+// it; in ../libexec/snookie from the shared library's folder (an installed libsnookie.so); in
+// this build's tree; in the install prefix it was configured for.
+std::vector<std::string> mesh_importer_candidates();
+// The message for a mesh file when none is found: where it was looked for, and what to do.
+std::string missing_importer_message();
 
 // False in a sanitizer build: its shadow memory already fills terabytes of address space, so
 // the child's memory limit (an RLIMIT_AS) cannot be set there.

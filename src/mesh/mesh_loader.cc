@@ -153,7 +153,7 @@ TriangleMesh finish_mesh(TriangleMesh mesh, const std::string& file, const MeshP
   return mesh;
 }
 
-// The importer's side of import_in_child: assimp reads the file and the triangles go down the
+// The importer's side, in snookie-mesh-import: assimp reads the file and the triangles go down the
 // pipe.
 void import_with_assimp(MeshStreamWriter& out, const std::string& file, const MeshLimits& limits) {
   Assimp::Importer importer;
@@ -187,16 +187,12 @@ bool file_contains(const fs::path& file, std::string_view word) {
 // assimp 5.2.5's PLY reader loops forever on a header without `end_header` (found by
 // fuzzing, tests/fuzz/mesh_fuzz.cc); such a file is refused before assimp sees it. The whole
 // file is searched if need be: comments can make a header long.
-void refuse_known_hangs(bool ply, bool has_end_header, const std::string& name) {
-  if (ply && !has_end_header) {
-    fail(name, "the PLY header has no end_header line; expected a PLY header closed by end_header");
-  }
-}
 void refuse_known_hangs(const fs::path& file, const std::string& name) {
   char magic[3] = {};
   std::ifstream(file, std::ios::binary).read(magic, 3);
-  const bool ply = std::string_view(magic, 3) == "ply";
-  refuse_known_hangs(ply, ply && file_contains(file, "end_header"), name);
+  if (std::string_view(magic, 3) == "ply" && !file_contains(file, "end_header")) {
+    fail(name, "the PLY header has no end_header line; expected a PLY header closed by end_header");
+  }
 }
 
 // A file assimp would give its STL reader, which reads a binary STL exactly as read_binary_stl
@@ -234,42 +230,13 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
     }
   }
   const std::string& importer = mesh_importer_program();
-  TriangleMesh mesh =
-      importer.empty()
-          ? import_in_child(name, limits,
-                            [&](MeshStreamWriter& out) { import_with_assimp(out, name, limits); })
-          : import_in_program(name, limits, importer, importer_arguments(name, limits));
+  if (importer.empty()) fail(name, missing_importer_message());
+  TriangleMesh mesh = import_in_program(name, limits, importer, importer_arguments(name, limits));
   return finish_mesh(std::move(mesh), name, placement, limits);
 }
 
 void serve_mesh_import(int fd, const std::string& file, const MeshLimits& limits) {
   serve_import(fd, limits, [&](MeshStreamWriter& out) { import_with_assimp(out, file, limits); });
-}
-
-TriangleMesh load_mesh_from_memory(const void* data, std::size_t size,
-                                   const std::string& format_hint, const std::string& name,
-                                   const MeshPlacement& placement, const MeshLimits& limits) {
-  if (size == 0) fail(name, "the mesh file is empty; expected a triangle mesh");
-  const std::string_view all(static_cast<const char*>(data), size);
-  refuse_known_hangs(all.substr(0, 3) == "ply", all.find("end_header") != std::string_view::npos,
-                     name);
-  Assimp::Importer importer;
-  configure(importer);
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFileFromMemory(data, size, kFlags, format_hint.c_str());
-  } catch (const std::exception& e) {
-    fail(name, read_failure(e.what(), format_hint));
-  }
-  if (!scene) fail(name, no_scene_message(importer, format_hint));
-  TriangleMesh mesh;
-  MeshSink sink{mesh};
-  try {
-    if (scene->mRootNode) collect(*scene, *scene->mRootNode, aiMatrix4x4(), sink, limits);
-  } catch (const ImportError& e) {
-    fail(name, e.what());
-  }
-  return finish_mesh(std::move(mesh), name, placement, limits);
 }
 
 }  // namespace snookie::mesh

@@ -35,14 +35,6 @@ std::optional<double> unit_length(const std::string& units);
 TriangleMesh load_mesh(const std::filesystem::path& file, const MeshPlacement& placement = {},
                        const MeshLimits& limits = {});
 
-// The same from bytes in memory; `format_hint` is the file extension ("stl", "obj", ...),
-// `name` stands for the file in messages. assimp runs in this process (the fuzz target needs
-// its crashes and coverage), so an importer crash here ends the program.
-TriangleMesh load_mesh_from_memory(const void* data, std::size_t size,
-                                   const std::string& format_hint, const std::string& name,
-                                   const MeshPlacement& placement = {},
-                                   const MeshLimits& limits = {});
-
 // snookie-mesh-import's work: reads `file` with assimp and streams its triangles to `fd` as
 // load_mesh's child (mesh/import_child.h); does not return.
 [[noreturn]] void serve_mesh_import(int fd, const std::string& file, const MeshLimits& limits);

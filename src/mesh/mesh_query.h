@@ -182,12 +182,4 @@ class MeshQuery {
   int depth_ = 0;  // levels of nodes below the root, for the traversal stack
 };
 
-// The reference: every triangle tried, the sign of a closed mesh from its winding number
-// (independent of the pseudo-normals). For tests and benchmarks.
-NearestPoint nearest_brute_force(const TriangleMesh& mesh, const math::Vec3& p);
-// Its unsigned part alone: the smallest squared distance from p over every triangle [m²], the
-// same number (to the bit) whichever triangle attains it; `triangle` gets the first that does.
-double smallest_distance2_brute_force(const TriangleMesh& mesh, const math::Vec3& p,
-                                      int* triangle = nullptr);
-
 }  // namespace snookie::mesh

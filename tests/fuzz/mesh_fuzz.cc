@@ -18,6 +18,7 @@
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
 #include "snookie/error.h"
+#include "tests/support/mesh_reference.h"
 
 namespace {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "mesh/mesh_query.h"
-#include "mesh/shapes.h"
 #include "mesh/triangle_mesh.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::geometry {
 namespace {

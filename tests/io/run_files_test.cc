@@ -118,7 +118,7 @@ TEST_F(RunFilesTest, SummaryOfARunWithoutContact) {
   const model::Model m = short_model(false);
   sim::Data d = sim::make_data(m);
   sim::run(m, d);
-  const nlohmann::json j = run_summary(m, d, 0.25);
+  const nlohmann::json j = run_summary(m, d, 0.25, "");
   EXPECT_EQ(j.at("outcome"), "ok");
   EXPECT_TRUE(j.at("first_contact").is_null());
   EXPECT_EQ(j.at("contact_steps"), 0);
@@ -132,17 +132,24 @@ TEST_F(RunFilesTest, SummaryOfARunWithoutContact) {
   EXPECT_EQ(j.at("final").at("position_m").size(), 3U);
   EXPECT_NEAR(j.at("final").at("position_m")[0].get<double>(), d.p_WB.x(), 1e-12);
   EXPECT_FALSE(j.contains("diverged"));
+  // FIPS 180-2's digest of the empty text, and this library's version.
+  EXPECT_EQ(j.at("world_sha256"),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(j.at("snookie").at("version"), SNOOKIE_VERSION_STRING);
 }
 
 TEST_F(RunFilesTest, SummaryOfARunThatHitsAWall) {
   const model::Model m = short_model(true);
   sim::Data d = sim::make_data(m);
   sim::run(m, d);
-  const nlohmann::json j = run_summary(m, d, 0.5);
+  const nlohmann::json j = run_summary(m, d, 0.5, "abc");
   EXPECT_EQ(j.at("outcome"), "collision");
   const nlohmann::json& c = j.at("first_contact");
   ASSERT_TRUE(c.is_object()) << j.dump(2);
   EXPECT_EQ(c.at("obstacle"), "quay");
+  // FIPS 180-2's example "abc".
+  EXPECT_EQ(j.at("world_sha256"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   // 3 cm at about 0.3 m/s: contact after about 0.1 s, and the run stops there.
   const double t = c.at("time_s").get<double>();
   EXPECT_GT(t, 0.05);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "snookie/error.h"
+#include "tests/support/fork_import.h"
 
 namespace snookie::mesh {
 namespace {

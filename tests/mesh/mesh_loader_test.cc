@@ -21,9 +21,9 @@
 
 #include "mesh/import_child.h"
 #include "mesh/mesh_query.h"
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "snookie/error.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::mesh {
 namespace {
@@ -184,24 +184,30 @@ TEST(MeshLoader, EachFormatLoadsTheCube) {
 }
 
 TEST(MeshLoader, BinaryStlReadsExactlyAsAssimpReadsIt) {
-  // load_mesh reads a binary STL itself; load_mesh_from_memory always through assimp. A mesh
-  // with corners at -0 and +0, and coordinates that floats do not hold exactly, placed.
+  // load_mesh reads a binary STL itself; snookie-mesh-import reads it through assimp. A mesh
+  // with corners at -0 and +0, and coordinates that floats do not hold exactly, both read
+  // raw and then placed and prepared alike.
   TempDir dir;
   TriangleMesh m = box_mesh(Vec3(0.3, 0.7, 1.1));
   for (Vec3& v : m.vertices) v += Vec3(0.1, -0.3, 0);
   m.vertices[0].z() = -0.0;
   const fs::path file = dir.path() / "box.STL";
   write_stl(m, file, true);
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   MeshPlacement p;
   p.unit = 0.001;
   p.scale = Vec3(1, 2, 3);
   p.rotation = math::quat_from_rpy(0.3, -0.2, 0.1);
   p.position = Vec3(5, -1, 2);
   const TriangleMesh direct = load_mesh(file, p);
-  const TriangleMesh assimp =
-      load_mesh_from_memory(bytes.data(), bytes.size(), "stl", file.string(), p);
+  const MeshLimits limits;
+  TriangleMesh assimp = import_in_program(file.string(), limits, mesh_importer_program(),
+                                          importer_arguments(file.string(), limits));
+  assimp.source = file.string();
+  assimp.name = file.filename().string();
+  const Vec3 s = p.unit * p.scale;
+  for (Vec3& v : assimp.vertices)
+    v = p.position + p.rotation.toRotationMatrix() * s.cwiseProduct(v);
+  prepare(assimp, limits);
   EXPECT_EQ(direct.source, file.string());
   EXPECT_EQ(direct.name, assimp.name);
   EXPECT_EQ(direct.closed, assimp.closed);

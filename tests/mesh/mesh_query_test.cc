@@ -14,7 +14,8 @@
 
 #include "geometry/nearest_surface.h"
 #include "mesh/segment_distance.h"
-#include "mesh/shapes.h"
+#include "tests/support/mesh_reference.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::mesh {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/shapes.h"
 #include "mesh/triangle_mesh.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::mesh {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "mesh/mesh_query.h"
-#include "mesh/shapes.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::mesh {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/shapes.h"
 #include "snookie/error.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::mesh {
 namespace {

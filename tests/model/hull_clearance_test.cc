@@ -10,25 +10,25 @@
 #include <sstream>
 #include <string>
 
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "snookie/error.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 #include "world/world_file.h"
 
 namespace snookie::model {
 namespace {
 
 namespace fs = std::filesystem;
-using math::Vec3;
 using geometry::Sphere;
 using geometry::Wall;
+using math::Vec3;
 
 // Snookie: a = 0.125 m, L = 0.74 m, so the axis segment runs ±0.245 m about the centre.
 constexpr double kA = 0.125, kHalfSegment = 0.245;
 
 model::Model snookie() {
   return world::load_world_string("vehicle: {file: vehicles/snookie.yaml}\n", "<test>",
-                           SNOOKIE_WORLDS_DIR);
+                                  SNOOKIE_WORLDS_DIR);
 }
 
 TEST(StartClearance, WallAtAnAngleIsTheNearerEndCapsDistance) {

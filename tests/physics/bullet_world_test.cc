@@ -11,7 +11,7 @@
 
 #include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
-#include "mesh/shapes.h"
+#include "tests/support/shapes.h"
 #include "world/world_file.h"
 
 namespace snookie::physics {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "mesh/shapes.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::render {
 namespace {

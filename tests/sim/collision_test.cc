@@ -9,9 +9,9 @@
 #include <string>
 
 #include "math/arrays.h"
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "sim/step.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 #include "world/world_file.h"
 
 namespace snookie::sim {

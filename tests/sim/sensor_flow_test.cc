@@ -13,9 +13,9 @@
 
 #include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "sim/step.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 #include "world/world_file.h"
 
 namespace snookie::sim {

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -253,6 +254,26 @@ TEST_F(CliTest, RunWallAheadWritesTheRunFolder) {
   EXPECT_EQ(m.obstacles[0].name, "wall");
   EXPECT_EQ(m.obstacles[1].name, "pillar");
   EXPECT_EQ(m.sim.duration, 30);
+
+  // The summary names what made it: coreutils' SHA-256 of the resolved world beside it, and
+  // the version and revision that `snookie --version` prints.
+  std::string sha(64, '\0');
+  FILE* p = ::popen(("sha256sum " + quote((out / "world.resolved.yaml").string())).c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  sha.resize(std::fread(sha.data(), 1, sha.size(), p));
+  ::pclose(p);
+  EXPECT_EQ(s.at("world_sha256"), sha);
+  const Result v = snookie("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out, "snookie " + s.at("snookie").at("version").get<std::string>() + " (" +
+                       s.at("snookie").at("revision").get<std::string>() + ")\n");
+}
+
+TEST_F(CliTest, VersionIsTheProjectsAndTheRevisionTheSourceTrees) {
+  const Result v = snookie("--version");
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(v.out.rfind(std::string("snookie ") + SNOOKIE_VERSION_STRING + " (", 0), 0u) << v.out;
+  EXPECT_EQ(v.out.find("(unknown)"), std::string::npos) << "built from a git checkout: " << v.out;
 }
 
 // `snookie figure fig9` runs the 45° wall world closed-loop and reports the figure's numbers:

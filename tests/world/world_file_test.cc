@@ -12,9 +12,9 @@
 
 #include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "snookie/error.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 
 namespace snookie::world {
 using namespace geometry;  // the obstacle shapes

@@ -16,9 +16,10 @@
 
 #include "mesh/mesh_loader.h"
 #include "mesh/mesh_query.h"
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "mesh/triangle_mesh.h"
+#include "tests/support/mesh_reference.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 
 namespace {
 

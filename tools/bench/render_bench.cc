@@ -34,7 +34,8 @@ const render::RunRecord& fig9_run(double duration) {
   fs::create_directories(dir);
   io::write_trajectory_csv(dir / "trajectory.csv", m, d);
   io::write_text(dir / "world.resolved.yaml", world::resolved_world_yaml(m));
-  io::write_text(dir / "summary.json", io::run_summary(m, d, 1).dump(2));
+  io::write_text(dir / "summary.json",
+                 io::run_summary(m, d, 1, world::resolved_world_yaml(m)).dump(2));
   render::RunRecord r = render::load_run(dir);
   fs::remove_all(dir);
   return runs.emplace(duration, std::move(r)).first->second;

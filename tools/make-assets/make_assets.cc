@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/mesh_writer.h"
-#include "mesh/shapes.h"
 #include "mesh/triangle_mesh.h"
+#include "tests/support/mesh_writer.h"
+#include "tests/support/shapes.h"
 
 namespace {
 

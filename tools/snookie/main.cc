@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "commands.h"
+#include "snookie/version.h"
 
 int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_st("snookie"));
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "Log warnings and errors only");
+  app.set_version_flag(
+      "--version", std::string("snookie ") + snookie::version() + " (" + snookie::revision() + ")");
 
   snookie::cli::RunOptions run_opts;
   CLI::App* run = app.add_subcommand("run", "Simulate a world file and write a run folder");

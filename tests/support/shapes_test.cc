@@ -1,5 +1,5 @@
 // The meshes made in code against their closed forms.
-#include "mesh/shapes.h"
+#include "tests/support/shapes.h"
 
 #include <gtest/gtest.h>
 

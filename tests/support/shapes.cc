@@ -1,4 +1,4 @@
-#include "mesh/shapes.h"
+#include "tests/support/shapes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mesh/mesh_writer.h"
+#include "tests/support/mesh_writer.h"
 
 #include <fmt/format.h>
 
