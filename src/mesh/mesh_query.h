@@ -91,7 +91,6 @@ class MeshQuery {
   double distance_bound(const math::Vec3& p) const;
 
   const TriangleMesh& mesh() const { return *mesh_; }
-  const std::shared_ptr<const TriangleMesh>& mesh_ptr() const { return mesh_; }
   const Aabb& bounds() const { return bounds_; }
   // A sphere around every vertex [m].
   const math::Vec3& bounding_center() const { return center_; }

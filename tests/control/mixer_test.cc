@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tests/support/snookie_thrusters.h"
 #include "tests/support/svd.h"
 
 namespace snookie::control {
@@ -13,20 +14,7 @@ namespace {
 
 using Wrench = math::Vec6;  // surge, sway, heave [N]; roll, pitch, yaw [N m]
 
-// Snookie's thruster matrix from worlds/vehicles/snookie.yaml (centre of gravity at the hull
-// centre), column i = (d, r × d) by hand. Forward thrusters at (-0.25, ±0.13, ±0.13) pushing +x:
-// r × x̂ = (0, r_z, -r_y). Vertical ones at (0, ±0.20, 0) pushing +z: r × ẑ = (r_y, -r_x, 0).
-// Order: upper_left, upper_right, lower_left, lower_right, vertical_left, vertical_right.
-Eigen::Matrix<double, 6, Eigen::Dynamic> snookie_thruster_matrix() {
-  Eigen::Matrix<double, 6, Eigen::Dynamic> t(6, 6);
-  t << 1, 1, 1, 1, 0, 0,               // surge
-      0, 0, 0, 0, 0, 0,                // sway: no authority
-      0, 0, 0, 0, 1, 1,                // heave
-      0, 0, 0, 0, 0.20, -0.20,         // roll
-      0.13, 0.13, -0.13, -0.13, 0, 0,  // pitch
-      -0.13, 0.13, -0.13, 0.13, 0, 0;  // yaw
-  return t;
-}
+using test::snookie_thruster_matrix;
 
 const Eigen::VectorXd kSeven = Eigen::VectorXd::Constant(6, 7.0);  // ±7 N each (§II)
 

@@ -8,22 +8,17 @@
 #include <random>
 #include <string>
 
+#include "tests/support/random_vectors.h"
+
 namespace snookie::flow {
 namespace {
 
 using math::Vec3;
 
-constexpr double kA = 0.125;  // Snookie's nose radius a [m] (§IV)
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> g(0, 1);
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
-}
-
-Vec3 random_velocity(std::mt19937& rng) {
-  std::uniform_real_distribution<double> speed(0.01, 2.0);
-  return speed(rng) * random_unit(rng);
-}
+constexpr double kA = 0.125;       // Snookie's nose radius a [m] (§IV)
+constexpr double kMaxSpeed = 2.0;  // of the random velocities [m/s]
+using test::random_unit;
+using test::random_velocity;
 
 // A unit vector perpendicular to the unit vector e.
 Vec3 perpendicular(const Vec3& e, std::mt19937& rng) {
@@ -34,7 +29,7 @@ Vec3 perpendicular(const Vec3& e, std::mt19937& rng) {
 TEST(Dipole, NoFluxThroughTheSphere) {
   std::mt19937 rng(1);
   for (int i = 0; i < 500; ++i) {
-    const Vec3 n = random_unit(rng), V = random_velocity(rng);
+    const Vec3 n = random_unit(rng), V = random_velocity(rng, kMaxSpeed);
     const Vec3 v = dipole_velocity(kA * n, V, kA);
     // Euler boundary condition: fluid and sphere move alike along the normal. Closed form:
     // v(a n) = ½[3(V·n) n - V], so v·n = V·n. Rounding only: 1e-14 |V|.
@@ -56,7 +51,7 @@ TEST(Dipole, DivergenceAndCurlFree) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> radius(1.02 * kA, 6 * kA);
   for (int i = 0; i < 300; ++i) {
-    const Vec3 V = random_velocity(rng);
+    const Vec3 V = random_velocity(rng, kMaxSpeed);
     const double rn = radius(rng);
     const Vec3 r = rn * random_unit(rng);
     const double h = 1e-4 * rn;
@@ -80,7 +75,7 @@ TEST(Dipole, IsTheGradientOfTheSpherePotential) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> radius(kA, 5 * kA);
   for (int i = 0; i < 200; ++i) {
-    const Vec3 V = random_velocity(rng);
+    const Vec3 V = random_velocity(rng, kMaxSpeed);
     const double rn = radius(rng);
     const Vec3 r = rn * random_unit(rng);
     const double h = 1e-5 * rn;
@@ -103,7 +98,7 @@ TEST(Dipole, FreeWaterSlipAlongTheMeridian) {
   for (double theta_deg : {0.0, 10.0, 30.0, 45.0, 60.0, 90.0, 120.0, 150.0, 180.0}) {
     const double theta = theta_deg * std::numbers::pi / 180;
     for (int i = 0; i < 20; ++i) {
-      const Vec3 V = random_velocity(rng);
+      const Vec3 V = random_velocity(rng, kMaxSpeed);
       const Vec3 e = V.normalized(), t = perpendicular(e, rng);
       const Vec3 n = std::cos(theta) * e + std::sin(theta) * t;
       const Vec3 s = -std::sin(theta) * e + std::cos(theta) * t;
@@ -142,11 +137,11 @@ TEST(Dipole, BatchIsTheScalarFormAtEveryRow) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> coord(-2, 2), reach(1, 8);
   for (int trial = 0; trial < 200; ++trial) {
-    const Vec3 c(coord(rng), coord(rng), coord(rng)), V = random_velocity(rng);
+    const Vec3 c(coord(rng), coord(rng), coord(rng)), V = random_velocity(rng, kMaxSpeed);
     PointBatch r, v;
     for (int i = 0; i < kBatch; ++i) {
       r.row(i) = (c + reach(rng) * kA * random_unit(rng)).transpose();
-      v.row(i) = random_velocity(rng).transpose();  // the sum so far
+      v.row(i) = random_velocity(rng, kMaxSpeed).transpose();  // the sum so far
     }
     r.row(trial % kBatch) = c.transpose();  // the centre itself
     const PointBatch before = v;

@@ -6,23 +6,17 @@
 
 #include "flow/dipole.h"
 #include "flow/flow_model.h"
+#include "tests/support/random_vectors.h"
 
 namespace snookie::flow {
 namespace {
 
 using math::Vec3;
 
-constexpr double kA = 0.125;  // Snookie's nose radius a [m] (§IV)
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> g(0, 1);
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
-}
-
-Vec3 random_velocity(std::mt19937& rng) {
-  std::uniform_real_distribution<double> speed(0.01, 1.5);
-  return speed(rng) * random_unit(rng);
-}
+constexpr double kA = 0.125;       // Snookie's nose radius a [m] (§IV)
+constexpr double kMaxSpeed = 1.5;  // of the random velocities [m/s]
+using test::random_unit;
+using test::random_velocity;
 
 // The dipole of §IV written out here: v(r, V) = a³/(2|r|⁵) [3(V·r) r - |r|² V].
 Vec3 paper_dipole(const Vec3& r, const Vec3& V) {
@@ -44,7 +38,7 @@ Scene random_scene(std::mt19937& rng, double gap) {
   const Vec3 t = random_unit(rng);
   const Vec3 along = (t - t.dot(s.plane.normal) * s.plane.normal);  // lateral offset of N
   s.nose.center = s.plane.point + (kA + gap) * s.plane.normal + 0.5 * along;
-  s.nose.velocity = random_velocity(rng);  // oblique to the plane in general
+  s.nose.velocity = random_velocity(rng, kMaxSpeed);  // oblique to the plane in general
   s.nose.radius = kA;
   return s;
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
+
 namespace snookie::io {
 namespace {
 
@@ -19,16 +21,7 @@ namespace fs = std::filesystem;
 // A fresh folder under the system temp folder, removed with everything in it at the end.
 class OutputDirTest : public testing::Test {
  protected:
-  void SetUp() override {
-    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
-    root_ = fs::temp_directory_path() /
-            ("snookie-output-dir-test-" + std::to_string(::getpid()) + "-" + std::to_string(ticks));
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
+  test::TempDir tmp_{"snookie-output-dir-test"};
 
   static void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
   static std::string read(const fs::path& file) {
@@ -44,7 +37,7 @@ class OutputDirTest : public testing::Test {
     return names;
   }
 
-  fs::path root_;
+  const fs::path root_ = tmp_.path();
 };
 
 TEST_F(OutputDirTest, StagesInASiblingAndCommitRenamesIntoPlace) {

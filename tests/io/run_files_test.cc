@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/step.h"
+#include "tests/support/temp_dir.h"
 #include "world/world_file.h"
 
 namespace snookie::io {
@@ -55,17 +56,8 @@ schedule:
 
 class RunFilesTest : public testing::Test {
  protected:
-  void SetUp() override {
-    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
-    dir_ = fs::temp_directory_path() /
-           ("snookie-run-files-test-" + std::to_string(::getpid()) + "-" + std::to_string(ticks));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  test::TempDir tmp_{"snookie-run-files-test"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(RunFilesTest, TrajectoryHasOneRowPerSampleUnderAMatchingHeader) {

@@ -24,6 +24,7 @@
 #include "snookie/error.h"
 #include "tests/support/mesh_writer.h"
 #include "tests/support/shapes.h"
+#include "tests/support/temp_dir.h"
 
 namespace snookie::mesh {
 namespace {
@@ -31,21 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using math::Vec3;
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("snookie_mesh_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 void write_bytes(const fs::path& file, const std::string& bytes) {
   std::ofstream(file, std::ios::binary)

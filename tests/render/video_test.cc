@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "tests/support/temp_dir.h"
 #include "tests/support/video_probe.h"
 
 namespace snookie::render {
@@ -14,15 +15,8 @@ namespace fs = std::filesystem;
 
 class VideoTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("snookie-video-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  test::TempDir tmp_{"snookie-video-test"};
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(VideoTest, HasTheRequestedSizeAndFrameCount) {

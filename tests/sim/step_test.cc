@@ -52,8 +52,9 @@ schedule:
   ASSERT_NEAR(d.t, 20.0, 1e-9);
 
   const double v_terminal = std::sqrt(2 * kForwardThrust / (kRho * kCForward * kAreaForward));
-  // §V-E: "its maximum speed is faster than 1 m/s according to simulations" (V_T = 1.95 m/s).
-  EXPECT_GT(v_terminal, 1.0);
+  // §V-E: "its maximum speed is faster than 1 m/s according to simulations": the simulated
+  // speed at 20 s, against the paper's statement.
+  EXPECT_GT(d.v_B.x(), 1.0);
   // At 20 s the tanh is 1 - 1.6e-7 from its limit (3e-7 m/s), and the Euler recursion
   // V += (F - kV²)/μ11·dt has V_T itself as its fixed point: 1e-5 m/s leaves a wide margin.
   EXPECT_NEAR(d.v_B.x(), v_terminal, 1e-5);

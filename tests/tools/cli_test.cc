@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
 #include "tests/support/video_probe.h"
 #include "world/world_file.h"
 
@@ -58,16 +59,7 @@ std::pair<int, int> position_of(const std::string& text, const std::string& toke
 
 class CliTest : public testing::Test {
  protected:
-  void SetUp() override {
-    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
-    dir_ = fs::temp_directory_path() /
-           ("snookie-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(ticks));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  test::TempDir tmp_{"snookie-cli-test"};
 
   // Runs `snookie <args>` (args already quoted) with stdout and stderr captured in files, and
   // with the environment's `env` ("NAME=value ...", quoted) added.
@@ -103,7 +95,7 @@ class CliTest : public testing::Test {
     return "vehicle: {file: " + (kWorlds / "vehicles" / "snookie.yaml").string() + "}\n";
   }
 
-  fs::path dir_;
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(CliTest, MalformedWorldExitsTwoNamesFileLineAndKeyAndWritesNothing) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "geometry/nearest_surface.h"
 #include "mesh/mesh_query.h"
@@ -327,62 +328,54 @@ TEST(WorldFile, ErrorsNameKeyPathLineAndColumn) {
     EXPECT_EQ(std::string(e.what()),
               "inline.yaml:8:13: key 'obstacles[1].radius': expected a number, got 'zero'");
   }
-  {
-    // A flow-style list element: the position is that of the bad number.
-    const std::string text =
-        "vehicle: {file: vehicles/snookie.yaml}\n"
-        "obstacles:\n"
-        "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
-        "  - {name: b, type: sphere, center: [0, 9, 5], radius: -2.5}\n";
-    const Error e = error_of(text);
-    EXPECT_EQ(e.key(), "obstacles[1].radius");
-    EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "-2.5"));
-    EXPECT_NE(std::string(e.what()).find("positive"), std::string::npos) << e.what();
-  }
-  {
-    // An unknown key is located at the key itself.
-    const std::string text =
-        "vehicle: {file: vehicles/snookie.yaml}\n"
-        "obstacles:\n"
-        "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
-        "  - {name: b, type: sphere, center: [0, 9, 5], radius: 1, colour: red}\n";
-    const Error e = error_of(text);
-    EXPECT_EQ(e.key(), "obstacles[1].colour");
-    EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "colour"));
-  }
-  {
-    // Lists inside an inline vehicle definition.
-    const std::string text =
-        "vehicle:\n"
-        "  definition:\n"
-        "    name: tiny\n"
-        "    geometry: {radius: 0.05, length: 0.3}\n"
-        "    drag: {c_forward: 0.2, c_side: 0.4}\n"
-        "    thrusters:\n"
-        "      - {name: t0, position: [0, 0, 0], direction: [1, 0, 0], max_force: 3}\n"
-        "      - {name: t1, position: [0, 0, 0], direction: [1, 0, 0], max_force: -7}\n";
-    const Error e = error_of(text);
-    EXPECT_EQ(e.key(), "vehicle.definition.thrusters[1].max_force");
-    EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "-7"));
-  }
-  {
-    // The schedule, and a vector element that is not a number.
-    const std::string text =
-        "vehicle: {file: vehicles/snookie.yaml}\n"
-        "start: {position: [0, 0, -2]}\n"
-        "schedule:\n"
-        "  - {t: 0, surge: 1}\n"
-        "  - {t: 1, surge: fast}\n";
-    const Error e = error_of(text);
-    EXPECT_EQ(e.key(), "schedule[1].surge");
-    EXPECT_EQ(std::pair(e.line(), e.column()), position_of(text, "fast"));
-    const std::string text2 =
-        "vehicle: {file: vehicles/snookie.yaml}\n"
-        "start:\n"
-        "  position: [0, 0, deep]\n";
-    const Error e2 = error_of(text2);
-    EXPECT_EQ(e2.key(), "start.position");
-    EXPECT_EQ(std::pair(e2.line(), e2.column()), position_of(text2, "deep"));
+  // Each case: the text, the key the error names, the token it points at, and a word of its
+  // message ("" for any).
+  struct Case {
+    const char* what;
+    std::string text, key, token, message;
+  };
+  const std::vector<Case> cases = {
+      {"a flow-style list element: the position is that of the bad number",
+       "vehicle: {file: vehicles/snookie.yaml}\n"
+       "obstacles:\n"
+       "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
+       "  - {name: b, type: sphere, center: [0, 9, 5], radius: -2.5}\n",
+       "obstacles[1].radius", "-2.5", "positive"},
+      {"an unknown key is located at the key itself",
+       "vehicle: {file: vehicles/snookie.yaml}\n"
+       "obstacles:\n"
+       "  - {name: a, type: sphere, center: [0, 0, 5], radius: 1}\n"
+       "  - {name: b, type: sphere, center: [0, 9, 5], radius: 1, colour: red}\n",
+       "obstacles[1].colour", "colour", ""},
+      {"lists inside an inline vehicle definition",
+       "vehicle:\n"
+       "  definition:\n"
+       "    name: tiny\n"
+       "    geometry: {radius: 0.05, length: 0.3}\n"
+       "    drag: {c_forward: 0.2, c_side: 0.4}\n"
+       "    thrusters:\n"
+       "      - {name: t0, position: [0, 0, 0], direction: [1, 0, 0], max_force: 3}\n"
+       "      - {name: t1, position: [0, 0, 0], direction: [1, 0, 0], max_force: -7}\n",
+       "vehicle.definition.thrusters[1].max_force", "-7", ""},
+      {"the schedule",
+       "vehicle: {file: vehicles/snookie.yaml}\n"
+       "start: {position: [0, 0, -2]}\n"
+       "schedule:\n"
+       "  - {t: 0, surge: 1}\n"
+       "  - {t: 1, surge: fast}\n",
+       "schedule[1].surge", "fast", ""},
+      {"a vector element that is not a number",
+       "vehicle: {file: vehicles/snookie.yaml}\n"
+       "start:\n"
+       "  position: [0, 0, deep]\n",
+       "start.position", "deep", ""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const Error e = error_of(c.text);
+    EXPECT_EQ(e.key(), c.key);
+    EXPECT_EQ(std::pair(e.line(), e.column()), position_of(c.text, c.token));
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
   }
 }
 
