@@ -254,20 +254,17 @@ Image path_plot(const RunRecord& run, int width, int height) {
       any = true;
       const nlohmann::json& p = e.at("position_m");
       const double L = 0.5;
-      if (e.contains("estimated_direction")) {
-        const nlohmann::json& d = e["estimated_direction"];
+      // A direction of the event as a segment of length L from its position, seen from above.
+      auto arrow = [&](const char* key, Rgba color) {
+        if (!e.contains(key)) return;
+        const nlohmann::json& d = e[key];
         const double n = std::hypot(at(d, 0), at(d, 1));
         if (n > 0)
           plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n,
-                       {230, 170, 0, 255}, 2.5);
-      }
-      if (e.contains("true_direction")) {
-        const nlohmann::json& d = e["true_direction"];
-        const double n = std::hypot(at(d, 0), at(d, 1));
-        if (n > 0)
-          plot.segment(at(p, 0), at(p, 1), at(p, 0) + L * at(d, 0) / n, at(p, 1) + L * at(d, 1) / n,
-                       {30, 160, 60, 255}, 2.5);
-      }
+                       color, 2.5);
+      };
+      arrow("estimated_direction", {230, 170, 0, 255});
+      arrow("true_direction", {30, 160, 60, 255});
       plot.marker(at(p, 0), at(p, 1), {230, 170, 0, 255}, 5);
     }
     if (any) {
