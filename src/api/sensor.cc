@@ -13,25 +13,17 @@ namespace {
 
 bool positive(double x) { return x > 0 && std::isfinite(x); }
 
-sensors::ThermistorParams checked(const Thermistor& t, const std::string& source) {
-  auto need = [&](bool ok, const char* key, const char* what) {
-    if (!ok) throw Error(source, 0, 0, key, what);
-  };
-  need(positive(t.A), "A", "expected a positive finite conductance [W/K]");
-  need(t.B >= 0 && std::isfinite(t.B), "B", "expected a finite conductance >= 0");
-  need(positive(t.n), "n", "expected a positive finite exponent");
-  need(positive(t.C), "C", "expected a positive finite heat capacity [J/K]");
-  need(std::isfinite(t.beta), "beta", "expected a finite number [K]");
-  need(positive(t.R0), "R0", "expected a positive finite resistance [ohm]");
-  need(positive(t.T0), "T0", "expected a positive finite temperature [K]");
-  need(positive(t.current), "current", "expected a positive finite current [A]");
-  return sensors::ThermistorParams{t.A, t.B, t.n, t.C, t.beta, t.R0, t.T0, t.current};
+Thermistor checked(const Thermistor& t, const std::string& source) {
+  if (const auto problem = sensors::check_thermistor(t)) {
+    throw Error(source, 0, 0, problem->field, problem->expected);
+  }
+  return t;
 }
 
 }  // namespace
 
 SteadyState thermistor_steady_state(const Thermistor& t, double speed, double water_temperature) {
-  const sensors::ThermistorParams p = checked(t, "<thermistor>");
+  const Thermistor p = checked(t, "<thermistor>");
   if (!positive(water_temperature)) {
     throw Error("<thermistor>", 0, 0, "water_temperature",
                 "expected a positive finite temperature [K]");
@@ -68,30 +60,16 @@ DragRigTrace run_drag_rig(const DragRig& rig) {
   need(positive(rig.water_temperature), "water_temperature",
        "expected a positive finite temperature [K]");
 
-  sim::DragRig r;
-  r.sphere_radius = rig.sphere_radius;
-  r.speed = rig.speed;
-  r.cylinder_radius = rig.cylinder_radius;
-  r.cylinder_offset = rig.cylinder_offset;
-  r.half_window = rig.half_window;
-  r.dt = rig.dt;
-  r.water_temperature = rig.water_temperature;
-  r.integrator = rig.integrator;
+  DragRig r = rig;
   for (size_t i = 0; i < rig.sensors.size(); ++i) {
     const RigSensor& s = rig.sensors[i];
     const std::string key = "sensors[" + std::to_string(i) + "]";
     if (!std::isfinite(s.polar) || !std::isfinite(s.azimuth)) {
       throw Error(source, 0, 0, key, "expected finite angles [rad]");
     }
-    model::SensorSpec spec;
-    spec.name = s.name;
-    spec.polar = s.polar;
-    spec.azimuth = s.azimuth;
-    spec.thermistor = checked(s.thermistor, source + " " + key + ".thermistor");
-    r.sensors.push_back(spec);
+    r.sensors[i].thermistor = checked(s.thermistor, source + " " + key + ".thermistor");
   }
-  const sim::DragRigTrace tr = sim::run_drag_rig(r, flow::MirrorSphereFlow());
-  return DragRigTrace{tr.t, tr.voltage, tr.speed};
+  return sim::run_drag_rig(r, flow::MirrorSphereFlow());
 }
 
 double cylinder_offset_for_sensor_gap(double sphere_radius, double cylinder_radius, double gap) {
@@ -99,8 +77,7 @@ double cylinder_offset_for_sensor_gap(double sphere_radius, double cylinder_radi
 }
 
 TraceSummary summarize(const std::vector<double>& time, const std::vector<double>& voltage) {
-  const sim::TraceSummary s = sim::summarize(time, voltage);
-  return TraceSummary{s.baseline, s.peak_change, s.peak_time};
+  return sim::summarize(time, voltage);
 }
 
 }  // namespace snookie

@@ -75,7 +75,7 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
     v.thruster_matrix.block<3, 1>(3, col) = r_G.cross(d);
     v.params.thrusters[i].direction = d;
   }
-  std::vector<sensors::ThermistorParams> thermistors;
+  std::vector<Thermistor> thermistors;
   for (const SensorSpec& spec : p.sensors) {
     v.sensors.push_back(place_sensor(spec, a));
     thermistors.push_back(spec.thermistor);

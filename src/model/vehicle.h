@@ -31,7 +31,7 @@ struct SensorSpec {
   // Preferred direction s (the protective bow), body axes; default: along the meridian,
   // pointing backwards (the direction of the free-stream slip). Projected onto the tangent plane.
   std::optional<math::Vec3> direction;
-  sensors::ThermistorParams thermistor;
+  Thermistor thermistor;
 };
 
 // What a vehicle file holds. Positions are relative to the hull's geometric centre (which is
@@ -54,7 +54,7 @@ struct Sensor {
   std::string name;
   math::Vec3 position_N = math::Vec3::Zero();  // on the nose sphere, relative to N, body axes [m]
   math::Vec3 direction = math::Vec3::UnitX();  // unit preferred direction s, body axes [-]
-  sensors::ThermistorParams thermistor;
+  Thermistor thermistor;
 };
 
 // Everything the dynamics needs, expressed in the body frame at the centre of gravity.

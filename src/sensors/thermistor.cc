@@ -1,36 +1,62 @@
 #include "sensors/thermistor.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace snookie::sensors {
 
-double resistance(const ThermistorParams& p, double T) {
+std::optional<ThermistorProblem> check_thermistor(const Thermistor& t) {
+  enum class Rule { kPositive, kNonNegative, kFinite };
+  const struct {
+    const char* field;
+    double value;
+    Rule rule;
+  } constants[] = {{"A", t.A, Rule::kPositive},     {"B", t.B, Rule::kNonNegative},
+                   {"n", t.n, Rule::kPositive},     {"C", t.C, Rule::kPositive},
+                   {"beta", t.beta, Rule::kFinite}, {"R0", t.R0, Rule::kPositive},
+                   {"T0", t.T0, Rule::kPositive},   {"current", t.current, Rule::kPositive}};
+  for (const auto& c : constants) {
+    if (!std::isfinite(c.value)) {
+      return ThermistorProblem{c.field, fmt::format("expected a finite number, got {}", c.value)};
+    }
+    if (c.rule == Rule::kPositive && !(c.value > 0)) {
+      return ThermistorProblem{c.field, fmt::format("expected a positive number, got {}", c.value)};
+    }
+    if (c.rule == Rule::kNonNegative && !(c.value >= 0)) {
+      return ThermistorProblem{c.field, fmt::format("expected a number >= 0, got {}", c.value)};
+    }
+  }
+  return std::nullopt;
+}
+
+double resistance(const Thermistor& p, double T) {
   return p.R0 * std::exp(p.beta * (1.0 / p.T0 - 1.0 / T));
 }
 
-double voltage(const ThermistorParams& p, double T) { return resistance(p, T) * p.current; }
+double voltage(const Thermistor& p, double T) { return resistance(p, T) * p.current; }
 
 namespace {
-double conductance(const ThermistorParams& p, double speed) {
+double conductance(const Thermistor& p, double speed) {
   return p.A + p.B * std::pow(std::abs(speed), p.n);  // eq (1), v = |v_s|
 }
 }  // namespace
 
-double thermistor_derivative(const ThermistorParams& p, double T, double speed, double T_inf) {
+double thermistor_derivative(const Thermistor& p, double T, double speed, double T_inf) {
   const double p_el = p.current * p.current * resistance(p, T);  // eq (3)
   const double p_loss = conductance(p, speed) * (T - T_inf);     // eq (1)
   return (p_el - p_loss) / p.C;                                  // eq (2)
 }
 
-double thermistor_jacobian(const ThermistorParams& p, double T, double speed, double T_inf) {
+double thermistor_jacobian(const Thermistor& p, double T, double speed, double T_inf) {
   (void)T_inf;
   const double dR_dT = resistance(p, T) * p.beta / (T * T);
   return (p.current * p.current * dR_dT - conductance(p, speed)) / p.C;
 }
 
-double steady_temperature(const ThermistorParams& p, double speed, double T_inf) {
+double steady_temperature(const Thermistor& p, double speed, double T_inf) {
   // f(T_inf) = I²R/C > 0; double the bracket until f < 0.
   double lo = T_inf, hi = T_inf + 1;
   while (thermistor_derivative(p, hi, speed, T_inf) > 0 && hi < T_inf + 1e6)
@@ -42,11 +68,11 @@ double steady_temperature(const ThermistorParams& p, double speed, double T_inf)
   return 0.5 * (lo + hi);
 }
 
-double time_constant(const ThermistorParams& p, double T, double speed, double T_inf) {
+double time_constant(const Thermistor& p, double T, double speed, double T_inf) {
   return -1.0 / thermistor_jacobian(p, T, speed, T_inf);
 }
 
-double steady_sensitivity(const ThermistorParams& p, double speed, double T_inf) {
+double steady_sensitivity(const Thermistor& p, double speed, double T_inf) {
   const double T = steady_temperature(p, speed, T_inf);
   const double v = std::abs(speed);
   const double df_dv = -p.B * p.n * std::pow(v, p.n - 1) * (T - T_inf) / p.C;
@@ -59,7 +85,7 @@ namespace {
 int substeps(double dt) { return std::max(1, static_cast<int>(dt / kPaperSubstep + 0.5)); }
 }  // namespace
 
-double step_paper(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
+double step_paper(const Thermistor& p, double T, double speed, double T_inf, double dt) {
   const int n = substeps(dt);
   const double h = dt / n;
   // The loop is eq (2) with eq (1)'s conductance hoisted out: the speed is constant over dt.
@@ -94,7 +120,7 @@ double expm1_small(double y) {
 
 }  // namespace
 
-double step_fast(const ThermistorParams& p, double T, double speed, double T_inf, double dt) {
+double step_fast(const Thermistor& p, double T, double speed, double T_inf, double dt) {
   const int n = substeps(dt);
   const int pieces = (n % 2 == 0) ? 2 : 1;
   const int per_piece = n / pieces;

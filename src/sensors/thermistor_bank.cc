@@ -62,14 +62,14 @@ Block exp_small(const Block& z) {  // Σ_{k<=7} z^k / k!
 
 }  // namespace
 
-ThermistorBank ThermistorBank::from(const std::vector<ThermistorParams>& params) {
+ThermistorBank ThermistorBank::from(const std::vector<Thermistor>& params) {
   ThermistorBank b;
   const auto n = static_cast<Eigen::Index>(params.size());
   for (Eigen::ArrayXd* a : {&b.A, &b.B, &b.n, &b.inv_C, &b.beta, &b.r_ref, &b.i2, &b.current}) {
     a->resize(n);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    const ThermistorParams& p = params[static_cast<size_t>(i)];
+    const Thermistor& p = params[static_cast<size_t>(i)];
     b.A[i] = p.A;
     b.B[i] = p.B;
     b.n[i] = p.n;

@@ -12,16 +12,16 @@
 namespace snookie::sensors {
 
 struct ThermistorBank {
-  // Per sensor, from ThermistorParams.
-  Eigen::ArrayXd A, B, n;                // eq (1) [W/K], [W/(K (m/s)^n)], [-]
-  Eigen::ArrayXd inv_C;                  // 1/C [K/J]
-  Eigen::ArrayXd beta;                   // [K]
-  Eigen::ArrayXd r_ref;                  // R0 exp(β/T0), so that R(T) = r_ref exp(-β/T) [Ω]
-  Eigen::ArrayXd i2;                     // I² [A²]
-  Eigen::ArrayXd current;                // I [A]
-  std::vector<ThermistorParams> params;  // for the rare fallback to the scalar code
+  // Per sensor, from Thermistor.
+  Eigen::ArrayXd A, B, n;          // eq (1) [W/K], [W/(K (m/s)^n)], [-]
+  Eigen::ArrayXd inv_C;            // 1/C [K/J]
+  Eigen::ArrayXd beta;             // [K]
+  Eigen::ArrayXd r_ref;            // R0 exp(β/T0), so that R(T) = r_ref exp(-β/T) [Ω]
+  Eigen::ArrayXd i2;               // I² [A²]
+  Eigen::ArrayXd current;          // I [A]
+  std::vector<Thermistor> params;  // for the rare fallback to the scalar code
 
-  static ThermistorBank from(const std::vector<ThermistorParams>& params);
+  static ThermistorBank from(const std::vector<Thermistor>& params);
   Eigen::Index size() const { return A.size(); }
 };
 

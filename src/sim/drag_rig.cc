@@ -13,8 +13,11 @@ double offset_for_sensor_gap(double sphere_radius, double cylinder_radius, doubl
 
 DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
   std::vector<model::Sensor> sensors;
-  for (const model::SensorSpec& s : rig.sensors)
-    sensors.push_back(model::place_sensor(s, rig.sphere_radius));
+  for (const RigSensor& s : rig.sensors) {
+    // Preferred direction along the meridian, backwards: the vehicle's default.
+    sensors.push_back(model::place_sensor({s.name, s.polar, s.azimuth, std::nullopt, s.thermistor},
+                                          rig.sphere_radius));
+  }
   geometry::Cylinder cylinder;
   cylinder.center = math::Vec3(0, rig.cylinder_offset, 0);
   cylinder.axis = math::Vec3::UnitZ();
@@ -34,11 +37,11 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
                     rig.sphere_radius};
     const geometry::SurfacePoint sp = geometry::nearest_surface(shape, nose.center);
     const std::vector<flow::TangentPlane> planes{{0, sp.point, sp.normal}};
-    out.t.push_back(t);
+    out.time.push_back(t);
     for (size_t i = 0; i < n; ++i) {
       const math::Vec3 r = nose.center + sensors[i].position_N;
       const double vs = (flow.velocity(nose, planes, r) - nose.velocity).dot(sensors[i].direction);
-      const sensors::ThermistorParams& p = sensors[i].thermistor;
+      const Thermistor& p = sensors[i].thermistor;
       const double speed = std::abs(vs);
       if (k == 0) {
         T[i] = sensors::steady_temperature(p, speed, rig.water_temperature);

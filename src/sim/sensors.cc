@@ -22,7 +22,7 @@ void settle_sensors(const model::Model& m, Data& d) {
   d.sensor_resistance.resize(n);
   d.sensor_voltage.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const sensors::ThermistorParams& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
+    const Thermistor& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
     d.sensor_temperature[i] =
         sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
     d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);

@@ -2,24 +2,31 @@
 
 #include <utility>
 
+#include "sensors/thermistor.h"
+
 namespace snookie::world {
 namespace {
 
 // Thermistor constants (§III); every key optional over `p`.
-void read_thermistor(MapReader m, sensors::ThermistorParams& p) {
-  m.read("A", p.A, Range::kPositive, false);
-  m.read("B", p.B, Range::kNonNegative, false);
-  m.read("n", p.n, Range::kPositive, false);
-  m.read("C", p.C, Range::kPositive, false);
-  m.read("beta", p.beta, Range::kAny, false);
-  m.read("R0", p.R0, Range::kPositive, false);
+void read_thermistor(MapReader m, Thermistor& p) {
+  for (auto [key, value] : {std::pair{"A", &p.A},
+                            {"B", &p.B},
+                            {"n", &p.n},
+                            {"C", &p.C},
+                            {"beta", &p.beta},
+                            {"R0", &p.R0},
+                            {"current", &p.current}}) {
+    m.read(key, *value, Range::kAny, false);
+  }
   m.read_celsius("T0_c", p.T0);
-  m.read("current", p.current, Range::kPositive, false);
+  if (const auto problem = sensors::check_thermistor(p)) {
+    m.fail(problem->field == "T0" ? "T0_c" : problem->field, problem->expected);
+  }
   m.finish();
 }
 
 void read_sensors(MapReader m, model::VehicleParams& p) {
-  sensors::ThermistorParams common;
+  Thermistor common;
   if (!p.sensors.empty()) common = p.sensors.front().thermistor;
   if (m.has("thermistor")) read_thermistor(m.map("thermistor"), common);
   if (m.has("array")) {

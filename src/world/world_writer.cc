@@ -58,7 +58,7 @@ void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
     e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap << YAML::Key << "array"
       << YAML::Value << YAML::BeginSeq;
     for (const model::SensorSpec& s : p.sensors) {
-      const sensors::ThermistorParams& t = s.thermistor;
+      const Thermistor& t = s.thermistor;
       e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name;
       e << YAML::Key << "polar_deg" << YAML::Value << math::rad_to_deg(s.polar);
       e << YAML::Key << "azimuth_deg" << YAML::Value << math::rad_to_deg(s.azimuth);

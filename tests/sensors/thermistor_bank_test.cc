@@ -11,10 +11,10 @@ namespace {
 
 constexpr double kTInf = 293.15;  // [K]
 
-std::vector<ThermistorParams> varied(int n, std::mt19937_64& rng) {
+std::vector<Thermistor> varied(int n, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.8, 1.2);
-  std::vector<ThermistorParams> ps(static_cast<size_t>(n));
-  for (ThermistorParams& p : ps) {
+  std::vector<Thermistor> ps(static_cast<size_t>(n));
+  for (Thermistor& p : ps) {
     p.R0 *= u(rng);
     p.current *= u(rng);
     p.A *= u(rng);
@@ -28,7 +28,7 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> speed(-0.3, 0.3);
   for (int n = 1; n <= 19; ++n) {
-    const std::vector<ThermistorParams> ps = varied(n, rng);
+    const std::vector<Thermistor> ps = varied(n, rng);
     const ThermistorBank bank = ThermistorBank::from(ps);
     for (bool paper : {false, true}) {
       Eigen::VectorXd T(n), R(n), v(n);
@@ -65,7 +65,7 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
 TEST(ThermistorBank, MatchesTheScalarKernelsForOtherStepLengths) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> speed(-0.3, 0.3);
-  const std::vector<ThermistorParams> ps = varied(8, rng);
+  const std::vector<Thermistor> ps = varied(8, rng);
   const ThermistorBank bank = ThermistorBank::from(ps);
   for (double dt : {1e-5, 3e-5, 4e-5, 6e-5, 4e-4, 2e-3, 2.5e-4, 1e-2}) {
     Eigen::VectorXd T(8), R(8), v(8);
@@ -90,7 +90,7 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForOtherStepLengths) {
 // A bead with a thousandth of the thermal capacity makes J·h leave the polynomials' range; the
 // bank must then hand that block to the scalar code and still agree with it.
 TEST(ThermistorBank, FallsBackToTheScalarCodeOutsideThePolynomialRange) {
-  std::vector<ThermistorParams> ps(3);
+  std::vector<Thermistor> ps(3);
   ps[1].C *= 1e-3;
   const ThermistorBank bank = ThermistorBank::from(ps);
   Eigen::VectorXd T = Eigen::VectorXd::Constant(3, 320.0), R(3),

@@ -35,7 +35,7 @@ double bisect_steady(double v) {
 }
 
 TEST(Thermistor, DefaultsAreThePapersParameters) {
-  const ThermistorParams p;
+  const Thermistor p;
   EXPECT_EQ(p.A, kA);
   EXPECT_EQ(p.B, kB);
   EXPECT_EQ(p.n, kN);
@@ -47,7 +47,7 @@ TEST(Thermistor, DefaultsAreThePapersParameters) {
 }
 
 TEST(Thermistor, ResistanceAndVoltage) {
-  const ThermistorParams p;
+  const Thermistor p;
   // eq (4) at its reference point: R(T0) = R0 exactly (exp(0) = 1).
   EXPECT_EQ(resistance(p, p.T0), p.R0);
   for (double T : {280.0, 293.15, 330.0, 370.0, 400.0}) {
@@ -61,7 +61,7 @@ TEST(Thermistor, ResistanceAndVoltage) {
 }
 
 TEST(Thermistor, SteadyStateBalancesHeatingAndCooling) {
-  const ThermistorParams p;
+  const Thermistor p;
   for (double v : {0.0, 0.01, 0.05, 0.1, 0.3, 1.0, 2.0}) {
     const double T = steady_temperature(p, v, kTinf);
     const double p_el = kI * kI * paper_resistance(T);
@@ -81,7 +81,7 @@ TEST(Thermistor, SteadyStateBalancesHeatingAndCooling) {
 // §III claims "about 70 °C" at v = 0; the stated parameters give more (DESIGN.md: keep the
 // parameters, report what they give).
 TEST(Thermistor, StillWaterTemperature) {
-  const ThermistorParams p;
+  const Thermistor p;
   const double T = steady_temperature(p, 0, kTinf);
   const double celsius = T - 273.15;
   EXPECT_NEAR(T, bisect_steady(0), 1e-8);  // both bisections are good to < 1e-9 K
@@ -92,7 +92,7 @@ TEST(Thermistor, StillWaterTemperature) {
 }
 
 TEST(Thermistor, SensitivityMatchesFiniteDifferenceOfSteadyVoltage) {
-  const ThermistorParams p;
+  const Thermistor p;
   for (double v : {0.02, 0.05, 0.1, 0.3, 1.0}) {
     const double h = 1e-4 * v;
     const double fd =
@@ -107,7 +107,7 @@ TEST(Thermistor, SensitivityMatchesFiniteDifferenceOfSteadyVoltage) {
 // 1/e time of T(t) - T_final after a step, with ln-linear interpolation between samples (exact
 // for a pure exponential).
 double one_over_e_time(double T_start, double T_final, double v, double sample_dt, double t_max) {
-  const ThermistorParams p;
+  const Thermistor p;
   const double target = -1.0;  // ln of the normalised deviation at t = τ
   double T = T_start, t = 0, prev_log = 0;
   while (t < t_max) {
@@ -123,7 +123,7 @@ double one_over_e_time(double T_start, double T_final, double v, double sample_d
 }
 
 TEST(Thermistor, TimeConstantMatchesStepResponse) {
-  const ThermistorParams p;
+  const Thermistor p;
   for (double v : {0.05, 0.1, 0.5, 1.0}) {
     const double dv = 1e-4 * v;  // a tiny step: the linearisation holds to ~1e-4
     const double T0 = bisect_steady(v), T1 = bisect_steady(v + dv);
@@ -153,7 +153,7 @@ TEST(Thermistor, TimeConstantMatchesStepResponse) {
 }
 
 TEST(Thermistor, PaperIntegratorIsEulerAtTenMicroseconds) {
-  const ThermistorParams p;
+  const Thermistor p;
   for (double dt : {1e-3, 2e-3, 5e-4}) {
     double T_ref = kTinf + 10;  // far from equilibrium: large derivatives
     const int n = static_cast<int>(std::lround(dt / 1e-5));
@@ -170,7 +170,7 @@ struct StepCase {
 // Runs both integrators at dt = 1 ms from the steady state at v_before with the speed switched
 // to v_after; returns the largest voltage difference.
 double max_fast_paper_difference(const StepCase& c, double duration, double* final_error) {
-  const ThermistorParams p;
+  const Thermistor p;
   const double dt = 1e-3;
   double T_fast = bisect_steady(c.v_before), T_paper = T_fast;
   double worst = 0;
@@ -204,7 +204,7 @@ TEST(Thermistor, FastIntegratorAgreesWithPaperInStepResponses) {
 }
 
 TEST(Thermistor, SpeedSignDoesNotMatter) {
-  const ThermistorParams p;
+  const Thermistor p;
   for (double v : {0.01, 0.1, 1.0}) {
     EXPECT_EQ(steady_temperature(p, -v, kTinf), steady_temperature(p, v, kTinf));
     for (double T : {300.0, 350.0, 370.0}) {

@@ -27,8 +27,8 @@ constexpr double kSphereRadius = 0.075, kSpeed = 0.1, kCylinderRadius = 0.045, k
 DragRig rig_with_two_sensors(double gap) {
   DragRig rig;
   rig.cylinder_offset = offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, gap);
-  rig.sensors.push_back({"left", kPi / 2, 0, std::nullopt, {}});
-  rig.sensors.push_back({"right", kPi / 2, kPi, std::nullopt, {}});
+  rig.sensors.push_back({"left", kPi / 2, 0, {}});
+  rig.sensors.push_back({"right", kPi / 2, kPi, {}});
   return rig;
 }
 
@@ -71,9 +71,9 @@ TEST(DragRig, SpeedTraceIsEquationsSixAndSeven) {
   const DragRig rig = rig_with_two_sensors(kPaperGap);
   const flow::MirrorSphereFlow flow;
   const DragRigTrace trace = run_drag_rig(rig, flow);
-  ASSERT_EQ(trace.t.size(), 10001u);
-  for (size_t k = 0; k < trace.t.size(); k += 50) {
-    const double t = trace.t[k];
+  ASSERT_EQ(trace.time.size(), 10001u);
+  for (size_t k = 0; k < trace.time.size(); k += 50) {
+    const double t = trace.time[k];
     // Same closed form evaluated twice: rounding only.
     EXPECT_NEAR(trace.speed[0][k], closed_form_speed(t, kSphereRadius, rig.cylinder_offset), 1e-14)
         << t;
@@ -83,8 +83,8 @@ TEST(DragRig, SpeedTraceIsEquationsSixAndSeven) {
   // At closest approach the tangent plane is parallel to the motion, D = (0, -d, 0) with
   // d = Y - R_c, V' = V, and both dipoles act across the motion at the sensor:
   //   v_s = (3/2) V + a³ V / (2 (2d ∓ a)³)   (- for the wall-side sensor, + for the far side).
-  const size_t mid = trace.t.size() / 2;
-  ASSERT_NEAR(trace.t[mid], 0, 1e-12);
+  const size_t mid = trace.time.size() / 2;
+  ASSERT_NEAR(trace.time[mid], 0, 1e-12);
   const double a = kSphereRadius, d = rig.cylinder_offset - kCylinderRadius;
   EXPECT_NEAR(trace.speed[0][mid],
               1.5 * kSpeed + std::pow(a, 3) * kSpeed / (2 * std::pow(2 * d - a, 3)), 1e-14);
@@ -96,8 +96,8 @@ TEST(DragRig, CylinderSideSensorChangesMore) {
   const DragRig rig = rig_with_two_sensors(kPaperGap);
   const flow::MirrorSphereFlow flow;
   const DragRigTrace trace = run_drag_rig(rig, flow);
-  const TraceSummary left = summarize(trace.t, trace.voltage[0]);
-  const TraceSummary right = summarize(trace.t, trace.voltage[1]);
+  const TraceSummary left = summarize(trace.time, trace.voltage[0]);
+  const TraceSummary right = summarize(trace.time, trace.voltage[1]);
   // Faster flow between sphere and cylinder cools the bead: the voltage rises.
   EXPECT_GT(left.peak_change, 0);
   EXPECT_GT(std::abs(left.peak_change), 2 * std::abs(right.peak_change));
@@ -117,12 +117,12 @@ TEST(DragRig, PeakChangeGrowsAsTheGapShrinks) {
   for (double gap : {0.01, 0.02, 0.04, 0.08}) {
     const DragRig rig = rig_with_two_sensors(gap);
     const DragRigTrace trace = run_drag_rig(rig, flow);
-    const TraceSummary left = summarize(trace.t, trace.voltage[0]);
+    const TraceSummary left = summarize(trace.time, trace.voltage[0]);
     EXPECT_GT(left.peak_change, 0) << gap;
     EXPECT_LT(left.peak_change, previous) << gap;  // gaps in increasing order: changes fall
     previous = left.peak_change;
     // Independent estimate: steady voltages (bisection here) at the closed-form speeds.
-    const sensors::ThermistorParams p;
+    const Thermistor p;
     auto steady_u = [&](double v) {
       auto bal = [&](double T) {
         return p.current * p.current * p.R0 * std::exp(p.beta * (1 / p.T0 - 1 / T)) -
@@ -134,7 +134,7 @@ TEST(DragRig, PeakChangeGrowsAsTheGapShrinks) {
     };
     const double v_start = closed_form_speed(-rig.half_window, kSphereRadius, rig.cylinder_offset);
     double v_peak = 0;  // the largest speed of the pass, closed form on the rig's time grid
-    for (double t : trace.t)
+    for (double t : trace.time)
       v_peak = std::max(v_peak, closed_form_speed(t, kSphereRadius, rig.cylinder_offset));
     const double quasi_steady = steady_u(v_peak) - steady_u(v_start);
     // The lag shifts the peak by ~τ but lowers it only at second order, ~(τ/T_w)²/2 with T_w

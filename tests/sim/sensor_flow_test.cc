@@ -47,7 +47,7 @@ Vec3 sensor_direction(double azimuth) {
 double sensor_azimuth(int i) { return (22.5 + 45.0 * i) * kPi / 180; }
 
 // The steady voltage U = R(T)·I at the root of I²R(T) = (A + B|v|ⁿ)(T - T∞), by bisection here.
-double steady_voltage(const sensors::ThermistorParams& p, double speed, double T_inf) {
+double steady_voltage(const Thermistor& p, double speed, double T_inf) {
   auto balance = [&](double T) {
     const double R = p.R0 * std::exp(p.beta * (1 / p.T0 - 1 / T));
     return p.current * p.current * R - (p.A + p.B * std::pow(std::abs(speed), p.n)) * (T - T_inf);
@@ -77,7 +77,7 @@ TEST(LateralLine, VehicleFileHasThePapersSensors) {
     // Placement is trigonometry of ~1: rounding only.
     EXPECT_NEAR((s.position_N - kA * sensor_normal(az)).norm(), 0, 1e-15) << s.name;
     EXPECT_NEAR((s.direction - sensor_direction(az)).norm(), 0, 1e-15) << s.name;
-    const sensors::ThermistorParams& p = s.thermistor;  // §III's numbers
+    const Thermistor& p = s.thermistor;  // §III's numbers
     EXPECT_EQ(p.A, 1.03e-3);
     EXPECT_EQ(p.B, 0.74e-3);
     EXPECT_EQ(p.n, 0.34);

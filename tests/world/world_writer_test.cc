@@ -65,8 +65,7 @@ void expect_same_shape(const Shape& a, const Shape& b, const std::string& what) 
   }
 }
 
-void expect_same_thermistor(const sensors::ThermistorParams& a, const sensors::ThermistorParams& b,
-                            const std::string& what) {
+void expect_same_thermistor(const Thermistor& a, const Thermistor& b, const std::string& what) {
   EXPECT_EQ(a.A, b.A) << what;
   EXPECT_EQ(a.B, b.B) << what;
   EXPECT_EQ(a.n, b.n) << what;
