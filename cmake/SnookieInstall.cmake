@@ -26,7 +26,7 @@ install(EXPORT snookieTargets NAMESPACE snookie:: DESTINATION "${SNOOKIE_INSTALL
 if(SNOOKIE_SHARED)
   set(SNOOKIE_PC_REQUIRES "")
 else()
-  set(SNOOKIE_PC_REQUIRES "bullet-float64 yaml-cpp fmt assimp nettle")
+  set(SNOOKIE_PC_REQUIRES "bullet-float64 yaml-cpp fmt assimp nettle sqlite3")
 endif()
 
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/snookieConfig.cmake.in"

@@ -24,6 +24,10 @@ add_library(snookie_lib ${_snookie_kind}
   base/outcome.cc
   base/types.cc
   base/version.cc
+  batch/batch_run.cc
+  batch/results_store.cc
+  batch/sampling.cc
+  batch/statistics.cc
   control/allocation.cc
   control/autopilot.cc
   control/imu.cc
@@ -72,6 +76,7 @@ add_library(snookie_lib ${_snookie_kind}
   sim/sensors.cc
   sim/step.cc
   sim/wrench.cc
+  world/field_spec.cc
   world/overrides.cc
   world/vehicle_file.cc
   world/world_file.cc
@@ -104,6 +109,9 @@ add_custom_target(snookie_revision
   COMMENT "Source revision")
 add_dependencies(snookie_lib snookie_revision)
 target_include_directories(snookie_lib PRIVATE "${PROJECT_BINARY_DIR}/generated")
+# Batch results (batch/results_store.cc).
+find_package(SQLite3 REQUIRED)
+target_link_libraries(snookie_lib PRIVATE SQLite::SQLite3)
 # SHA-256 of the resolved world in summary.json (io/digest.cc).
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(snookie_lib PRIVATE PkgConfig::NETTLE)

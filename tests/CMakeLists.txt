@@ -7,6 +7,9 @@ add_executable(snookie_tests
   api/sensor_test.cc
   api/simulation_test.cc
   api/world_test.cc
+  batch/batch_run_test.cc
+  batch/sampling_test.cc
+  batch/statistics_test.cc
   control/allocation_test.cc
   control/autopilot_test.cc
   control/imu_test.cc
@@ -48,6 +51,7 @@ add_executable(snookie_tests
   sim/sensor_flow_test.cc
   sim/step_test.cc
   tools/cli_test.cc
+  world/field_spec_test.cc
   world/malformed_test.cc
   world/overrides_test.cc
   world/world_file_test.cc

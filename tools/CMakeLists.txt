@@ -5,6 +5,7 @@ add_executable(snookie
   snookie/run_command.cc
   snookie/sensor_command.cc
   snookie/figure_command.cc
+  snookie/batch_command.cc
 )
 target_link_libraries(snookie PRIVATE snookie_lib CLI11::CLI11 spdlog::spdlog)
 add_dependencies(snookie snookie_mesh_import)  # reads meshes with it

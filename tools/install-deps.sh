@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev        # world and vehicle files
   nlohmann-json3-dev     # summary.json
   nettle-dev             # SHA-256 of the resolved world in summary.json
+  libsqlite3-dev         # batch results
   clang-format           # the formatting check of .ci/run
   libcli11-dev           # command line
   libspdlog-dev libfmt-dev  # logging and formatting

@@ -166,6 +166,40 @@ TEST_F(CliTest, MissingWorldFileExitsTwo) {
   EXPECT_EQ(snookie("info " + quote(world.string())).status, 2);
 }
 
+// `snookie batch`: a malformed spec exits 2 naming its line and key and writes no results
+// file; the wall-incidence example's report has a row per grid point whose outcomes add up to
+// its runs, with the head-on wall under the paper's criterion the one collision (docs/control.md).
+TEST_F(CliTest, BatchRunRefusesABadSpecAndReportsTheWallIncidenceField) {
+  const fs::path bad = write_world("bad.yaml", "base: " + (kWorlds / "fig9_wall45.yaml").string() +
+                                                   "\nvary:\n  mission.speed: {uniform: [1, 0]}\n");
+  const Result r =
+      snookie("batch run " + quote(bad.string()) + " -o " + quote((dir_ / "bad.sqlite").string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(bad.string() + ":3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("key 'vary.mission.speed.uniform'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.sqlite"));
+
+  const fs::path results = dir_ / "walls.sqlite";
+  ASSERT_EQ(snookie("-q batch run " + quote((kWorlds / "fields" / "wall_incidence.yaml").string()) +
+                    " -o " + quote(results.string()))
+                .status,
+            0);
+  const Result report = snookie("batch report " + quote(results.string()) + " --json");
+  ASSERT_EQ(report.status, 0) << report.err;
+  const nlohmann::json j = nlohmann::json::parse(report.out);
+  ASSERT_EQ(j.size(), 18u);  // 9 incidences by 2 criteria
+  long collisions = 0;
+  for (const nlohmann::json& g : j) {
+    long sum = 0;
+    for (const auto& [outcome, n] : g.at("outcomes").items()) sum += n.get<long>();
+    EXPECT_EQ(sum, g.at("runs").get<long>());
+    collisions += g.at("outcomes").value("collision", 0L);
+  }
+  EXPECT_EQ(collisions, 1);
+  EXPECT_EQ(j[0].at("grid").at("mission.avoidance.criterion"), "both");
+  EXPECT_EQ(j[0].at("outcomes").value("collision", 0L), 1);
+}
+
 // The world's meshes are read by the snookie-mesh-import of this build; one named by
 // SNOOKIE_MESH_IMPORTER that cannot be run is an input error naming the mesh, the program and
 // the variable.

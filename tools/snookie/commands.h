@@ -67,4 +67,15 @@ int render_command(const RenderOptions& o);
 // throws on failure.
 void render_run_folder(const std::filesystem::path& dir, const std::string& name, bool quiet);
 
+struct BatchOptions {
+  std::string spec, results;
+  long runs = 0;  // 0: the spec's runs per point
+  int jobs = 0;   // 0: the machine's cores
+  bool resume = false, json = false;
+  CLI::App* run = nullptr;  // which of `batch run` and `batch report` was given
+  CLI::App* report = nullptr;
+};
+void add_batch_options(CLI::App& app, BatchOptions& o);
+int batch_command(const BatchOptions& o);
+
 }  // namespace snookie::cli

@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8, fig9)");
   snookie::cli::add_figure_options(*figure, figure_opts);
 
+  snookie::cli::BatchOptions batch_opts;
+  CLI::App* batch =
+      app.add_subcommand("batch", "Evaluate over many worlds drawn from a field spec");
+  snookie::cli::add_batch_options(*batch, batch_opts);
+
 #ifdef SNOOKIE_HAVE_RENDER
   snookie::cli::RenderOptions render_opts;
   CLI::App* render =
@@ -60,6 +65,7 @@ int main(int argc, char** argv) {
     if (*info) return snookie::cli::info_command(info_opts);
     if (*sensor) return snookie::cli::sensor_command(sensor_opts);
     if (*figure) return snookie::cli::figure_command(figure_opts);
+    if (*batch) return snookie::cli::batch_command(batch_opts);
 #ifdef SNOOKIE_HAVE_RENDER
     if (*render) return snookie::cli::render_command(render_opts);
 #endif

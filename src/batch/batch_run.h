@@ -1,0 +1,32 @@
+// Running a batch: every (grid point, run) of a field spec, on a pool of threads, each run a
+// world of its own drawn from the spec; finished runs go to one writer as they come.
+#pragma once
+
+#include <functional>
+#include <set>
+#include <utility>
+
+#include "batch/run_row.h"
+#include "world/field_spec.h"
+
+namespace snookie::batch {
+
+// Runs one run of the spec: its world (the base world with its drawn values), simulated to
+// its end. A run whose world cannot be built, or that throws, is a row with outcome `error`.
+RunRow run_one(const world::FieldSpec& spec, long point, long run);
+
+struct BatchOptions {
+  long runs_per_point = 0;  // 0: the spec's
+  int jobs = 1;             // threads
+};
+
+// Runs every run not in `done` ((point, run) pairs) on `jobs` threads, handing each finished
+// row to `write` on the calling thread (so that one thread writes), in the order they finish.
+// `progress` (when set) is called on the calling thread about once a second and at the end
+// with the rows written and the total.
+void run_batch(const world::FieldSpec& spec, const BatchOptions& options,
+               const std::set<std::pair<long, long>>& done,
+               const std::function<void(const RunRow&)>& write,
+               const std::function<void(long written, long total)>& progress = {});
+
+}  // namespace snookie::batch

@@ -1,0 +1,48 @@
+// A batch's results in one SQLite file: a `batch` table (the spec, its SHA-256, which snookie
+// ran it, when it started) and a `runs` table with a row per finished run. One writer, WAL
+// journal, every run committed on its own: a batch killed at any moment leaves every finished
+// run and nothing half-written, and resuming runs exactly what is missing. The only file that
+// includes sqlite3.h.
+#pragma once
+
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "batch/run_row.h"
+
+namespace snookie::batch {
+
+struct BatchInfo {
+  std::string spec, spec_sha256, version, revision, started;
+  long grid_points = 0, runs_per_point = 0;
+};
+
+class ResultsStore {
+ public:
+  // Creates `file` for a new batch; throws snookie::Error (key "-o") if it exists.
+  static ResultsStore create(const std::string& file, const BatchInfo& info);
+  // Opens an existing batch to go on with it; throws unless it holds a batch of the spec whose
+  // SHA-256 is `spec_sha256`.
+  static ResultsStore resume(const std::string& file, const std::string& spec_sha256);
+  // Opens a finished or running batch for reading.
+  static ResultsStore open(const std::string& file);
+
+  ResultsStore(ResultsStore&&) noexcept;
+  ResultsStore& operator=(ResultsStore&&) noexcept;
+  ~ResultsStore();
+
+  BatchInfo info() const;
+  std::set<std::pair<long, long>> finished() const;  // (point, run) of every row
+  void write(const RunRow& row);                     // one transaction
+  std::vector<RunRow> rows() const;                  // ordered by point, then run
+
+ private:
+  struct Impl;
+  explicit ResultsStore(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snookie::batch

@@ -1,0 +1,98 @@
+#include "batch/sampling.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace snookie::batch {
+namespace {
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t run_seed(std::uint64_t spec_seed, long point, long run) {
+  return mix(mix(mix(spec_seed) ^ static_cast<std::uint64_t>(point)) ^
+             static_cast<std::uint64_t>(run));
+}
+
+double unit_draw(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter) {
+  const std::uint64_t h = mix(mix(seed ^ mix(stream)) ^ counter);
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+long grid_points(const world::FieldSpec& spec) {
+  long n = 1;
+  for (const world::VariedValue& v : spec.vary) {
+    if (v.distribution.kind == world::Distribution::Kind::kGrid) {
+      n *= static_cast<long>(v.distribution.values.size());
+    }
+  }
+  return n;
+}
+
+std::vector<world::Override> draw_values(const world::FieldSpec& spec, long point, long run) {
+  using Kind = world::Distribution::Kind;
+  const std::uint64_t seed = run_seed(spec.seed, point, run);
+  std::vector<world::Override> out(spec.vary.size());
+  // Grid axes: the point's digits in mixed radix, the last axis the fastest.
+  long rest = point;
+  for (size_t i = spec.vary.size(); i-- > 0;) {
+    const world::Distribution& d = spec.vary[i].distribution;
+    if (d.kind != Kind::kGrid) continue;
+    const long n = static_cast<long>(d.values.size());
+    out[i] = {spec.vary[i].key, d.values[static_cast<size_t>(rest % n)]};
+    rest /= n;
+  }
+  for (size_t i = 0; i < spec.vary.size(); ++i) {
+    const world::Distribution& d = spec.vary[i].distribution;
+    const std::uint64_t stream = i;
+    std::string value;
+    switch (d.kind) {
+      case Kind::kGrid:
+        continue;
+      case Kind::kUniform:
+        value = number_text(d.low + (d.high - d.low) * unit_draw(seed, stream, 0));
+        break;
+      case Kind::kChoice: {
+        const auto n = static_cast<double>(d.values.size());
+        const auto k = static_cast<size_t>(std::floor(unit_draw(seed, stream, 0) * n));
+        value = d.values[std::min(k, d.values.size() - 1)];
+        break;
+      }
+      case Kind::kNormal: {
+        // Box-Muller pairs until one falls within [low, high]; the loader refuses ranges that
+        // hold less than 1 % of the normal's mass, so 10 000 pairs fail with odds below 1e-40.
+        bool found = false;
+        for (std::uint64_t c = 0; c < 20000 && !found; c += 2) {
+          const double u1 = 1.0 - unit_draw(seed, stream, c);  // (0, 1]
+          const double u2 = unit_draw(seed, stream, c + 1);
+          const double x = d.mean + d.stddev * std::sqrt(-2 * std::log(u1)) *
+                                        std::cos(2 * 3.14159265358979323846 * u2);
+          if (x >= d.low && x <= d.high) {
+            value = number_text(x);
+            found = true;
+          }
+        }
+        if (!found)
+          throw std::runtime_error("no normal draw within the bounds of " + spec.vary[i].key);
+        break;
+      }
+    }
+    out[i] = {spec.vary[i].key, value};
+  }
+  return out;
+}
+
+}  // namespace snookie::batch

@@ -1,0 +1,161 @@
+// `snookie batch run SPEC -o RESULTS.sqlite` and `snookie batch report RESULTS.sqlite`:
+// evaluation over many worlds drawn from a field spec (docs/batch.md).
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "batch/batch_run.h"
+#include "batch/results_store.h"
+#include "batch/sampling.h"
+#include "batch/statistics.h"
+#include "commands.h"
+#include "io/digest.h"
+#include "snookie/error.h"
+#include "snookie/version.h"
+#include "world/field_spec.h"
+
+namespace snookie::cli {
+namespace {
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+void add_batch_options(CLI::App& app, BatchOptions& o) {
+  app.require_subcommand(1);
+  CLI::App* run = app.add_subcommand("run", "Run every world a field spec draws");
+  run->add_option("spec", o.spec, "Field spec (YAML, docs/batch.md)")->required();
+  run->add_option("-o,--out", o.results, "Results file to write (SQLite)")->required();
+  run->add_option("--runs", o.runs, "Runs per grid point (default: the spec's runs_per_point)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--jobs", o.jobs, "Threads (default: the machine's cores)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--resume", o.resume, "Go on with an existing results file of the same spec");
+  CLI::App* report = app.add_subcommand("report", "Success rates with intervals, per grid point");
+  report->add_option("results", o.results, "Results file (SQLite)")->required();
+  report->add_flag("--json", o.json, "Print JSON instead of a table");
+  o.run = run;
+  o.report = report;
+}
+
+int batch_run_command(const BatchOptions& o) {
+  try {
+    const world::FieldSpec spec = world::load_field_spec(o.spec);
+    const std::string sha = io::sha256_hex(spec.text);
+    const long per_point = o.runs > 0 ? o.runs : spec.runs_per_point;
+    batch::ResultsStore store =
+        o.resume ? batch::ResultsStore::resume(o.results, sha)
+                 : batch::ResultsStore::create(o.results,
+                                               {spec.text, sha, version(), revision(), now_utc(),
+                                                batch::grid_points(spec), per_point});
+    const int jobs =
+        o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const auto start = std::chrono::steady_clock::now();
+    long ok = 0, written = 0;
+    batch::BatchOptions options;
+    options.runs_per_point = per_point;
+    options.jobs = jobs;
+    batch::run_batch(
+        spec, options, store.finished(),
+        [&](const batch::RunRow& row) {
+          store.write(row);
+          ++written;
+          ok += row.outcome == "ok" ? 1 : 0;
+        },
+        [&](long done, long total) {
+          const double s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double rate = s > 0 ? static_cast<double>(done) / s : 0;
+          const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+          spdlog::info("batch: {}/{} runs, {:.2f} runs/s, ETA {:.0f} s, ok {:.1f}%", done, total,
+                       rate, eta, done > 0 ? 100.0 * static_cast<double>(ok) / done : 0.0);
+        });
+    spdlog::info("batch: {} runs written to {}", written, o.results);
+    return 0;
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+}
+
+int batch_report_command(const BatchOptions& o) {
+  try {
+    const batch::ResultsStore store = batch::ResultsStore::open(o.results);
+    struct Group {
+      std::string drawn_grid;
+      long n = 0;
+      std::map<std::string, long> outcomes;
+      std::vector<double> clearance;
+    };
+    std::map<long, Group> groups;
+    for (const batch::RunRow& r : store.rows()) {
+      Group& g = groups[r.point];
+      if (g.n == 0) g.drawn_grid = r.grid.empty() ? "{}" : r.grid;
+      ++g.n;
+      ++g.outcomes[r.outcome];
+      if (r.min_clearance) g.clearance.push_back(*r.min_clearance);
+    }
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& [point, g] : groups) {
+      const long ok = g.outcomes.count("ok") ? g.outcomes.at("ok") : 0;
+      const long collision = g.outcomes.count("collision") ? g.outcomes.at("collision") : 0;
+      const batch::Interval ok_ci = batch::wilson_interval(ok, g.n);
+      const batch::Interval col_ci = batch::wilson_interval(collision, g.n);
+      nlohmann::ordered_json j;
+      j["point"] = point;
+      j["grid"] = nlohmann::ordered_json::parse(g.drawn_grid);
+      j["runs"] = g.n;
+      j["outcomes"] = g.outcomes;
+      j["ok_rate"] = {{"rate", static_cast<double>(ok) / g.n},
+                      {"wilson95", {ok_ci.low, ok_ci.high}}};
+      j["collision_rate"] = {{"rate", static_cast<double>(collision) / g.n},
+                             {"wilson95", {col_ci.low, col_ci.high}}};
+      if (!g.clearance.empty()) {
+        j["min_clearance_m"] = {{"q10", batch::quantile(g.clearance, 0.1)},
+                                {"median", batch::quantile(g.clearance, 0.5)},
+                                {"q90", batch::quantile(g.clearance, 0.9)}};
+      }
+      out.push_back(j);
+    }
+    if (o.json) {
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::printf("%-6s %-40s %6s %22s %22s\n", "point", "grid", "runs", "ok (Wilson 95%)",
+                  "collision (Wilson 95%)");
+      for (const auto& j : out) {
+        auto rate = [](const nlohmann::ordered_json& r) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", r["rate"].get<double>(),
+                        r["wilson95"][0].get<double>(), r["wilson95"][1].get<double>());
+          return std::string(buf);
+        };
+        std::printf("%-6ld %-40s %6ld %22s %22s\n", j["point"].get<long>(),
+                    j["grid"].dump().c_str(), j["runs"].get<long>(), rate(j["ok_rate"]).c_str(),
+                    rate(j["collision_rate"]).c_str());
+      }
+    }
+    return 0;
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+}
+
+int batch_command(const BatchOptions& o) {
+  if (o.run && *o.run) return batch_run_command(o);
+  if (o.report && *o.report) return batch_report_command(o);
+  return kUsageError;
+}
+
+}  // namespace snookie::cli
