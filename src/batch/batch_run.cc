@@ -28,6 +28,25 @@ std::string hex(std::uint64_t x) {
 
 }  // namespace
 
+void fill_outcome(RunRow& row, const Outcome& o, double simulated_s) {
+  row.outcome = result_name(o.result);
+  if (o.result == Result::kDiverged) row.error = o.diverged_reason;
+  if (o.first_contact) {
+    row.contact_time = o.first_contact->time;
+    row.contact_obstacle = o.first_contact->obstacle;
+  }
+  for (const AvoidanceEvent& e : o.events) {
+    if (e.phase != Phase::kReverse) continue;  // the first reverse is the detection
+    row.detection_time = e.time;
+    const double norm = std::hypot(e.true_direction[0], e.true_direction[1], e.true_direction[2]);
+    if (norm > 0) row.angle_error_deg = math::rad_to_deg(e.angle_error);
+    break;
+  }
+  if (std::isfinite(o.min_clearance)) row.min_clearance = o.min_clearance;
+  row.path_length = o.distance_travelled;
+  row.simulated_s = simulated_s;
+}
+
 RunRow run_one(const world::FieldSpec& spec, long point, long run) {
   const auto start = std::chrono::steady_clock::now();
   RunRow row;
@@ -49,23 +68,7 @@ RunRow run_one(const world::FieldSpec& spec, long point, long run) {
         world::load_world_string(spec.base_world, spec.base_name, spec.base_dir, values);
     sim::Data d = sim::make_data(m);
     sim::run(m, d);
-    const Outcome& o = d.outcome;
-    row.outcome = result_name(o.result);
-    if (o.result == Result::kDiverged) row.error = o.diverged_reason;
-    if (o.first_contact) {
-      row.contact_time = o.first_contact->time;
-      row.contact_obstacle = o.first_contact->obstacle;
-    }
-    for (const AvoidanceEvent& e : o.events) {
-      if (e.phase != Phase::kReverse) continue;  // the first reverse is the detection
-      row.detection_time = e.time;
-      const double norm = std::hypot(e.true_direction[0], e.true_direction[1], e.true_direction[2]);
-      if (norm > 0) row.angle_error_deg = math::rad_to_deg(e.angle_error);
-      break;
-    }
-    if (std::isfinite(o.min_clearance)) row.min_clearance = o.min_clearance;
-    row.path_length = o.distance_travelled;
-    row.simulated_s = d.t;
+    fill_outcome(row, d.outcome, d.t);
   } catch (const std::exception& e) {
     row.outcome = "error";
     row.error = e.what();

@@ -7,9 +7,14 @@
 #include <utility>
 
 #include "batch/run_row.h"
+#include "snookie/outcome.h"
 #include "world/field_spec.h"
 
 namespace snookie::batch {
+
+// The outcome's columns of a row (outcome to simulated_s) from a finished run's outcome and its
+// simulated time [s].
+void fill_outcome(RunRow& row, const Outcome& outcome, double simulated_s);
 
 // Runs one run of the spec: its world (the base world with its drawn values), simulated to
 // its end. A run whose world cannot be built, or that throws, is a row with outcome `error`.

@@ -12,7 +12,8 @@ namespace {
 constexpr const char* kSchema = R"(
 CREATE TABLE batch (spec TEXT NOT NULL, spec_sha256 TEXT NOT NULL, version TEXT NOT NULL,
                     revision TEXT NOT NULL, started TEXT NOT NULL, grid_points INTEGER NOT NULL,
-                    runs_per_point INTEGER NOT NULL);
+                    runs_per_point INTEGER NOT NULL, base_world TEXT NOT NULL,
+                    base_name TEXT NOT NULL, base_dir TEXT NOT NULL);
 CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT NULL,
                    drawn TEXT NOT NULL, grid TEXT NOT NULL, outcome TEXT NOT NULL, error TEXT NOT NULL,
                    contact_time REAL, contact_obstacle TEXT NOT NULL, detection_time REAL,
@@ -103,7 +104,8 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   auto impl = Impl::open(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   impl->exec("BEGIN");
   impl->exec(kSchema);
-  sqlite3_stmt* s = impl->prepare("INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+  sqlite3_stmt* s =
+      impl->prepare("INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
   bind(s, 1, info.spec);
   bind(s, 2, info.spec_sha256);
   bind(s, 3, info.version);
@@ -111,6 +113,9 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   bind(s, 5, info.started);
   sqlite3_bind_int64(s, 6, info.grid_points);
   sqlite3_bind_int64(s, 7, info.runs_per_point);
+  bind(s, 8, info.base_world);
+  bind(s, 9, info.base_name);
+  bind(s, 10, info.base_dir);
   const int rc = sqlite3_step(s);
   sqlite3_finalize(s);
   impl->check(rc, "SQLite");
@@ -148,13 +153,16 @@ BatchInfo ResultsStore::info() const {
   BatchInfo info;
   const int rc = sqlite3_step(s);
   if (rc == SQLITE_ROW) {
-    info = {text(s, 0),
-            text(s, 1),
-            text(s, 2),
-            text(s, 3),
-            text(s, 4),
-            static_cast<long>(sqlite3_column_int64(s, 5)),
-            static_cast<long>(sqlite3_column_int64(s, 6))};
+    info.spec = text(s, 0);
+    info.spec_sha256 = text(s, 1);
+    info.version = text(s, 2);
+    info.revision = text(s, 3);
+    info.started = text(s, 4);
+    info.grid_points = static_cast<long>(sqlite3_column_int64(s, 5));
+    info.runs_per_point = static_cast<long>(sqlite3_column_int64(s, 6));
+    info.base_world = text(s, 7);
+    info.base_name = text(s, 8);
+    info.base_dir = text(s, 9);
   }
   sqlite3_finalize(s);
   if (rc != SQLITE_ROW) fail(impl_->file, "the batch table is empty");

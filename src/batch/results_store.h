@@ -18,6 +18,9 @@ namespace snookie::batch {
 struct BatchInfo {
   std::string spec, spec_sha256, version, revision, started;
   long grid_points = 0, runs_per_point = 0;
+  // The base world as the batch read it, its name and the folder its paths start from: with a
+  // row's drawn values, all a replay needs.
+  std::string base_world, base_name, base_dir;
 };
 
 class ResultsStore {

@@ -198,6 +198,30 @@ TEST_F(CliTest, BatchRunRefusesABadSpecAndReportsTheWallIncidenceField) {
   EXPECT_EQ(collisions, 1);
   EXPECT_EQ(j[0].at("grid").at("mission.avoidance.criterion"), "both");
   EXPECT_EQ(j[0].at("outcomes").value("collision", 0L), 1);
+
+  // Replay rebuilds a run from the results file alone and gets its row again; a row that the
+  // run does not give back is reported.
+  const fs::path run_dir = dir_ / "replayed";
+  const Result replay =
+      snookie("batch replay " + quote(results.string()) + " 0 0 -o " + quote(run_dir.string()));
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_EQ(replay.out, "point 0 run 0: collision, as recorded\n");
+  EXPECT_EQ(nlohmann::json::parse(read(run_dir / "summary.json")).at("outcome"), "collision");
+  for (int p = 1; p < 18; ++p) {
+    EXPECT_EQ(
+        snookie("batch replay " + quote(results.string()) + " " + std::to_string(p) + " 0").status,
+        0)
+        << p;
+  }
+  ASSERT_EQ(std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" + results.string() +
+                         "'); c.execute('UPDATE runs SET min_clearance = 1 WHERE point = 3'); "
+                         "c.commit()\"")
+                            .c_str()),
+            0);
+  const Result tampered = snookie("batch replay " + quote(results.string()) + " 3 0");
+  EXPECT_EQ(tampered.status, 1);
+  EXPECT_NE(tampered.err.find("differs from its row"), std::string::npos) << tampered.err;
+  EXPECT_EQ(snookie("batch replay " + quote(results.string()) + " 0 9").status, 2);
 }
 
 // The world's meshes are read by the snookie-mesh-import of this build; one named by

@@ -14,10 +14,13 @@
 #include "batch/results_store.h"
 #include "batch/sampling.h"
 #include "batch/statistics.h"
+#include "command_support.h"
 #include "commands.h"
 #include "io/digest.h"
 #include "snookie/error.h"
+#include "snookie/simulation.h"
 #include "snookie/version.h"
+#include "snookie/world.h"
 #include "world/field_spec.h"
 
 namespace snookie::cli {
@@ -45,20 +48,43 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
   CLI::App* report = app.add_subcommand("report", "Success rates with intervals, per grid point");
   report->add_option("results", o.results, "Results file (SQLite)")->required();
   report->add_flag("--json", o.json, "Print JSON instead of a table");
+  CLI::App* replay =
+      app.add_subcommand("replay", "Run one run of a batch again from its results file");
+  replay->add_option("results", o.results, "Results file (SQLite)")->required();
+  replay->add_option("point", o.point, "Grid point")->required()->check(CLI::NonNegativeNumber);
+  replay->add_option("run", o.run_index, "Run index at that point")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  replay->add_option("-o,--out", o.out_dir, "Also write the run folder here");
   o.run = run;
   o.report = report;
+  o.replay = replay;
 }
 
 int batch_run_command(const BatchOptions& o) {
   try {
     const world::FieldSpec spec = world::load_field_spec(o.spec);
     const std::string sha = io::sha256_hex(spec.text);
-    const long per_point = o.runs > 0 ? o.runs : spec.runs_per_point;
-    batch::ResultsStore store =
-        o.resume ? batch::ResultsStore::resume(o.results, sha)
-                 : batch::ResultsStore::create(o.results,
-                                               {spec.text, sha, version(), revision(), now_utc(),
-                                                batch::grid_points(spec), per_point});
+    long per_point = o.runs > 0 ? o.runs : spec.runs_per_point;
+    std::optional<batch::ResultsStore> opened;
+    if (o.resume) {
+      opened.emplace(batch::ResultsStore::resume(o.results, sha));
+      if (o.runs == 0) per_point = opened->info().runs_per_point;  // as the batch began
+    } else {
+      batch::BatchInfo info;
+      info.spec = spec.text;
+      info.spec_sha256 = sha;
+      info.version = version();
+      info.revision = revision();
+      info.started = now_utc();
+      info.grid_points = batch::grid_points(spec);
+      info.runs_per_point = per_point;
+      info.base_world = spec.base_world;
+      info.base_name = spec.base_name;
+      info.base_dir = std::filesystem::absolute(spec.base_dir).string();
+      opened.emplace(batch::ResultsStore::create(o.results, info));
+    }
+    batch::ResultsStore& store = *opened;
     const int jobs =
         o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto start = std::chrono::steady_clock::now();
@@ -152,9 +178,70 @@ int batch_report_command(const BatchOptions& o) {
   }
 }
 
+// Rebuilds a run's world from the results file alone (the base world and the row's drawn
+// values), runs it again through the public API, and checks that it gives the row's outcome
+// columns; with -o, writes its run folder.
+int batch_replay_command(const BatchOptions& o) {
+  try {
+    const batch::ResultsStore store = batch::ResultsStore::open(o.results);
+    const batch::BatchInfo info = store.info();
+    std::optional<batch::RunRow> stored;
+    for (const batch::RunRow& r : store.rows()) {
+      if (r.point == o.point && r.run == o.run_index) stored = r;
+    }
+    if (!stored) {
+      throw Error("<options>", 0, 0, "run",
+                  "no run " + std::to_string(o.run_index) + " at grid point " +
+                      std::to_string(o.point) + " in '" + o.results + "'");
+    }
+    std::vector<Override> values;
+    const nlohmann::ordered_json drawn = nlohmann::ordered_json::parse(stored->drawn);
+    for (const auto& [key, value] : drawn.items()) {
+      values.push_back({key, value.get<std::string>()});
+    }
+    Simulation s(World::parse(info.base_world, info.base_name, info.base_dir, values));
+    const std::filesystem::path out = o.out_dir;
+    std::unique_ptr<io::OutputDir> staged;
+    if (!out.empty()) {
+      staged = stage_output_or_report(out);
+      if (!staged) return kUsageError;
+    }
+    const Outcome& outcome = s.run();
+    batch::RunRow again;
+    batch::fill_outcome(again, outcome, s.time());
+    if (staged) {
+      s.write_run_folder(staged->staging().string(), 0);
+      staged->commit();
+    }
+    auto same = [](const std::optional<double>& a, const std::optional<double>& b) {
+      return a.has_value() == b.has_value() && (!a || *a == *b);
+    };
+    const bool equal = again.outcome == stored->outcome && again.error == stored->error &&
+                       same(again.contact_time, stored->contact_time) &&
+                       again.contact_obstacle == stored->contact_obstacle &&
+                       same(again.detection_time, stored->detection_time) &&
+                       same(again.angle_error_deg, stored->angle_error_deg) &&
+                       same(again.min_clearance, stored->min_clearance) &&
+                       again.path_length == stored->path_length &&
+                       again.simulated_s == stored->simulated_s;
+    if (!equal) {
+      spdlog::error("replay of point {} run {} differs from its row: {} against {}", o.point,
+                    o.run_index, again.outcome, stored->outcome);
+      return 1;
+    }
+    std::printf("point %ld run %ld: %s, as recorded\n", o.point, o.run_index,
+                again.outcome.c_str());
+    return 0;
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+}
+
 int batch_command(const BatchOptions& o) {
   if (o.run && *o.run) return batch_run_command(o);
   if (o.report && *o.report) return batch_report_command(o);
+  if (o.replay && *o.replay) return batch_replay_command(o);
   return kUsageError;
 }
 

@@ -72,8 +72,11 @@ struct BatchOptions {
   long runs = 0;  // 0: the spec's runs per point
   int jobs = 0;   // 0: the machine's cores
   bool resume = false, json = false;
-  CLI::App* run = nullptr;  // which of `batch run` and `batch report` was given
+  long point = 0, run_index = 0;  // replay: which run
+  std::string out_dir;            // replay: its run folder
+  CLI::App* run = nullptr;        // which of `batch run`, `report` and `replay` was given
   CLI::App* report = nullptr;
+  CLI::App* replay = nullptr;
 };
 void add_batch_options(CLI::App& app, BatchOptions& o);
 int batch_command(const BatchOptions& o);
