@@ -77,11 +77,14 @@ RunRow run_one(const world::FieldSpec& spec, long point, long run) {
   return row;
 }
 
-void run_batch(const world::FieldSpec& spec, const BatchOptions& options,
+void run_batch(const world::FieldSpec& given, const BatchOptions& options,
                const std::set<std::pair<long, long>>& done,
                const std::function<void(const RunRow&)>& write,
                const std::function<void(long, long)>& progress) {
-  const long per_point = options.runs_per_point > 0 ? options.runs_per_point : spec.runs_per_point;
+  // The runs per point in force stratify the latin hypercube's draws.
+  world::FieldSpec spec = given;
+  if (options.runs_per_point > 0) spec.runs_per_point = options.runs_per_point;
+  const long per_point = spec.runs_per_point;
   std::vector<std::pair<long, long>> todo;
   const long points = grid_points(spec);
   for (long p = 0; p < points; ++p) {

@@ -65,6 +65,23 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
       case Kind::kUniform:
         value = number_text(d.low + (d.high - d.low) * unit_draw(seed, stream, 0));
         break;
+      case Kind::kLatinHypercube: {
+        // The run's slice is its rank among the point's runs under a hash of the point and the
+        // value alone: a permutation of the slices that no run's order of scheduling touches.
+        const std::uint64_t shuffle = mix(mix(spec.seed ^ mix(static_cast<std::uint64_t>(point))) ^
+                                          mix(0x4c48530000000000ULL + stream));
+        auto key = [&](long j) { return mix(shuffle ^ static_cast<std::uint64_t>(j)); };
+        const std::uint64_t mine = key(run);
+        long rank = 0;
+        for (long j = 0; j < spec.runs_per_point; ++j) {
+          const std::uint64_t other = key(j);
+          rank += other < mine || (other == mine && j < run);
+        }
+        const double slice = (static_cast<double>(rank) + unit_draw(seed, stream, 0)) /
+                             static_cast<double>(spec.runs_per_point);
+        value = number_text(d.low + (d.high - d.low) * slice);
+        break;
+      }
       case Kind::kChoice: {
         const auto n = static_cast<double>(d.values.size());
         const auto k = static_cast<size_t>(std::floor(unit_draw(seed, stream, 0) * n));

@@ -36,13 +36,19 @@ Distribution read_distribution(MapReader& vary, const std::string& key) {
   MapReader d = vary.map(key);
   Distribution out;
   int given = 0;
-  for (const char* k : {"uniform", "normal", "choice", "grid"}) given += d.has(k) ? 1 : 0;
-  if (given != 1) vary.fail(key, "expected exactly one of uniform, normal, choice, grid");
-  if (d.has("uniform")) {
-    out.kind = Distribution::Kind::kUniform;
-    const std::vector<double> range = d.numbers("uniform");
+  for (const char* k : {"uniform", "latin_hypercube", "normal", "choice", "grid"}) {
+    given += d.has(k) ? 1 : 0;
+  }
+  if (given != 1) {
+    vary.fail(key, "expected exactly one of uniform, latin_hypercube, normal, choice, grid");
+  }
+  if (d.has("uniform") || d.has("latin_hypercube")) {
+    const bool lhs = d.has("latin_hypercube");
+    const char* name = lhs ? "latin_hypercube" : "uniform";
+    out.kind = lhs ? Distribution::Kind::kLatinHypercube : Distribution::Kind::kUniform;
+    const std::vector<double> range = d.numbers(name);
     if (range.size() != 2 || !(range[0] < range[1])) {
-      d.fail("uniform", "expected [low, high] with low < high");
+      d.fail(name, "expected [low, high] with low < high");
     }
     out.low = range[0];
     out.high = range[1];
@@ -79,6 +85,7 @@ std::string sample_value(const Distribution& d) {
   s.precision(17);
   switch (d.kind) {
     case Distribution::Kind::kUniform:
+    case Distribution::Kind::kLatinHypercube:
       s << 0.5 * (d.low + d.high);
       return s.str();
     case Distribution::Kind::kNormal:
@@ -155,7 +162,7 @@ FieldSpec read_spec(const YAML::Node& root, const std::string& name, const fs::p
   for (size_t i = 0; i < spec.vary.size(); ++i) {
     const Distribution& d = spec.vary[i].distribution;
     std::vector<std::string> trials = d.values;
-    if (d.kind == Distribution::Kind::kUniform || d.kind == Distribution::Kind::kNormal) {
+    if (d.kind != Distribution::Kind::kChoice && d.kind != Distribution::Kind::kGrid) {
       for (double x : {d.low, d.high}) {
         std::ostringstream t;
         t.precision(17);

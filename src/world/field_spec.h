@@ -12,9 +12,11 @@ namespace snookie::world {
 
 // How one world value is drawn. Values are YAML text, set over the base world as `--set` does.
 struct Distribution {
-  enum class Kind { kUniform, kNormal, kChoice, kGrid };
+  // kLatinHypercube: uniform over [low, high), its runs at each grid point stratified: with R
+  // runs per point, each of the R equal slices of the range holds exactly one run's value.
+  enum class Kind { kUniform, kLatinHypercube, kNormal, kChoice, kGrid };
   Kind kind = Kind::kUniform;
-  double low = 0, high = 0;         // uniform: the range; normal: the bounds it is cut to
+  double low = 0, high = 0;         // uniform, latin_hypercube: the range; normal: its bounds
   double mean = 0, stddev = 0;      // normal
   std::vector<std::string> values;  // choice (one drawn per run), grid (each a grid point)
 };

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "world/field_spec.h"
 
@@ -100,6 +101,29 @@ TEST(Sampling, GridAxesSweepEveryCombinationOnce) {
   EXPECT_EQ(seen.size(), 6u);
   EXPECT_EQ(draw_values(s, 0, 0)[0].value, "0.05");
   EXPECT_EQ(draw_values(s, 5, 0)[0].value, "0.15");
+}
+
+// 50 runs at a point: their latin-hypercube values fall one in each fiftieth of the range; at
+// another point the slices are dealt to the runs in another order.
+TEST(Sampling, LatinHypercubeRunsFillEverySliceOnce) {
+  const world::FieldSpec s = spec_of(
+      "  mission.avoidance.norm_threshold_mv: {latin_hypercube: [0.5, 3.0]}\n"
+      "  mission.avoidance.criterion: {grid: [both, norm]}\n",
+      50);
+  std::vector<long> slice_of_run[2];
+  for (long p = 0; p < 2; ++p) {
+    std::set<long> slices;
+    for (long r = 0; r < 50; ++r) {
+      const double x = std::stod(draw_values(s, p, r)[0].value);
+      ASSERT_GE(x, 0.5);
+      ASSERT_LT(x, 3.0);
+      const auto k = static_cast<long>(std::floor((x - 0.5) / 2.5 * 50));
+      slices.insert(k);
+      slice_of_run[p].push_back(k);
+    }
+    EXPECT_EQ(slices.size(), 50u) << "point " << p;
+  }
+  EXPECT_NE(slice_of_run[0], slice_of_run[1]);
 }
 
 }  // namespace

@@ -222,6 +222,23 @@ TEST_F(CliTest, BatchRunRefusesABadSpecAndReportsTheWallIncidenceField) {
   EXPECT_EQ(tampered.status, 1);
   EXPECT_NE(tampered.err.find("differs from its row"), std::string::npos) << tampered.err;
   EXPECT_EQ(snookie("batch replay " + quote(results.string()) + " 0 9").status, 2);
+
+  // Export: a header and a row per run, each with the header's number of fields (the drawn
+  // normal is a list, quoted).
+  const Result csv = snookie("batch export " + quote(results.string()) + " --csv");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  std::istringstream lines(csv.out);
+  std::string header, line;
+  ASSERT_TRUE(std::getline(lines, header));
+  EXPECT_EQ(header.rfind("point,run,seed,outcome,", 0), 0u) << header;
+  EXPECT_NE(header.find(",obstacles[0].normal,mission.avoidance.criterion"), std::string::npos);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",\"[-"), std::string::npos) << line;  // the quoted normal
+  }
+  EXPECT_EQ(rows, 18);
+  EXPECT_EQ(csv.out.find("0,0,"), header.size() + 1);
 }
 
 // The world's meshes are read by the snookie-mesh-import of this build; one named by

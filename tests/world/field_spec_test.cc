@@ -55,7 +55,7 @@ TEST(FieldSpec, MalformedSpecsNameTheirKeyAndWhatWasExpected) {
       {base + "vary:\n  mission.speed: {uniform: [0.2, 0.1]}\n", "vary.mission.speed.uniform",
        "expected [low, high] with low < high", 3},
       {base + "vary:\n  mission.speed: {uniform: [0, 1], grid: [1]}\n", "vary.mission.speed",
-       "expected exactly one of uniform, normal, choice, grid", 3},
+       "expected exactly one of uniform, latin_hypercube, normal, choice, grid", 3},
       {base + "vary:\n  mission.speed: {grid: []}\n", "vary.mission.speed.grid",
        "expected a list of at least one value", 3},
       {base + "vary:\n  mission.speed: {normal: {mean: 0.1, stddev: 0.01, min: 1, max: 2}}\n",

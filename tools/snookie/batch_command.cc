@@ -56,9 +56,13 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
       ->required()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("-o,--out", o.out_dir, "Also write the run folder here");
+  CLI::App* exporter = app.add_subcommand("export", "Every run of a batch as CSV on stdout");
+  exporter->add_option("results", o.results, "Results file (SQLite)")->required();
+  exporter->add_flag("--csv", o.csv, "As CSV (the one format so far)")->required();
   o.run = run;
   o.report = report;
   o.replay = replay;
+  o.export_ = exporter;
 }
 
 int batch_run_command(const BatchOptions& o) {
@@ -238,7 +242,57 @@ int batch_replay_command(const BatchOptions& o) {
   }
 }
 
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// Every row as CSV: the row's columns, then a column per drawn value (the spec's keys).
+int batch_export_command(const BatchOptions& o) {
+  try {
+    const batch::ResultsStore store = batch::ResultsStore::open(o.results);
+    const std::vector<batch::RunRow> rows = store.rows();
+    std::vector<std::string> keys;
+    if (!rows.empty()) {
+      const nlohmann::ordered_json first = nlohmann::ordered_json::parse(rows.front().drawn);
+      for (const auto& [key, value] : first.items()) keys.push_back(key);
+    }
+    auto number = [](const std::optional<double>& x) {
+      if (!x) return std::string();
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.17g", *x);
+      return std::string(buf);
+    };
+    std::string out =
+        "point,run,seed,outcome,error,contact_time_s,contact_obstacle,detection_time_s,"
+        "angle_error_deg,min_clearance_m,path_length_m,simulated_s,wall_s";
+    for (const std::string& k : keys) out += "," + csv_field(k);
+    out += "\n";
+    for (const batch::RunRow& r : rows) {
+      out += std::to_string(r.point) + "," + std::to_string(r.run) + "," + r.seed + "," +
+             r.outcome + "," + csv_field(r.error) + "," + number(r.contact_time) + "," +
+             csv_field(r.contact_obstacle) + "," + number(r.detection_time) + "," +
+             number(r.angle_error_deg) + "," + number(r.min_clearance) + "," +
+             number(r.path_length) + "," + number(r.simulated_s) + "," + number(r.wall_s);
+      const nlohmann::ordered_json drawn = nlohmann::ordered_json::parse(r.drawn);
+      for (const std::string& k : keys) {
+        out += "," + csv_field(drawn.contains(k) ? drawn[k].get<std::string>() : "");
+      }
+      out += "\n";
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return 0;
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+    return kUsageError;
+  }
+}
+
 int batch_command(const BatchOptions& o) {
+  if (o.export_ && *o.export_) return batch_export_command(o);
   if (o.run && *o.run) return batch_run_command(o);
   if (o.report && *o.report) return batch_report_command(o);
   if (o.replay && *o.replay) return batch_replay_command(o);

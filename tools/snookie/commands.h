@@ -77,6 +77,8 @@ struct BatchOptions {
   CLI::App* run = nullptr;        // which of `batch run`, `report` and `replay` was given
   CLI::App* report = nullptr;
   CLI::App* replay = nullptr;
+  CLI::App* export_ = nullptr;
+  bool csv = false;
 };
 void add_batch_options(CLI::App& app, BatchOptions& o);
 int batch_command(const BatchOptions& o);
