@@ -76,11 +76,7 @@ geometry::Shape to_internal(const Shape& shape, const std::string& key) {
 }
 
 // YAML scalars that read back exactly.
-std::string yaml_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+using world::yaml_number;
 std::string yaml_vec(const Vec3& v) {
   // Appended piecewise: gcc 12 at -O3 warns falsely on "literal" + std::string (GCC PR 105329).
   std::string s = "[";

@@ -5,16 +5,6 @@
 #include <stdexcept>
 
 namespace snookie::batch {
-namespace {
-
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
-}  // namespace
-
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -63,7 +53,7 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
       case Kind::kGrid:
         continue;
       case Kind::kUniform:
-        value = number_text(d.low + (d.high - d.low) * unit_draw(seed, stream, 0));
+        value = world::yaml_number(d.low + (d.high - d.low) * unit_draw(seed, stream, 0));
         break;
       case Kind::kLatinHypercube: {
         // The run's slice is its rank among the point's runs under a hash of the point and the
@@ -79,7 +69,7 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
         }
         const double slice = (static_cast<double>(rank) + unit_draw(seed, stream, 0)) /
                              static_cast<double>(spec.runs_per_point);
-        value = number_text(d.low + (d.high - d.low) * slice);
+        value = world::yaml_number(d.low + (d.high - d.low) * slice);
         break;
       }
       case Kind::kChoice: {
@@ -98,7 +88,7 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
           const double x = d.mean + d.stddev * std::sqrt(-2 * std::log(u1)) *
                                         std::cos(2 * 3.14159265358979323846 * u2);
           if (x >= d.low && x <= d.high) {
-            value = number_text(x);
+            value = world::yaml_number(x);
             found = true;
           }
         }

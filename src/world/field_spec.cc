@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "world/world_file.h"
 #include "world/yaml_reader.h"
@@ -11,9 +10,6 @@ namespace snookie::world {
 namespace {
 
 namespace fs = std::filesystem;
-
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-int column_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
 
 // A YAML value as the text an override sets.
 std::string yaml_text(const YAML::Node& n) {
@@ -81,16 +77,12 @@ Distribution read_distribution(MapReader& vary, const std::string& key) {
 
 // A value of the distribution the world can be tried with.
 std::string sample_value(const Distribution& d) {
-  std::ostringstream s;
-  s.precision(17);
   switch (d.kind) {
     case Distribution::Kind::kUniform:
     case Distribution::Kind::kLatinHypercube:
-      s << 0.5 * (d.low + d.high);
-      return s.str();
+      return yaml_number(0.5 * (d.low + d.high));
     case Distribution::Kind::kNormal:
-      s << std::min(std::max(d.mean, d.low), d.high);
-      return s.str();
+      return yaml_number(std::min(std::max(d.mean, d.low), d.high));
     case Distribution::Kind::kChoice:
     case Distribution::Kind::kGrid:
       return d.values.front();
@@ -163,12 +155,7 @@ FieldSpec read_spec(const YAML::Node& root, const std::string& name, const fs::p
     const Distribution& d = spec.vary[i].distribution;
     std::vector<std::string> trials = d.values;
     if (d.kind != Distribution::Kind::kChoice && d.kind != Distribution::Kind::kGrid) {
-      for (double x : {d.low, d.high}) {
-        std::ostringstream t;
-        t.precision(17);
-        t << x;
-        trials.push_back(t.str());
-      }
+      for (double x : {d.low, d.high}) trials.push_back(yaml_number(x));
     }
     for (const std::string& t : trials) {
       std::vector<Override> o = overrides;

@@ -3,8 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cstdio>
 
 namespace snookie::world {
+
+std::string yaml_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
 namespace {
 
 struct Step {

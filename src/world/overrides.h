@@ -23,6 +23,9 @@ struct Override {
   std::string value;
 };
 
+// A number as YAML text that reads back to the same double ("%.17g").
+std::string yaml_number(double x);
+
 // The name messages give an override in place of a file: "<override mission.speed=0.2>".
 std::string override_source(const Override& o);
 

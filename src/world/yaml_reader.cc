@@ -5,10 +5,11 @@
 #include <sstream>
 
 namespace snookie::world {
-namespace {
 
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 int column_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
+
+namespace {
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {

@@ -17,6 +17,10 @@ namespace snookie::world {
 
 enum class Range { kAny, kPositive, kNonNegative };
 
+// A node's 1-based line and column in its file; 0 when unknown.
+int line_of(const YAML::Node& n);
+int column_of(const YAML::Node& n);
+
 // Parses a whole file; a syntax error becomes an Error at its position.
 YAML::Node load_yaml_file(const std::string& file);
 YAML::Node load_yaml_string(const std::string& text, const std::string& name);
