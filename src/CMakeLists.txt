@@ -25,6 +25,7 @@ add_library(snookie_lib ${_snookie_kind}
   base/types.cc
   base/version.cc
   batch/batch_run.cc
+  batch/generators.cc
   batch/results_store.cc
   batch/sampling.cc
   batch/statistics.cc

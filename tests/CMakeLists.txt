@@ -8,6 +8,7 @@ add_executable(snookie_tests
   api/simulation_test.cc
   api/world_test.cc
   batch/batch_run_test.cc
+  batch/generators_test.cc
   batch/sampling_test.cc
   batch/statistics_test.cc
   control/allocation_test.cc

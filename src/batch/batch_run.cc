@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "batch/generators.h"
 #include "batch/sampling.h"
 #include "math/rotation.h"
 #include "sim/step.h"
@@ -54,10 +55,10 @@ RunRow run_one(const world::FieldSpec& spec, long point, long run) {
   row.run = run;
   row.seed = hex(run_seed(spec.seed, point, run));
   try {
-    const std::vector<world::Override> values = draw_values(spec, point, run);
+    const std::vector<world::Override> values = run_overrides(spec, point, run);
     nlohmann::ordered_json drawn = nlohmann::ordered_json::object();
     nlohmann::ordered_json grid = nlohmann::ordered_json::object();
-    for (size_t i = 0; i < values.size(); ++i) {
+    for (size_t i = 0; i < spec.vary.size(); ++i) {
       drawn[values[i].key] = values[i].value;
       if (spec.vary[i].distribution.kind == world::Distribution::Kind::kGrid)
         grid[values[i].key] = values[i].value;

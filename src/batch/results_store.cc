@@ -2,7 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "snookie/error.h"
 
@@ -13,13 +16,22 @@ constexpr const char* kSchema = R"(
 CREATE TABLE batch (spec TEXT NOT NULL, spec_sha256 TEXT NOT NULL, version TEXT NOT NULL,
                     revision TEXT NOT NULL, started TEXT NOT NULL, grid_points INTEGER NOT NULL,
                     runs_per_point INTEGER NOT NULL, base_world TEXT NOT NULL,
-                    base_name TEXT NOT NULL, base_dir TEXT NOT NULL);
+                    base_name TEXT NOT NULL, base_dir TEXT NOT NULL, spec_dir TEXT NOT NULL);
 CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT NULL,
                    drawn TEXT NOT NULL, grid TEXT NOT NULL, outcome TEXT NOT NULL, error TEXT NOT NULL,
                    contact_time REAL, contact_obstacle TEXT NOT NULL, detection_time REAL,
                    angle_error_deg REAL, min_clearance REAL, path_length REAL NOT NULL,
                    simulated_s REAL NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (point, run));
 )";
+
+constexpr int kRunColumns = 15;  // before the columns of the drawn values
+
+// An SQL identifier: the key path in double quotes.
+std::string quoted(const std::string& name) {
+  std::string q = "\"";
+  for (char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) {
   throw Error(file, 0, 0, "", what);
@@ -82,11 +94,13 @@ struct ResultsStore::Impl {
     sqlite3_busy_timeout(impl->db, 10000);
     return impl;
   }
-  void prepare_insert() {
+  std::vector<std::string> keys;  // the drawn values' columns, after the run's own
+  void prepare_insert(const std::vector<std::string>& drawn_keys) {
+    keys = drawn_keys;
     exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
-    insert = prepare(
-        "INSERT INTO runs VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, "
-        "?15)");
+    std::string sql = "INSERT INTO runs VALUES (?1";
+    for (size_t i = 2; i <= kRunColumns + keys.size(); ++i) sql += ", ?" + std::to_string(i);
+    insert = prepare((sql + ")").c_str());
   }
 };
 
@@ -104,8 +118,11 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   auto impl = Impl::open(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   impl->exec("BEGIN");
   impl->exec(kSchema);
+  for (const std::string& key : info.drawn_keys) {
+    impl->exec(("ALTER TABLE runs ADD COLUMN " + quoted(key)).c_str());
+  }
   sqlite3_stmt* s =
-      impl->prepare("INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+      impl->prepare("INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
   bind(s, 1, info.spec);
   bind(s, 2, info.spec_sha256);
   bind(s, 3, info.version);
@@ -116,11 +133,12 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   bind(s, 8, info.base_world);
   bind(s, 9, info.base_name);
   bind(s, 10, info.base_dir);
+  bind(s, 11, info.spec_dir);
   const int rc = sqlite3_step(s);
   sqlite3_finalize(s);
   impl->check(rc, "SQLite");
   impl->exec("COMMIT");
-  impl->prepare_insert();
+  impl->prepare_insert(info.drawn_keys);
   return ResultsStore(std::move(impl));
 }
 
@@ -131,7 +149,7 @@ ResultsStore ResultsStore::resume(const std::string& file, const std::string& sp
     throw Error("<options>", 0, 0, "--resume",
                 "'" + file + "' holds a batch of another spec; expected the same spec to resume");
   }
-  store.impl_->prepare_insert();
+  store.impl_->prepare_insert(store.info().drawn_keys);
   return store;
 }
 
@@ -163,9 +181,15 @@ BatchInfo ResultsStore::info() const {
     info.base_world = text(s, 7);
     info.base_name = text(s, 8);
     info.base_dir = text(s, 9);
+    info.spec_dir = text(s, 10);
   }
   sqlite3_finalize(s);
   if (rc != SQLITE_ROW) fail(impl_->file, "the batch table is empty");
+  sqlite3_stmt* c = impl_->prepare("PRAGMA table_info(runs)");
+  for (int i = 0; sqlite3_step(c) == SQLITE_ROW; ++i) {
+    if (i >= kRunColumns) info.drawn_keys.push_back(text(c, 1));
+  }
+  sqlite3_finalize(c);
   return info;
 }
 
@@ -198,6 +222,23 @@ void ResultsStore::write(const RunRow& r) {
   sqlite3_bind_double(s, 13, r.path_length);
   sqlite3_bind_double(s, 14, r.simulated_s);
   sqlite3_bind_double(s, 15, r.wall_s);
+  // A column per drawn value: a number as REAL, any other YAML as its text.
+  const nlohmann::json drawn = nlohmann::json::parse(r.drawn.empty() ? "{}" : r.drawn);
+  for (size_t i = 0; i < impl_->keys.size(); ++i) {
+    const int at = kRunColumns + 1 + static_cast<int>(i);
+    if (!drawn.contains(impl_->keys[i])) {
+      sqlite3_bind_null(s, at);
+      continue;
+    }
+    const std::string v = drawn[impl_->keys[i]].get<std::string>();
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (!v.empty() && *end == '\0' && std::isfinite(x)) {
+      sqlite3_bind_double(s, at, x);
+    } else {
+      bind(s, at, v);
+    }
+  }
   impl_->check(sqlite3_step(s), "SQLite insert");  // autocommit: one transaction per run
 }
 

@@ -1,5 +1,6 @@
 // A batch's results in one SQLite file: a `batch` table (the spec, its SHA-256, which snookie
-// ran it, when it started) and a `runs` table with a row per finished run. One writer, WAL
+// ran it, when it started) and a `runs` table with a row per finished run, its drawn values
+// also in a column per varied key (named by the key path, a number as REAL). One writer, WAL
 // journal, every run committed on its own: a batch killed at any moment leaves every finished
 // run and nothing half-written, and resuming runs exactly what is missing. The only file that
 // includes sqlite3.h.
@@ -21,6 +22,8 @@ struct BatchInfo {
   // The base world as the batch read it, its name and the folder its paths start from: with a
   // row's drawn values, all a replay needs.
   std::string base_world, base_name, base_dir;
+  std::string spec_dir;                 // the spec's folder, where its own paths start
+  std::vector<std::string> drawn_keys;  // the varied keys: a column of `runs` each
 };
 
 class ResultsStore {

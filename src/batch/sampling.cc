@@ -22,6 +22,35 @@ double unit_draw(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
+size_t draw_index(size_t n, std::uint64_t seed, std::uint64_t stream, std::uint64_t& counter) {
+  const auto k =
+      static_cast<size_t>(std::floor(unit_draw(seed, stream, counter++) * static_cast<double>(n)));
+  return std::min(k, n - 1);
+}
+
+double draw_number(const world::Distribution& d, std::uint64_t seed, std::uint64_t stream,
+                   std::uint64_t& counter) {
+  using Kind = world::Distribution::Kind;
+  if (d.kind == Kind::kUniform)
+    return d.low + (d.high - d.low) * unit_draw(seed, stream, counter++);
+  if (d.kind == Kind::kChoice) {
+    return std::strtod(d.values[draw_index(d.values.size(), seed, stream, counter)].c_str(),
+                       nullptr);
+  }
+  if (d.kind != Kind::kNormal)
+    throw std::logic_error("draw_number: not a uniform, normal or choice");
+  // Box-Muller pairs until one falls within [low, high]; the loader refuses ranges that hold
+  // less than 1 % of the normal's mass, so 10 000 pairs fail with odds below 1e-40.
+  for (int pair = 0; pair < 10000; ++pair) {
+    const double u1 = 1.0 - unit_draw(seed, stream, counter++);  // (0, 1]
+    const double u2 = unit_draw(seed, stream, counter++);
+    const double x = d.mean + d.stddev * std::sqrt(-2 * std::log(u1)) *
+                                  std::cos(2 * 3.14159265358979323846 * u2);
+    if (x >= d.low && x <= d.high) return x;
+  }
+  throw std::runtime_error("no normal draw within its bounds in 10000 tries");
+}
+
 long grid_points(const world::FieldSpec& spec) {
   long n = 1;
   for (const world::VariedValue& v : spec.vary) {
@@ -53,8 +82,11 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
       case Kind::kGrid:
         continue;
       case Kind::kUniform:
-        value = world::yaml_number(d.low + (d.high - d.low) * unit_draw(seed, stream, 0));
+      case Kind::kNormal: {
+        std::uint64_t counter = 0;
+        value = world::yaml_number(draw_number(d, seed, stream, counter));
         break;
+      }
       case Kind::kLatinHypercube: {
         // The run's slice is its rank among the point's runs under a hash of the point and the
         // value alone: a permutation of the slices that no run's order of scheduling touches.
@@ -73,27 +105,8 @@ std::vector<world::Override> draw_values(const world::FieldSpec& spec, long poin
         break;
       }
       case Kind::kChoice: {
-        const auto n = static_cast<double>(d.values.size());
-        const auto k = static_cast<size_t>(std::floor(unit_draw(seed, stream, 0) * n));
-        value = d.values[std::min(k, d.values.size() - 1)];
-        break;
-      }
-      case Kind::kNormal: {
-        // Box-Muller pairs until one falls within [low, high]; the loader refuses ranges that
-        // hold less than 1 % of the normal's mass, so 10 000 pairs fail with odds below 1e-40.
-        bool found = false;
-        for (std::uint64_t c = 0; c < 20000 && !found; c += 2) {
-          const double u1 = 1.0 - unit_draw(seed, stream, c);  // (0, 1]
-          const double u2 = unit_draw(seed, stream, c + 1);
-          const double x = d.mean + d.stddev * std::sqrt(-2 * std::log(u1)) *
-                                        std::cos(2 * 3.14159265358979323846 * u2);
-          if (x >= d.low && x <= d.high) {
-            value = world::yaml_number(x);
-            found = true;
-          }
-        }
-        if (!found)
-          throw std::runtime_error("no normal draw within the bounds of " + spec.vary[i].key);
+        std::uint64_t counter = 0;
+        value = d.values[draw_index(d.values.size(), seed, stream, counter)];
         break;
       }
     }

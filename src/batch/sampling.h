@@ -3,6 +3,7 @@
 // jobs, in any order of scheduling.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ std::uint64_t mix(std::uint64_t x);
 std::uint64_t run_seed(std::uint64_t spec_seed, long point, long run);
 // A uniform number in [0, 1) (53 bits): draw `counter` of value `stream` of a run.
 double unit_draw(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter);
+
+// Draws from `d` (kUniform, kNormal within its bounds, or kChoice of numbers) with the counters
+// from `counter` on, which it advances past the draws it used.
+double draw_number(const world::Distribution& d, std::uint64_t seed, std::uint64_t stream,
+                   std::uint64_t& counter);
+// One of n (> 0) indices, equally likely; advances `counter` by one.
+size_t draw_index(size_t n, std::uint64_t seed, std::uint64_t stream, std::uint64_t& counter);
 
 // The number of grid points: the product of the grid axes' lengths (1 without any).
 long grid_points(const world::FieldSpec& spec);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
@@ -14,9 +15,11 @@ std::string yaml_number(double x) {
 }
 namespace {
 
+constexpr long kAppend = -2;
+
 struct Step {
-  std::string key;  // a map key, or empty for a list index
-  long index = -1;
+  std::string key;   // a map key, or empty for a list index
+  long index = -1;   // kAppend: a new entry at the list's end ("[+]")
   std::string path;  // the key path up to and including this step
 };
 
@@ -34,6 +37,13 @@ std::vector<Step> parse_path(const Override& o) {
       const size_t close = k.find(']', i);
       if (steps.empty() || close == std::string::npos || close == i + 1) bad(o, expected);
       Step s;
+      if (k.compare(i, 3, "[+]") == 0) {
+        if (close + 1 != k.size()) bad(o, "expected [+] (a new list entry) last in the key path");
+        s.index = kAppend;
+        s.path = k;
+        steps.push_back(s);
+        break;
+      }
       for (size_t j = i + 1; j < close; ++j) {
         if (!std::isdigit(static_cast<unsigned char>(k[j])) || close - i > 10) bad(o, expected);
       }
@@ -62,7 +72,8 @@ std::vector<Step> parse_path(const Override& o) {
   return steps;
 }
 
-void apply(YAML::Node& root, const Override& o) {
+// Sets `o`; returns its key path as applied: an appended entry's "[+]" becomes its index.
+std::string apply(YAML::Node& root, const Override& o) {
   const std::vector<Step> steps = parse_path(o);
   if (o.value.find_first_not_of(" \t") == std::string::npos)
     bad(o, "expected KEY=VALUE with a value");
@@ -81,6 +92,13 @@ void apply(YAML::Node& root, const Override& o) {
     const bool last = i + 1 == steps.size();
     const std::string parent =
         i == 0 ? std::string("the top level") : "'" + steps[i - 1].path + "'";
+    if (s.key.empty() && s.index == kAppend) {
+      if (cur.IsNull()) cur = YAML::Node(YAML::NodeType::Sequence);  // `obstacles:` left empty
+      if (!cur.IsSequence()) bad(o, parent + " is not a list");
+      const size_t index = cur.size();
+      cur.push_back(value);
+      return o.key.substr(0, o.key.size() - 3) + "[" + std::to_string(index) + "]";
+    }
     if (s.key.empty()) {
       if (!cur.IsSequence()) bad(o, parent + " is not a list");
       if (static_cast<size_t>(s.index) >= cur.size()) {
@@ -89,7 +107,7 @@ void apply(YAML::Node& root, const Override& o) {
       }
       if (last) {
         cur[static_cast<size_t>(s.index)] = value;
-        return;
+        return o.key;
       }
       YAML::Node next = cur[static_cast<size_t>(s.index)];
       cur.reset(next);
@@ -99,12 +117,16 @@ void apply(YAML::Node& root, const Override& o) {
     if (!cur.IsMap()) bad(o, parent + " is not a map of keys");
     if (last) {
       cur[s.key] = value;
-      return;
+      return o.key;
     }
-    if (!cur[s.key]) cur[s.key] = YAML::Node(YAML::NodeType::Map);
+    if (!cur[s.key]) {
+      const bool list = steps[i + 1].index == kAppend;
+      cur[s.key] = YAML::Node(list ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+    }
     YAML::Node next = cur[s.key];
     cur.reset(next);
   }
+  return o.key;
 }
 
 bool within(const std::string& key, const std::string& prefix) {
@@ -118,14 +140,19 @@ std::string override_source(const Override& o) {
   return "<override " + o.key + "=" + o.value + ">";
 }
 
-void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
-  for (const Override& o : overrides) apply(root, o);
+std::vector<std::string> apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
+  std::vector<std::string> applied;
+  for (const Override& o : overrides) applied.push_back(apply(root, o));
+  return applied;
 }
 
-Error relocate(const Error& e, const std::vector<Override>& overrides) {
+Error relocate(const Error& e, const std::vector<Override>& overrides,
+               const std::vector<std::string>& applied) {
   // The last override wins where several set the same value.
-  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
-    if (within(e.key(), it->key)) return Error(override_source(*it), 0, 0, e.key(), e.message());
+  for (size_t i = std::min(overrides.size(), applied.size()); i-- > 0;) {
+    if (within(e.key(), applied[i])) {
+      return Error(override_source(overrides[i]), 0, 0, e.key(), e.message());
+    }
   }
   return e;
 }

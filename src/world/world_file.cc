@@ -403,24 +403,26 @@ model::VehicleParams load_vehicle(const fs::path& vehicle_file) {
 
 model::Model load_world(const fs::path& world_file, const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml_file(world_file.string());
+  std::vector<std::string> applied;
   try {
-    apply_overrides(root, overrides);
+    applied = apply_overrides(root, overrides);
     model::Model m = read_world(root, world_file.string(), world_file.parent_path());
     m.world_file = world_file;
     return m;
   } catch (const Error& e) {
-    throw relocate(e, overrides);
+    throw relocate(e, overrides, applied);
   }
 }
 
 model::Model load_world_string(const std::string& yaml, const std::string& name,
                                const fs::path& base_dir, const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml_string(yaml, name);
+  std::vector<std::string> applied;
   try {
-    apply_overrides(root, overrides);
+    applied = apply_overrides(root, overrides);
     return read_world(root, name, base_dir);
   } catch (const Error& e) {
-    throw relocate(e, overrides);
+    throw relocate(e, overrides, applied);
   }
 }
 

@@ -166,6 +166,58 @@ TEST_F(CliTest, MissingWorldFileExitsTwo) {
   EXPECT_EQ(snookie("info " + quote(world.string())).status, 2);
 }
 
+// A generated field: each run's piles are placed again by replay from the results file's spec
+// and seed alone, the drawn speed has a REAL column of its own, and a region too full for its
+// count fails at its generator before any results file is written.
+TEST_F(CliTest, BatchRunOfAGeneratedForestReplaysEachRun) {
+  const std::string world =
+      "world:\n  vehicle: {file: " + (kWorlds / "vehicles" / "snookie.yaml").string() +
+      "}\n  start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}\n"
+      "  mission: {speed: 0.1, depth: 2, avoidance: {criterion: norm}}\n"
+      "  simulation: {duration: 8, dt: 0.002}\n";
+  const fs::path spec = write_world(
+      "forest.yaml",
+      world +
+          "seed: 9\nruns_per_point: 4\nvary:\n  mission.speed: {uniform: [0.08, 0.12]}\n"
+          "generate:\n  - {type: cylinders, count: 12, radius: {uniform: [0.05, 0.1]},"
+          " region: {min: [0.4, -1, -3], max: [1.6, 1, -1]}, spacing: 0.1}\n");
+  const fs::path results = dir_ / "forest.sqlite";
+  const Result run =
+      snookie("-q batch run " + quote(spec.string()) + " -o " + quote(results.string()));
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (int r = 0; r < 4; ++r) {
+    const Result replay =
+        snookie("batch replay " + quote(results.string()) + " 0 " + std::to_string(r));
+    EXPECT_EQ(replay.status, 0) << replay.err;
+    EXPECT_NE(replay.out.find("as recorded"), std::string::npos) << replay.out;
+  }
+  const fs::path query =
+      write_world("query.py",
+                  "import sqlite3, sys\n"
+                  "c = sqlite3.connect(sys.argv[1])\n"
+                  "print(c.execute('SELECT count(*), min(typeof(\"mission.speed\")), "
+                  "min(\"mission.speed\") >= 0.08 FROM runs').fetchone())\n");
+  FILE* p =
+      ::popen(("python3 " + quote(query.string()) + " " + quote(results.string())).c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char line[256] = {0};
+  ASSERT_NE(std::fgets(line, sizeof line, p), nullptr);
+  ::pclose(p);
+  EXPECT_STREQ(line, "(4, 'real', 1)\n");
+
+  const fs::path full = write_world(
+      "full.yaml", world +
+                       "generate:\n  - {type: spheres, count: 100, radius: 0.2, spacing: 0.1,\n"
+                       "     region: {min: [0.5, -1, -3], max: [2, 1, -1]}}\n");
+  const Result crowded = snookie("batch run " + quote(full.string()) + " -o " +
+                                 quote((dir_ / "full.sqlite").string()));
+  EXPECT_EQ(crowded.status, 2);
+  EXPECT_NE(crowded.err.find(full.string() + ":7:"), std::string::npos) << crowded.err;
+  EXPECT_NE(crowded.err.find("key 'generate[0]'"), std::string::npos) << crowded.err;
+  EXPECT_NE(crowded.err.find("too full"), std::string::npos) << crowded.err;
+  EXPECT_FALSE(fs::exists(dir_ / "full.sqlite"));
+}
+
 // `snookie batch`: a malformed spec exits 2 naming its line and key and writes no results
 // file; the wall-incidence example's report has a row per grid point whose outcomes add up to
 // its runs, with the head-on wall under the paper's criterion the one collision (docs/control.md).

@@ -68,6 +68,52 @@ TEST(FieldSpec, MalformedSpecsNameTheirKeyAndWhatWasExpected) {
        "", 3},
       {base + "vary:\n  mission.avoidance.criterion: {choice: [both, sometimes]}\n",
        "vary.mission.avoidance.criterion", "expected both", 3},
+      // Generators.
+      {base + "generate: {type: cylinders}\n", "generate", "expected a list", 2},
+      {base + "generate:\n  - {count: 3}\n", "generate[0].type", "missing; expected one of", 3},
+      {base + "generate:\n  - {type: pyramids}\n", "generate[0].type",
+       "expected one of cylinders, spheres, boxes, meshes, walls; got 'pyramids'", 3},
+      {base + "generate:\n  - {type: spheres, radius: 0.1, region: {min: [0, 0, 0], max: [1, 1, "
+              "1]}}\n",
+       "generate[0].count", "missing; expected `count` (or `density`", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, density: 1, radius: 0.1, region: {min: "
+              "[0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].density", "either `count` or `density`", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, radius: 0.1, region: {min: [0, 0, 0], "
+              "max: [1, 0, 1]}}\n",
+       "generate[0].region.max", "expected max > min", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, region: {min: [0, 0, 0], max: [1, 1, "
+              "1]}}\n",
+       "generate[0].radius", "missing; expected a number or", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, radius: {uniform: [-0.1, 0.2]}, region: "
+              "{min: [0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].radius", "expected every value it can take > 0", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, radius: {grid: [0.1, 0.2]}, region: "
+              "{min: [0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].radius", "expected uniform, normal or choice", 3},
+      {base + "generate:\n  - {type: spheres, count: 2, radius: {choice: [0.1, big]}, region: "
+              "{min: [0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].radius", "expected a choice of numbers; got 'big'", 3},
+      {base + "generate:\n  - {type: cylinders, count: 2, radius: 0.1, length: 3, region: {min: "
+              "[0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].length", "expected at most the region's height", 3},
+      {base + "generate:\n  - {type: boxes, count: 2, size: [0.1, 0.2], region: {min: [0, 0, "
+              "0], max: [1, 1, 1]}}\n",
+       "generate[0].size", "expected [x, y, z] edges", 3},
+      {base + "generate:\n  - {type: boxes, count: 2, size: 0.1, rotation: sideways, region: "
+              "{min: [0, 0, 0], max: [1, 1, 1]}}\n",
+       "generate[0].rotation", "expected none, yaw", 3},
+      {base + "generate:\n  - {type: meshes, count: 2, file: no_such.obj, region: {min: [0, 0, "
+              "0], max: [1, 1, 1]}}\n",
+       "generate[0].file", "no_such.obj", 3},
+      {base + "generate:\n  - {type: walls, incidence_deg: 90, distance: 1}\n",
+       "generate[0].incidence_deg", "within (-90, 90)", 3},
+      {base + "generate:\n  - {type: walls, density: 1, incidence_deg: 0, distance: 1}\n",
+       "generate[0].density", "walls take a `count`", 3},
+      {base + "start_zone: -1\n", "start_zone", "expected a number >= 0", 2},
+      {base + "generate:\n  - {type: walls, incidence_deg: 0, distance: 1}\nvary:\n  "
+              "start.heading_deg: {uniform: [0, 10]}\n",
+       "vary.start.heading_deg", "placed around the base world's start", 5},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);

@@ -110,6 +110,33 @@ TEST(Overrides, BadKeyPathsAreRejected) {
   EXPECT_NE(syntax.message().find("not YAML"), std::string::npos) << syntax.what();
 }
 
+TEST(Overrides, PlusAppendsAListEntryAndItsErrorsNameTheOverride) {
+  const model::Model m = load_world(
+      kWorld, {{"obstacles[+]", "{name: s, type: sphere, center: [3, 0, -2], radius: 0.2}"},
+               {"obstacles[+]", "{name: t, type: sphere, center: [5, 0, -2], radius: 0.1}"},
+               {"obstacles[2].radius", "0.3"}});
+  ASSERT_EQ(m.obstacles.size(), 3u);
+  EXPECT_EQ(m.obstacles[1].name, "s");
+  EXPECT_DOUBLE_EQ(std::get<Sphere>(m.obstacles[2].shape).radius, 0.3);
+  // A world without obstacles gets its list.
+  const model::Model open =
+      load_world(fs::path(SNOOKIE_WORLDS_DIR) / "open_water.yaml",
+                 {{"obstacles[+]", "{name: s, type: sphere, center: [3, 0, -2], radius: 0.2}"}});
+  EXPECT_EQ(open.obstacles.size(), 1u);
+  // A bad value in the appended entry is the override's, by the index it took.
+  const Error bad =
+      error_of({{"obstacles[+]", "{name: s, type: sphere, center: [3, 0, -2], radius: -1}"}});
+  EXPECT_EQ(bad.file(),
+            "<override obstacles[+]={name: s, type: sphere, center: [3, 0, -2], radius: -1}>");
+  EXPECT_EQ(bad.key(), "obstacles[1].radius");
+  const Error inside = error_of({{"obstacles[+].radius", "1"}});
+  EXPECT_NE(inside.message().find("[+] (a new list entry) last"), std::string::npos)
+      << inside.what();
+  const Error not_list = error_of({{"mission[+]", "1"}});
+  EXPECT_NE(not_list.message().find("'mission' is not a list"), std::string::npos)
+      << not_list.what();
+}
+
 TEST(Overrides, TheResolvedWorldCarriesThem) {
   const model::Model m = load_world(kWorld, {{"mission.speed", "0.2"}});
   const model::Model again =

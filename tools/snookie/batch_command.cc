@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "batch/batch_run.h"
+#include "batch/generators.h"
 #include "batch/results_store.h"
 #include "batch/sampling.h"
 #include "batch/statistics.h"
@@ -68,6 +69,7 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
 int batch_run_command(const BatchOptions& o) {
   try {
     const world::FieldSpec spec = world::load_field_spec(o.spec);
+    batch::try_generators(spec);
     const std::string sha = io::sha256_hex(spec.text);
     long per_point = o.runs > 0 ? o.runs : spec.runs_per_point;
     std::optional<batch::ResultsStore> opened;
@@ -86,6 +88,9 @@ int batch_run_command(const BatchOptions& o) {
       info.base_world = spec.base_world;
       info.base_name = spec.base_name;
       info.base_dir = std::filesystem::absolute(spec.base_dir).string();
+      info.spec_dir =
+          std::filesystem::absolute(std::filesystem::path(o.spec).parent_path()).string();
+      for (const world::VariedValue& v : spec.vary) info.drawn_keys.push_back(v.key);
       opened.emplace(batch::ResultsStore::create(o.results, info));
     }
     batch::ResultsStore& store = *opened;
@@ -182,9 +187,10 @@ int batch_report_command(const BatchOptions& o) {
   }
 }
 
-// Rebuilds a run's world from the results file alone (the base world and the row's drawn
-// values), runs it again through the public API, and checks that it gives the row's outcome
-// columns; with -o, writes its run folder.
+// Rebuilds a run's world from the results file (the spec and base world it keeps; the files
+// they name, such as meshes, where they were), runs it again through the public API, and
+// checks that it gives the row's drawn values and outcome columns; with -o, writes its run
+// folder.
 int batch_replay_command(const BatchOptions& o) {
   try {
     const batch::ResultsStore store = batch::ResultsStore::open(o.results);
@@ -198,10 +204,22 @@ int batch_replay_command(const BatchOptions& o) {
                   "no run " + std::to_string(o.run_index) + " at grid point " +
                       std::to_string(o.point) + " in '" + o.results + "'");
     }
+    world::FieldSpec spec =
+        world::parse_field_spec(info.spec, o.results + " (spec)", info.spec_dir);
+    spec.base_world = info.base_world;  // as the batch read it
+    spec.base_name = info.base_name;
+    spec.base_dir = info.base_dir;
+    spec.runs_per_point = info.runs_per_point;
     std::vector<Override> values;
-    const nlohmann::ordered_json drawn = nlohmann::ordered_json::parse(stored->drawn);
-    for (const auto& [key, value] : drawn.items()) {
-      values.push_back({key, value.get<std::string>()});
+    for (const world::Override& v : batch::run_overrides(spec, o.point, o.run_index)) {
+      values.push_back({v.key, v.value});
+    }
+    nlohmann::ordered_json drawn = nlohmann::ordered_json::object();
+    for (size_t i = 0; i < spec.vary.size(); ++i) drawn[values[i].key] = values[i].value;
+    if (drawn.dump() != stored->drawn) {
+      spdlog::error("replay of point {} run {} draws {} against the row's {}", o.point, o.run_index,
+                    drawn.dump(), stored->drawn);
+      return 1;
     }
     Simulation s(World::parse(info.base_world, info.base_name, info.base_dir, values));
     const std::filesystem::path out = o.out_dir;
