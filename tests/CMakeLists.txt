@@ -88,3 +88,11 @@ add_test(NAME CheckLayers.TheTreeKeepsItsLayers
          COMMAND python3 "${PROJECT_SOURCE_DIR}/tools/check-layers.py" "${PROJECT_SOURCE_DIR}")
 add_test(NAME CheckLayers.FailsOnEachPlantedInclude
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh")
+
+# Batches over MPI ranks and shards: the rows of one job, of two ranks and of two merged shards
+# are the same.
+if(SNOOKIE_HAVE_MPI AND SNOOKIE_MPIRUN)
+  add_test(NAME BatchMpi.RanksAndShardsGiveTheRowsOfOneJob
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_mpi_test.sh"
+                   "$<TARGET_FILE:snookie>" "${SNOOKIE_MPIRUN}" "${PROJECT_SOURCE_DIR}/worlds")
+endif()

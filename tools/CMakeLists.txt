@@ -6,6 +6,7 @@ add_executable(snookie
   snookie/sensor_command.cc
   snookie/figure_command.cc
   snookie/batch_command.cc
+  snookie/mpi_batch.cc
 )
 target_link_libraries(snookie PRIVATE snookie_lib CLI11::CLI11 spdlog::spdlog)
 add_dependencies(snookie snookie_mesh_import)  # reads meshes with it
@@ -13,6 +14,11 @@ if(SNOOKIE_BUILD_RENDER)
   target_sources(snookie PRIVATE snookie/render_command.cc)
   target_link_libraries(snookie PRIVATE snookie_render)
   target_compile_definitions(snookie PRIVATE SNOOKIE_HAVE_RENDER)
+endif()
+# Batch runs over MPI ranks (the C API of OpenMPI, through its CXX component; mpi_batch.cc only).
+if(SNOOKIE_HAVE_MPI)
+  target_link_libraries(snookie PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(snookie PRIVATE SNOOKIE_HAVE_MPI)
 endif()
 # Where `snookie figure fig9` finds its default world.
 target_compile_definitions(snookie PRIVATE SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")

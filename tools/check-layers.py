@@ -46,6 +46,7 @@ WALLS = [
     ("assimp/", ["src/mesh/mesh_loader.cc"]),
     ("nettle/", ["src/io/digest.cc"]),
     ("sqlite3.h", ["src/batch/results_store.cc"]),
+    ("mpi.h", ["tools/snookie/mpi_batch.cc"]),
     ("GL/", ["render/osmesa_backend.cc"]),
     ("png.h", ["render/"]),
     ("stb_", ["render/"]),

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev     # summary.json
   nettle-dev             # SHA-256 of the resolved world in summary.json
   libsqlite3-dev         # batch results
+  libopenmpi-dev openmpi-bin  # batch runs over several processes and machines (mpirun)
   clang-format           # the formatting check of .ci/run
   libcli11-dev           # command line
   libspdlog-dev libfmt-dev  # logging and formatting

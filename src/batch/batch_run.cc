@@ -78,6 +78,10 @@ RunRow run_one(const world::FieldSpec& spec, long point, long run) {
   return row;
 }
 
+bool in_shard(const BatchOptions& options, long runs_per_point, long point, long run) {
+  return (point * runs_per_point + run) % options.shards == options.shard;
+}
+
 void run_batch(const world::FieldSpec& given, const BatchOptions& options,
                const std::set<std::pair<long, long>>& done,
                const std::function<void(const RunRow&)>& write,
@@ -90,7 +94,7 @@ void run_batch(const world::FieldSpec& given, const BatchOptions& options,
   const long points = grid_points(spec);
   for (long p = 0; p < points; ++p) {
     for (long r = 0; r < per_point; ++r) {
-      if (!done.count({p, r})) todo.emplace_back(p, r);
+      if (!done.count({p, r}) && in_shard(options, per_point, p, r)) todo.emplace_back(p, r);
     }
   }
   const long total = static_cast<long>(todo.size());
@@ -118,13 +122,29 @@ void run_batch(const world::FieldSpec& given, const BatchOptions& options,
   long written = 0;
   auto last_report = std::chrono::steady_clock::now();
   std::exception_ptr failure;
+  const TakeRun take = [&](long& point, long& run) {
+    const long i = next++;
+    if (i >= total) return false;
+    point = todo[static_cast<size_t>(i)].first;
+    run = todo[static_cast<size_t>(i)].second;
+    return true;
+  };
+  std::deque<RunRow> theirs;
+  const DeliverRow deliver = [&](RunRow row) { theirs.push_back(std::move(row)); };
+  const auto wait = options.remote ? std::chrono::milliseconds(5) : std::chrono::milliseconds(1000);
   while (true) {
     std::unique_lock<std::mutex> lock(mutex);
-    ready.wait_for(lock, std::chrono::seconds(1),
-                   [&] { return !finished.empty() || running == 0; });
+    // With other processes out, wait the 5 ms even when the local threads are done.
+    ready.wait_for(lock, wait,
+                   [&] { return !finished.empty() || (running == 0 && !options.remote); });
     std::deque<RunRow> batch;
     batch.swap(finished);
-    const bool over = running == 0 && batch.empty();
+    lock.unlock();
+    const bool remote_busy = options.remote && options.remote(take, deliver);
+    for (RunRow& row : theirs) batch.push_back(std::move(row));
+    theirs.clear();
+    lock.lock();
+    const bool over = running == 0 && finished.empty() && batch.empty() && !remote_busy;
     lock.unlock();
     for (const RunRow& row : batch) {
       if (failure) break;

@@ -16,7 +16,8 @@ constexpr const char* kSchema = R"(
 CREATE TABLE batch (spec TEXT NOT NULL, spec_sha256 TEXT NOT NULL, version TEXT NOT NULL,
                     revision TEXT NOT NULL, started TEXT NOT NULL, grid_points INTEGER NOT NULL,
                     runs_per_point INTEGER NOT NULL, base_world TEXT NOT NULL,
-                    base_name TEXT NOT NULL, base_dir TEXT NOT NULL, spec_dir TEXT NOT NULL);
+                    base_name TEXT NOT NULL, base_dir TEXT NOT NULL, spec_dir TEXT NOT NULL,
+                    shard INTEGER NOT NULL, shards INTEGER NOT NULL);
 CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT NULL,
                    drawn TEXT NOT NULL, grid TEXT NOT NULL, outcome TEXT NOT NULL, error TEXT NOT NULL,
                    contact_time REAL, contact_obstacle TEXT NOT NULL, detection_time REAL,
@@ -121,8 +122,8 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   for (const std::string& key : info.drawn_keys) {
     impl->exec(("ALTER TABLE runs ADD COLUMN " + quoted(key)).c_str());
   }
-  sqlite3_stmt* s =
-      impl->prepare("INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+  sqlite3_stmt* s = impl->prepare(
+      "INSERT INTO batch VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
   bind(s, 1, info.spec);
   bind(s, 2, info.spec_sha256);
   bind(s, 3, info.version);
@@ -134,6 +135,8 @@ ResultsStore ResultsStore::create(const std::string& file, const BatchInfo& info
   bind(s, 9, info.base_name);
   bind(s, 10, info.base_dir);
   bind(s, 11, info.spec_dir);
+  sqlite3_bind_int64(s, 12, info.shard);
+  sqlite3_bind_int64(s, 13, info.shards);
   const int rc = sqlite3_step(s);
   sqlite3_finalize(s);
   impl->check(rc, "SQLite");
@@ -182,6 +185,8 @@ BatchInfo ResultsStore::info() const {
     info.base_name = text(s, 8);
     info.base_dir = text(s, 9);
     info.spec_dir = text(s, 10);
+    info.shard = static_cast<long>(sqlite3_column_int64(s, 11));
+    info.shards = static_cast<long>(sqlite3_column_int64(s, 12));
   }
   sqlite3_finalize(s);
   if (rc != SQLITE_ROW) fail(impl_->file, "the batch table is empty");

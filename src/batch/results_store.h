@@ -24,6 +24,7 @@ struct BatchInfo {
   std::string base_world, base_name, base_dir;
   std::string spec_dir;                 // the spec's folder, where its own paths start
   std::vector<std::string> drawn_keys;  // the varied keys: a column of `runs` each
+  long shard = 0, shards = 1;           // which shard of the batch the file holds (0 of 1: all)
 };
 
 class ResultsStore {

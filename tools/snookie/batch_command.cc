@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "batch/batch_run.h"
@@ -18,6 +21,7 @@
 #include "command_support.h"
 #include "commands.h"
 #include "io/digest.h"
+#include "mpi_batch.h"
 #include "snookie/error.h"
 #include "snookie/simulation.h"
 #include "snookie/version.h"
@@ -46,6 +50,8 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
   run->add_option("--jobs", o.jobs, "Threads (default: the machine's cores)")
       ->check(CLI::PositiveNumber);
   run->add_flag("--resume", o.resume, "Go on with an existing results file of the same spec");
+  run->add_option("--shard", o.shard,
+                  "Run only shard I of N (0 <= I < N), into a file of its own; see batch merge");
   CLI::App* report = app.add_subcommand("report", "Success rates with intervals, per grid point");
   report->add_option("results", o.results, "Results file (SQLite)")->required();
   report->add_flag("--json", o.json, "Print JSON instead of a table");
@@ -60,22 +66,63 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
   CLI::App* exporter = app.add_subcommand("export", "Every run of a batch as CSV on stdout");
   exporter->add_option("results", o.results, "Results file (SQLite)")->required();
   exporter->add_flag("--csv", o.csv, "As CSV (the one format so far)")->required();
+  CLI::App* merge =
+      app.add_subcommand("merge", "Join the results files of a batch's shards into one file");
+  merge->add_option("-o,--out", o.results, "Results file to write (SQLite)")->required();
+  merge->add_option("inputs", o.inputs, "The shards' results files")->required();
+  o.merge = merge;
   o.run = run;
   o.report = report;
   o.replay = replay;
   o.export_ = exporter;
 }
 
+// "I/N" with 0 <= I < N.
+std::pair<long, long> parse_shard(const std::string& text) {
+  long i = -1, n = 0;
+  char tail = 0;
+  if (text.empty()) return {0, 1};
+  if (std::sscanf(text.c_str(), "%ld/%ld%c", &i, &n, &tail) != 2 || n < 1 || i < 0 || i >= n) {
+    throw Error("<options>", 0, 0, "--shard", "expected I/N with 0 <= I < N; got '" + text + "'");
+  }
+  return {i, n};
+}
+
 int batch_run_command(const BatchOptions& o) {
+#ifdef SNOOKIE_HAVE_MPI
+  std::optional<mpi::Session> session;
+  if (mpi::launched()) session.emplace();
+  const bool worker = session && session->rank() != 0;
+  const bool ranks = session && session->size() > 1;
+#else
+  [[maybe_unused]] const bool worker = false, ranks = false;
+  if (mpi::launched()) {
+    spdlog::error("started by mpirun, but this snookie was built without MPI (SNOOKIE_MPI)");
+    return kUsageError;
+  }
+#endif
   try {
     const world::FieldSpec spec = world::load_field_spec(o.spec);
-    batch::try_generators(spec);
     const std::string sha = io::sha256_hex(spec.text);
+#ifdef SNOOKIE_HAVE_MPI
+    if (worker) {
+      mpi::serve_runs(spec, sha);
+      return 0;
+    }
+#endif
+    batch::try_generators(spec);
+    const auto [shard, shards] = parse_shard(o.shard);
     long per_point = o.runs > 0 ? o.runs : spec.runs_per_point;
     std::optional<batch::ResultsStore> opened;
     if (o.resume) {
       opened.emplace(batch::ResultsStore::resume(o.results, sha));
-      if (o.runs == 0) per_point = opened->info().runs_per_point;  // as the batch began
+      const batch::BatchInfo info = opened->info();
+      if (o.runs == 0) per_point = info.runs_per_point;  // as the batch began
+      if (info.shard != shard || info.shards != shards) {
+        throw Error("<options>", 0, 0, "--shard",
+                    "'" + o.results + "' holds shard " + std::to_string(info.shard) + "/" +
+                        std::to_string(info.shards) + "; expected the same --shard to resume");
+      }
     } else {
       batch::BatchInfo info;
       info.spec = spec.text;
@@ -91,16 +138,25 @@ int batch_run_command(const BatchOptions& o) {
       info.spec_dir =
           std::filesystem::absolute(std::filesystem::path(o.spec).parent_path()).string();
       for (const world::VariedValue& v : spec.vary) info.drawn_keys.push_back(v.key);
+      info.shard = shard;
+      info.shards = shards;
       opened.emplace(batch::ResultsStore::create(o.results, info));
     }
     batch::ResultsStore& store = *opened;
-    const int jobs =
-        o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Under mpirun, one thread per rank unless told otherwise: start a rank per core.
+    const int jobs = o.jobs > 0 ? o.jobs
+                     : ranks    ? 1
+                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto start = std::chrono::steady_clock::now();
     long ok = 0, written = 0;
     batch::BatchOptions options;
     options.runs_per_point = per_point;
     options.jobs = jobs;
+    options.shard = shard;
+    options.shards = shards;
+#ifdef SNOOKIE_HAVE_MPI
+    if (ranks) options.remote = mpi::coordinator(*session, sha, per_point);
+#endif
     batch::run_batch(
         spec, options, store.finished(),
         [&](const batch::RunRow& row) {
@@ -117,6 +173,71 @@ int batch_run_command(const BatchOptions& o) {
                        rate, eta, done > 0 ? 100.0 * static_cast<double>(ok) / done : 0.0);
         });
     spdlog::info("batch: {} runs written to {}", written, o.results);
+    return 0;
+  } catch (const Error& e) {
+    spdlog::error("{}", e.what());
+#ifdef SNOOKIE_HAVE_MPI
+    if (ranks) session->abort(kUsageError);  // the other ranks would wait for rank 0
+#endif
+    return kUsageError;
+  }
+}
+
+// Joins shards: every input must hold a shard of the same batch (spec, runs per point), no run
+// may be in two of them; the output has every row and says what is missing.
+int batch_merge_command(const BatchOptions& o) {
+  try {
+    std::vector<batch::ResultsStore> inputs;
+    for (const std::string& file : o.inputs) inputs.push_back(batch::ResultsStore::open(file));
+    batch::BatchInfo info = inputs.front().info();
+    std::set<long> shards;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const batch::BatchInfo other = inputs[i].info();
+      if (other.spec_sha256 != info.spec_sha256 || other.runs_per_point != info.runs_per_point ||
+          other.shards != info.shards) {
+        throw Error(o.inputs[i], 0, 0, "",
+                    "holds another batch than '" + o.inputs.front() +
+                        "' (spec, runs per point or shard count); expected shards of one batch");
+      }
+      if (!shards.insert(other.shard).second) {
+        throw Error(o.inputs[i], 0, 0, "",
+                    "shard " + std::to_string(other.shard) + "/" + std::to_string(other.shards) +
+                        " given twice");
+      }
+    }
+    std::map<std::pair<long, long>, size_t> seen;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      for (const auto& key : inputs[i].finished()) {
+        if (!seen.emplace(key, i).second) {
+          throw Error(o.inputs[i], 0, 0, "",
+                      "run " + std::to_string(key.second) + " at point " +
+                          std::to_string(key.first) + " is also in '" + o.inputs[seen[key]] + "'");
+        }
+      }
+    }
+    info.shard = 0;
+    info.shards = 1;
+    // Written beside the output and renamed into place when complete: no half-merged file.
+    const std::string staging = o.results + ".merging";
+    std::error_code ec;
+    if (std::filesystem::exists(o.results, ec)) {
+      throw Error("<options>", 0, 0, "-o", "'" + o.results + "' exists; expected a new file");
+    }
+    std::filesystem::remove(staging, ec);
+    std::filesystem::remove(staging + "-wal", ec);
+    std::filesystem::remove(staging + "-shm", ec);
+    {
+      batch::ResultsStore out = batch::ResultsStore::create(staging, info);
+      for (const batch::ResultsStore& in : inputs) {
+        for (const batch::RunRow& r : in.rows()) out.write(r);
+      }
+    }
+    std::filesystem::rename(staging, o.results);
+    const long expected = info.grid_points * info.runs_per_point;
+    const long have = static_cast<long>(seen.size());
+    spdlog::info("batch merge: {} of {} runs from {} files into {}", have, expected, inputs.size(),
+                 o.results);
+    if (have < expected) spdlog::warn("batch merge: {} runs missing", expected - have);
     return 0;
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
@@ -314,6 +435,7 @@ int batch_command(const BatchOptions& o) {
   if (o.run && *o.run) return batch_run_command(o);
   if (o.report && *o.report) return batch_report_command(o);
   if (o.replay && *o.replay) return batch_replay_command(o);
+  if (o.merge && *o.merge) return batch_merge_command(o);
   return kUsageError;
 }
 

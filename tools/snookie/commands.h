@@ -79,6 +79,9 @@ struct BatchOptions {
   CLI::App* replay = nullptr;
   CLI::App* export_ = nullptr;
   bool csv = false;
+  std::string shard;                // run: "I/N"
+  std::vector<std::string> inputs;  // merge: the shards' files
+  CLI::App* merge = nullptr;
 };
 void add_batch_options(CLI::App& app, BatchOptions& o);
 int batch_command(const BatchOptions& o);
