@@ -26,6 +26,7 @@ add_library(snookie_lib ${_snookie_kind}
   base/version.cc
   batch/batch_run.cc
   batch/generators.cc
+  batch/report.cc
   batch/results_store.cc
   batch/sampling.cc
   batch/statistics.cc
@@ -68,6 +69,7 @@ add_library(snookie_lib ${_snookie_kind}
   sim/control.cc
   sim/data.cc
   sim/divergence.cc
+  sim/goal.cc
   sim/drag_rig.cc
   sim/imu.cc
   sim/integrate.cc

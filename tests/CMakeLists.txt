@@ -9,6 +9,7 @@ add_executable(snookie_tests
   api/world_test.cc
   batch/batch_run_test.cc
   batch/generators_test.cc
+  batch/report_test.cc
   batch/sampling_test.cc
   batch/statistics_test.cc
   control/allocation_test.cc
@@ -46,6 +47,7 @@ add_executable(snookie_tests
   sim/clearance_test.cc
   sim/control_test.cc
   sim/divergence_test.cc
+  sim/goal_test.cc
   sim/drag_rig_test.cc
   sim/free_motion_test.cc
   sim/imu_test.cc

@@ -14,8 +14,10 @@ enum class Result {
   kOk,         // no contact (so far)
   kCollision,  // the hull touched an obstacle
   kDiverged,   // the state became non-finite or left the world's limits; the run stopped
+  kReached,    // the world's goal reached without contact; the run stopped there
+  kTimeout,    // the world's goal not reached by the end of the run, without contact
 };
-const char* result_name(Result r);  // "ok", "collision", "diverged"
+const char* result_name(Result r);  // "ok", "collision", "diverged", "reached", "timeout"
 
 // Phase of the wall-avoidance manoeuvre (§VI): cruise, full reverse after a detection, turn
 // towards the mirrored velocity, then cruise again.
@@ -41,6 +43,9 @@ struct AvoidanceEvent {
   Vec3 estimated_direction{}, true_direction{};
   double angle_error = 0;
   double desired_bearing = 0;
+  // At a detection: the distance from the nose's centre to the nearest obstacle surface in
+  // range [m]; infinity when none is in range.
+  double obstacle_distance = std::numeric_limits<double>::infinity();
 };
 
 struct Outcome {
@@ -56,10 +61,11 @@ struct Outcome {
   // from the detection to that stop [m].
   std::optional<Vec3> stop_point;
   double path_to_detection = 0, path_detection_to_stop = 0;
-  std::string diverged_reason;    // with Result::kDiverged
-  double time = 0;                // simulated [s]
-  double distance_travelled = 0;  // path length of the centre of gravity [m]
-  double max_speed = 0;           // [m/s]
+  std::string diverged_reason;      // with Result::kDiverged
+  double time = 0;                  // simulated [s]
+  double distance_travelled = 0;    // path length of the centre of gravity [m]
+  double max_speed = 0;             // [m/s]
+  std::optional<double> goal_time;  // when the goal was reached (with or without contact) [s]
 };
 
 }  // namespace snookie

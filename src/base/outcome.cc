@@ -10,6 +10,10 @@ const char* result_name(Result r) {
       return "collision";
     case Result::kDiverged:
       return "diverged";
+    case Result::kReached:
+      return "reached";
+    case Result::kTimeout:
+      return "timeout";
   }
   return "?";
 }

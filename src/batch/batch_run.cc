@@ -41,10 +41,12 @@ void fill_outcome(RunRow& row, const Outcome& o, double simulated_s) {
     row.detection_time = e.time;
     const double norm = std::hypot(e.true_direction[0], e.true_direction[1], e.true_direction[2]);
     if (norm > 0) row.angle_error_deg = math::rad_to_deg(e.angle_error);
+    if (std::isfinite(e.obstacle_distance)) row.detection_distance = e.obstacle_distance;
     break;
   }
   if (std::isfinite(o.min_clearance)) row.min_clearance = o.min_clearance;
   row.path_length = o.distance_travelled;
+  row.goal_time = o.goal_time;
   row.simulated_s = simulated_s;
 }
 
@@ -55,11 +57,12 @@ RunRow run_one(const world::FieldSpec& spec, long point, long run) {
   row.run = run;
   row.seed = hex(run_seed(spec.seed, point, run));
   try {
-    const std::vector<world::Override> values = run_overrides(spec, point, run);
+    const RunValues v = run_values(spec, point, run);
+    const std::vector<world::Override>& values = v.overrides;
     nlohmann::ordered_json drawn = nlohmann::ordered_json::object();
     nlohmann::ordered_json grid = nlohmann::ordered_json::object();
+    for (const world::Override& d : v.drawn) drawn[d.key] = d.value;
     for (size_t i = 0; i < spec.vary.size(); ++i) {
-      drawn[values[i].key] = values[i].value;
       if (spec.vary[i].distribution.kind == world::Distribution::Kind::kGrid)
         grid[values[i].key] = values[i].value;
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "batch/sampling.h"
 #include "math/rotation.h"
@@ -44,8 +45,12 @@ struct Draws {
   std::uint64_t seed, stream, counter = 0;
   double unit() { return unit_draw(seed, stream, counter++); }
   double between(double low, double high) { return low + (high - low) * unit(); }
-  double value(const Parameter& p) {
-    return p.drawn ? draw_number(p.distribution, seed, stream, counter) : p.value;
+  std::vector<world::Override> taken;  // this try's drawn numbers, by name
+  double value(const Parameter& p, const char* name) {
+    if (!p.drawn) return p.value;
+    const double x = draw_number(p.distribution, seed, stream, counter);
+    taken.push_back({name, world::yaml_number(x)});
+    return x;
   }
 };
 
@@ -76,14 +81,15 @@ Vec3 rotation_deg(Generator::Turn turn, Draws& draw) {
 
 }  // namespace
 
-std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, std::uint64_t seed) {
+std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, std::uint64_t seed,
+                                                std::vector<world::Override>* drawn) {
   std::vector<world::Override> out;
   std::vector<Bound> placed;
   const Vec3 start(spec.start_position[0], spec.start_position[1], spec.start_position[2]);
   const Vec3 ahead(std::cos(spec.start_heading), std::sin(spec.start_heading), 0);
   for (size_t gi = 0; gi < spec.generate.size(); ++gi) {
     const Generator& g = spec.generate[gi];
-    Draws draw{seed, 0x47454e0000000000ULL + gi};  // "GEN" and the generator's index
+    Draws draw{seed, 0x47454e0000000000ULL + gi, 0, {}};  // "GEN" and the generator's index
     const Vec3 lo(g.region_min[0], g.region_min[1], g.region_min[2]);
     const Vec3 hi(g.region_max[0], g.region_max[1], g.region_max[2]);
     for (long k = 0; k < g.count; ++k) {
@@ -91,11 +97,12 @@ std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, st
       std::string yaml;
       bool crowded = false;
       for (int attempt = 0; attempt < kTries && yaml.empty(); ++attempt) {
+        draw.taken.clear();
         if (g.kind == Generator::Kind::kWalls) {
           // The plane crosses the start heading `distance` ahead; its normal makes the angle
           // `incidence` with the heading (0: head-on), as in worlds/fig9_wall*.yaml.
-          const double incidence = draw.value(g.incidence_deg) * kPi / 180;
-          const double distance = draw.value(g.distance);
+          const double incidence = draw.value(g.incidence_deg, "incidence_deg") * kPi / 180;
+          const double distance = draw.value(g.distance, "distance");
           if (distance * std::cos(incidence) < spec.start_zone) continue;
           const Vec3 point = start + distance * ahead;
           const double along = spec.start_heading - incidence;
@@ -110,7 +117,8 @@ std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, st
         std::string shape;
         switch (g.kind) {
           case Generator::Kind::kCylinders: {
-            const double r = draw.value(g.radius), length = draw.value(g.length);
+            const double r = draw.value(g.radius, "radius"),
+                         length = draw.value(g.length, "length");
             b.radius = r;
             b.vertical = true;
             margin = Vec3(r, r, length / 2);
@@ -119,14 +127,15 @@ std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, st
             break;
           }
           case Generator::Kind::kSpheres: {
-            const double r = draw.value(g.radius);
+            const double r = draw.value(g.radius, "radius");
             b.radius = r;
             margin = Vec3::Constant(r);
             shape = ", type: sphere, radius: " + number(r);
             break;
           }
           case Generator::Kind::kBoxes: {
-            const Vec3 size(draw.value(g.size[0]), draw.value(g.size[1]), draw.value(g.size[2]));
+            const double x = draw.value(g.size[0], "size_x"), y = draw.value(g.size[1], "size_y");
+            const Vec3 size(x, y, draw.value(g.size[2], "size_z"));
             b.radius = 0.5 * size.norm();
             margin = Vec3::Constant(b.radius);
             shape = ", type: box, size: " + vec(size) +
@@ -134,7 +143,7 @@ std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, st
             break;
           }
           case Generator::Kind::kMeshes: {
-            const double scale = draw.value(g.scale);
+            const double scale = draw.value(g.scale, "scale");
             b.radius = g.mesh_radius * scale;
             margin = Vec3::Constant(b.radius);
             shape = ", type: mesh, file: " + nlohmann::json(g.file).dump() + ", units: " + g.units +
@@ -174,17 +183,53 @@ std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, st
                                : "no obstacle drawn fits the region clear of the start zone");
       }
       out.push_back({"obstacles[+]", yaml});
+      if (drawn && g.count == 1) {
+        for (const world::Override& t : draw.taken)
+          drawn->push_back({g.key + "." + t.key, t.value});
+      }
     }
   }
   return out;
 }
 
-std::vector<world::Override> run_overrides(const world::FieldSpec& spec, long point, long run) {
-  std::vector<world::Override> out = draw_values(spec, point, run);
+RunValues run_values(const world::FieldSpec& spec, long point, long run) {
+  RunValues v;
+  v.overrides = draw_values(spec, point, run);
+  v.drawn = v.overrides;
   const std::vector<world::Override> obstacles =
-      generate_obstacles(spec, run_seed(spec.seed, point, run));
-  out.insert(out.end(), obstacles.begin(), obstacles.end());
-  return out;
+      generate_obstacles(spec, run_seed(spec.seed, point, run), &v.drawn);
+  v.overrides.insert(v.overrides.end(), obstacles.begin(), obstacles.end());
+  return v;
+}
+
+std::vector<world::Override> run_overrides(const world::FieldSpec& spec, long point, long run) {
+  return run_values(spec, point, run).overrides;
+}
+
+std::vector<std::string> drawn_keys(const world::FieldSpec& spec) {
+  std::vector<std::string> keys;
+  for (const world::VariedValue& v : spec.vary) keys.push_back(v.key);
+  for (const Generator& g : spec.generate) {
+    if (g.count != 1) continue;
+    const std::vector<std::pair<const Parameter*, const char*>> numbers = {
+        {&g.radius, "radius"},     {&g.length, "length"},
+        {&g.size[0], "size_x"},    {&g.size[1], "size_y"},
+        {&g.size[2], "size_z"},    {&g.scale, "scale"},
+        {&g.distance, "distance"}, {&g.incidence_deg, "incidence_deg"}};
+    // In the order generate_obstacles draws them.
+    const std::vector<const char*> order =
+        g.kind == Generator::Kind::kWalls ? std::vector<const char*>{"incidence_deg", "distance"}
+        : g.kind == Generator::Kind::kCylinders ? std::vector<const char*>{"radius", "length"}
+        : g.kind == Generator::Kind::kSpheres   ? std::vector<const char*>{"radius"}
+        : g.kind == Generator::Kind::kBoxes ? std::vector<const char*>{"size_x", "size_y", "size_z"}
+                                            : std::vector<const char*>{"scale"};
+    for (const char* name : order) {
+      for (const auto& [p, n] : numbers) {
+        if (std::string(n) == name && p->drawn) keys.push_back(g.key + "." + name);
+      }
+    }
+  }
+  return keys;
 }
 
 void try_generators(const world::FieldSpec& spec) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "world/field_spec.h"
@@ -15,7 +16,20 @@ namespace snookie::batch {
 // base world's obstacles ("obstacles[+]" = its YAML). Throws snookie::Error located at the
 // generator when one cannot be placed in 1 000 tries (its region too full for its count and
 // spacing).
-std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, std::uint64_t seed);
+// With `drawn`, the drawn numbers of each generator of one obstacle are appended to it, named
+// by the generator's key ("generate[0].incidence_deg").
+std::vector<world::Override> generate_obstacles(const world::FieldSpec& spec, std::uint64_t seed,
+                                                std::vector<world::Override>* drawn = nullptr);
+
+// A run's world: `overrides` make it from the base world; `drawn` is what its row records (the
+// drawn values, then the numbers of each generator of one obstacle).
+struct RunValues {
+  std::vector<world::Override> overrides, drawn;
+};
+RunValues run_values(const world::FieldSpec& spec, long point, long run);
+
+// The keys of RunValues::drawn, which every run of the spec has: a column of the results each.
+std::vector<std::string> drawn_keys(const world::FieldSpec& spec);
 
 // Every value that makes run `run` at grid point `point`: the drawn values (draw_values),
 // then the generated obstacles.

@@ -22,10 +22,11 @@ CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT N
                    drawn TEXT NOT NULL, grid TEXT NOT NULL, outcome TEXT NOT NULL, error TEXT NOT NULL,
                    contact_time REAL, contact_obstacle TEXT NOT NULL, detection_time REAL,
                    angle_error_deg REAL, min_clearance REAL, path_length REAL NOT NULL,
-                   simulated_s REAL NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (point, run));
+                   simulated_s REAL NOT NULL, wall_s REAL NOT NULL, detection_distance REAL,
+                   goal_time REAL, PRIMARY KEY (point, run));
 )";
 
-constexpr int kRunColumns = 15;  // before the columns of the drawn values
+constexpr int kRunColumns = 17;  // before the columns of the drawn values
 
 // An SQL identifier: the key path in double quotes.
 std::string quoted(const std::string& name) {
@@ -227,6 +228,8 @@ void ResultsStore::write(const RunRow& r) {
   sqlite3_bind_double(s, 13, r.path_length);
   sqlite3_bind_double(s, 14, r.simulated_s);
   sqlite3_bind_double(s, 15, r.wall_s);
+  bind(s, 16, r.detection_distance);
+  bind(s, 17, r.goal_time);
   // A column per drawn value: a number as REAL, any other YAML as its text.
   const nlohmann::json drawn = nlohmann::json::parse(r.drawn.empty() ? "{}" : r.drawn);
   for (size_t i = 0; i < impl_->keys.size(); ++i) {
@@ -267,6 +270,8 @@ std::vector<RunRow> ResultsStore::rows() const {
     r.path_length = sqlite3_column_double(s, 12);
     r.simulated_s = sqlite3_column_double(s, 13);
     r.wall_s = sqlite3_column_double(s, 14);
+    r.detection_distance = real(s, 15);
+    r.goal_time = real(s, 16);
     out.push_back(std::move(r));
   }
   sqlite3_finalize(s);

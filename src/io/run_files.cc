@@ -71,6 +71,8 @@ nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wal
     j["first_contact"] = nullptr;
   }
   j["contact_steps"] = d.outcome.contact_steps;
+  if (m.goal)
+    j["goal_reached_s"] = d.outcome.goal_time ? json(*d.outcome.goal_time) : json(nullptr);
   if (d.outcome.result == Result::kDiverged) j["diverged"] = d.outcome.diverged_reason;
   j["simulated_s"] = d.t;
   j["steps"] = d.step_count;
@@ -90,6 +92,8 @@ nlohmann::json run_summary(const model::Model& m, const sim::Data& d, double wal
         ev["true_direction"] = arr(e.true_direction);
         ev["angle_to_true_deg"] = math::rad_to_deg(e.angle_error);
         ev["desired_bearing_deg"] = math::rad_to_deg(e.desired_bearing);
+        ev["obstacle_distance_m"] =
+            std::isfinite(e.obstacle_distance) ? json(e.obstacle_distance) : json(nullptr);
       }
       events.push_back(ev);
     }

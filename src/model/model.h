@@ -77,6 +77,16 @@ struct Mission {
   std::uint64_t imu_seed = 0;           // seed of the IMU noise (runs are reproducible)
 };
 
+// A navigation task's goal: a sphere to enter (the centre of gravity within `radius` of
+// `point`), or a plane to cross (the centre of gravity on the side `normal` points to).
+struct Goal {
+  enum class Kind { kPoint, kPlane };
+  Kind kind = Kind::kPoint;
+  math::Vec3 point = math::Vec3::Zero();    // [m]
+  double radius = 0;                        // kPoint [m]
+  math::Vec3 normal = math::Vec3::UnitX();  // kPlane: unit, towards the goal side
+};
+
 struct Model {
   std::filesystem::path world_file;  // where it was loaded from (empty when built in code)
   std::filesystem::path vehicle_file;
@@ -86,6 +96,7 @@ struct Model {
   StartState start;
   std::vector<geometry::Obstacle> obstacles;
   std::vector<geometry::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
+  std::optional<Goal> goal;                               // none: no navigation task
   control::Schedule schedule;
   Mission mission;
   control::Mixer mixer;  // pseudo-inverse of the thruster matrix, priority mixing

@@ -66,6 +66,7 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         }
       }
       e.true_direction = math::to_array(truth);
+      e.obstacle_distance = nearest;
       if (truth.norm() > 0) e.angle_error = std::acos(std::clamp(estimated.dot(truth), -1.0, 1.0));
       d.outcome.path_to_detection = d.outcome.distance_travelled;
       return true;

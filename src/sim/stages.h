@@ -26,6 +26,9 @@ void compute_wrench(const model::Model& m, Data& d);
 void integrate(const model::Model& m, Data& d);
 // At the controller's ticks: the hull's least clearance from the obstacles, an outcome metric.
 void measure_clearance(const model::Model& m, Data& d);
+// A navigation task's goal: reaching it ends the run (`reached` without contact); the last
+// step without it and without contact makes the run a `timeout`.
+void check_goal(const model::Model& m, Data& d);
 // Ends the run as diverged when the state is non-finite or beyond the model's limits.
 void check_divergence(const model::Model& m, Data& d);
 // 7: appends a trajectory sample when the record interval has elapsed.

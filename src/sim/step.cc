@@ -15,6 +15,7 @@ void step(const model::Model& m, Data& d) {
   control(m, d);                // 4. thruster forces: autopilot, external controller or schedule
   compute_wrench(m, d);         // 5. thrust + drag (15-16) + restoring; ν̇ from (12)-(14)
   integrate(m, d);              // 6. Bullet advances the hull; contacts give the outcome
+  check_goal(m, d);             //    a navigation task's goal: reached, or timed out at the end
   check_divergence(m, d);       //    a non-finite or absurd state ends the run
   record(m, d);                 // 7. trajectory sample
 }

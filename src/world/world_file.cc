@@ -341,6 +341,32 @@ model::VehicleParams read_vehicle_entry(MapReader m, const fs::path& base_dir,
   return p;
 }
 
+// A goal: {point, radius} or {plane: {point, normal}}.
+model::Goal read_goal(MapReader g) {
+  model::Goal goal;
+  const bool has_point = g.has("point"), has_plane = g.has("plane");
+  if (has_point == has_plane) {
+    g.fail(has_point ? "plane" : "point",
+           has_point ? "give either `point` (with `radius`) or `plane`, not both"
+                     : "missing; expected `point` with `radius` (a sphere to enter) or `plane` "
+                       "with `point` and `normal` (a plane to cross)");
+  }
+  if (has_point) {
+    goal.kind = model::Goal::Kind::kPoint;
+    g.read("point", goal.point);
+    g.read("radius", goal.radius, Range::kPositive);
+  } else {
+    goal.kind = model::Goal::Kind::kPlane;
+    MapReader plane = g.map("plane");
+    plane.read("point", goal.point);
+    plane.read("normal", goal.normal, true, /*nonzero=*/true);
+    goal.normal.normalize();
+    plane.finish();
+  }
+  g.finish();
+  return goal;
+}
+
 model::Model read_world(const YAML::Node& root, const std::string& name, const fs::path& base_dir) {
   model::Model model;
   MapReader top(root, name, "");
@@ -363,6 +389,7 @@ model::Model read_world(const YAML::Node& root, const std::string& name, const f
       model.obstacles.push_back(std::move(o));
     }
   }
+  if (top.has("goal")) model.goal = read_goal(top.map("goal"));
   if (top.has("sensors")) read_sensor_settings(top.map("sensors"), model.sensors);
   if (top.has("simulation")) read_simulation(top.map("simulation"), model.sim);
   if (top.has("output")) {

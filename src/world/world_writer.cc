@@ -135,6 +135,20 @@ std::string resolved_world_yaml(const model::Model& m) {
   for (const Obstacle& o : m.obstacles) obstacle(e, o);
   e << YAML::EndSeq;
 
+  if (m.goal) {
+    e << YAML::Key << "goal" << YAML::Value << YAML::BeginMap;
+    if (m.goal->kind == model::Goal::Kind::kPoint) {
+      key_vec(e, "point", m.goal->point);
+      e << YAML::Key << "radius" << YAML::Value << m.goal->radius;
+    } else {
+      e << YAML::Key << "plane" << YAML::Value << YAML::BeginMap;
+      key_vec(e, "point", m.goal->point);
+      key_vec(e, "normal", m.goal->normal);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+
   e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "integrator" << YAML::Value << integrator_name(m.sensors.integrator);
   e << YAML::Key << "obstacle_range" << YAML::Value << m.sensors.obstacle_range;

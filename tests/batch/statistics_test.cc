@@ -26,6 +26,24 @@ TEST(Statistics, WilsonIntervalsAreNewcombesTableOne) {
   EXPECT_EQ(none.high, 1);
 }
 
+// Exact McNemar p-values: by hand for small counts (2 P(X <= min) with X ~ Bin(b + c, 1/2)),
+// and for large ones from exact rational sums of binomial coefficients (Python's fractions):
+// 2·(1 + 14 + 91 + 364)/2^14 for (3, 11); 2·(1 + 6)/2^6 for (1, 5).
+TEST(Statistics, McNemarExactMatchesTheBinomialSums) {
+  // Summed through logarithms: to a relative 1e-11 (lgamma of 4 100 carries about 3e-13).
+  auto expect = [](long b, long c, double p) {
+    EXPECT_NEAR(mcnemar_exact(b, c), p, 1e-11 * p) << b << " " << c;
+  };
+  expect(1, 5, 14.0 / 64);
+  expect(5, 1, 14.0 / 64);
+  expect(0, 10, 2.0 / 1024);
+  expect(3, 11, 940.0 / 16384);
+  expect(4, 4, 1.0);  // 2·163/256 > 1
+  expect(0, 0, 1.0);
+  expect(400, 600, 2.7284641560660184e-10);
+  expect(2000, 2100, 0.12206497999113813);
+}
+
 TEST(Statistics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({3, 1, 2}, 0.5), 2);
   EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4}, 0.5), 2.5);

@@ -205,6 +205,21 @@ TEST_F(CliTest, BatchRunOfAGeneratedForestReplaysEachRun) {
   ::pclose(p);
   EXPECT_STREQ(line, "(4, 'real', 1)\n");
 
+  // Grouped by the drawn speed (four values: a group each), and a batch compared with itself:
+  // every pair concordant, McNemar's p = 1. A key no run drew exits 2.
+  const Result by =
+      snookie("batch report " + quote(results.string()) + " --by mission.speed --json");
+  ASSERT_EQ(by.status, 0) << by.err;
+  EXPECT_EQ(nlohmann::json::parse(by.out).size(), 4u);
+  EXPECT_EQ(snookie("batch report " + quote(results.string()) + " --by colour").status, 2);
+  const Result same = snookie("batch report --compare " + quote(results.string()) + " " +
+                              quote(results.string()) + " --json");
+  ASSERT_EQ(same.status, 0) << same.err;
+  const nlohmann::json all = nlohmann::json::parse(same.out).at("all");
+  EXPECT_EQ(all.at("pairs"), 4);
+  EXPECT_EQ(all.at("only_a_succeeds"), 0);
+  EXPECT_DOUBLE_EQ(all.at("mcnemar_exact_p").get<double>(), 1.0);
+
   const fs::path full = write_world(
       "full.yaml", world +
                        "generate:\n  - {type: spheres, count: 100, radius: 0.2, spacing: 0.1,\n"

@@ -15,6 +15,7 @@
 
 #include "batch/batch_run.h"
 #include "batch/generators.h"
+#include "batch/report.h"
 #include "batch/results_store.h"
 #include "batch/sampling.h"
 #include "batch/statistics.h"
@@ -53,7 +54,14 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
   run->add_option("--shard", o.shard,
                   "Run only shard I of N (0 <= I < N), into a file of its own; see batch merge");
   CLI::App* report = app.add_subcommand("report", "Success rates with intervals, per grid point");
-  report->add_option("results", o.results, "Results file (SQLite)")->required();
+  report->add_option("results", o.results, "Results file (SQLite)");
+  report->add_option("--by", o.by, "Group by these drawn values instead of the grid point");
+  report->add_option("--bins", o.bins, "Bins of a numeric --by key with more values (default 10)")
+      ->check(CLI::Range(1, 1000));
+  report
+      ->add_option("--compare", o.compare,
+                   "Two results files on the same seeds: paired success, McNemar's exact test")
+      ->expected(2);
   report->add_flag("--json", o.json, "Print JSON instead of a table");
   CLI::App* replay =
       app.add_subcommand("replay", "Run one run of a batch again from its results file");
@@ -137,7 +145,7 @@ int batch_run_command(const BatchOptions& o) {
       info.base_dir = std::filesystem::absolute(spec.base_dir).string();
       info.spec_dir =
           std::filesystem::absolute(std::filesystem::path(o.spec).parent_path()).string();
-      for (const world::VariedValue& v : spec.vary) info.drawn_keys.push_back(v.key);
+      info.drawn_keys = batch::drawn_keys(spec);
       info.shard = shard;
       info.shards = shards;
       opened.emplace(batch::ResultsStore::create(o.results, info));
@@ -245,61 +253,77 @@ int batch_merge_command(const BatchOptions& o) {
   }
 }
 
+std::string rate_text(const nlohmann::ordered_json& r) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", r["rate"].get<double>(),
+                r["wilson95"][0].get<double>(), r["wilson95"][1].get<double>());
+  return buf;
+}
+
+int batch_compare_command(const BatchOptions& o) {
+  const batch::ResultsStore a = batch::ResultsStore::open(o.compare[0]);
+  const batch::ResultsStore b = batch::ResultsStore::open(o.compare[1]);
+  const nlohmann::ordered_json out = batch::compare(a.rows(), b.rows());
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("A: %s\nB: %s\n", o.compare[0].c_str(), o.compare[1].c_str());
+  std::printf("%-6s %6s %22s %22s %7s %7s %10s\n", "point", "pairs", "A success (Wilson 95%)",
+              "B success (Wilson 95%)", "A only", "B only", "McNemar p");
+  auto line = [](const std::string& label, const nlohmann::ordered_json& j) {
+    std::printf("%-6s %6ld %22s %22s %7ld %7ld %10.4g\n", label.c_str(), j["pairs"].get<long>(),
+                rate_text(j["a_success_rate"]).c_str(), rate_text(j["b_success_rate"]).c_str(),
+                j["only_a_succeeds"].get<long>(), j["only_b_succeeds"].get<long>(),
+                j["mcnemar_exact_p"].get<double>());
+  };
+  for (const auto& j : out["points"]) line(std::to_string(j["point"].get<long>()), j);
+  line("all", out["all"]);
+  return 0;
+}
+
 int batch_report_command(const BatchOptions& o) {
   try {
-    const batch::ResultsStore store = batch::ResultsStore::open(o.results);
-    struct Group {
-      std::string drawn_grid;
-      long n = 0;
-      std::map<std::string, long> outcomes;
-      std::vector<double> clearance;
-    };
-    std::map<long, Group> groups;
-    for (const batch::RunRow& r : store.rows()) {
-      Group& g = groups[r.point];
-      if (g.n == 0) g.drawn_grid = r.grid.empty() ? "{}" : r.grid;
-      ++g.n;
-      ++g.outcomes[r.outcome];
-      if (r.min_clearance) g.clearance.push_back(*r.min_clearance);
-    }
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const auto& [point, g] : groups) {
-      const long ok = g.outcomes.count("ok") ? g.outcomes.at("ok") : 0;
-      const long collision = g.outcomes.count("collision") ? g.outcomes.at("collision") : 0;
-      const batch::Interval ok_ci = batch::wilson_interval(ok, g.n);
-      const batch::Interval col_ci = batch::wilson_interval(collision, g.n);
-      nlohmann::ordered_json j;
-      j["point"] = point;
-      j["grid"] = nlohmann::ordered_json::parse(g.drawn_grid);
-      j["runs"] = g.n;
-      j["outcomes"] = g.outcomes;
-      j["ok_rate"] = {{"rate", static_cast<double>(ok) / g.n},
-                      {"wilson95", {ok_ci.low, ok_ci.high}}};
-      j["collision_rate"] = {{"rate", static_cast<double>(collision) / g.n},
-                             {"wilson95", {col_ci.low, col_ci.high}}};
-      if (!g.clearance.empty()) {
-        j["min_clearance_m"] = {{"q10", batch::quantile(g.clearance, 0.1)},
-                                {"median", batch::quantile(g.clearance, 0.5)},
-                                {"q90", batch::quantile(g.clearance, 0.9)}};
+    if (!o.compare.empty()) {
+      if (!o.results.empty()) {
+        throw Error("<options>", 0, 0, "--compare",
+                    "give either a results file or --compare A B, not both");
       }
-      out.push_back(j);
+      return batch_compare_command(o);
     }
+    if (o.results.empty()) {
+      throw Error("<options>", 0, 0, "results",
+                  "missing; expected a results file (or --compare A B)");
+    }
+    const batch::ResultsStore store = batch::ResultsStore::open(o.results);
+    const nlohmann::ordered_json out = batch::report(store.rows(), o.by, o.bins);
     if (o.json) {
       std::cout << out.dump(2) << "\n";
-    } else {
-      std::printf("%-6s %-40s %6s %22s %22s\n", "point", "grid", "runs", "ok (Wilson 95%)",
-                  "collision (Wilson 95%)");
-      for (const auto& j : out) {
-        auto rate = [](const nlohmann::ordered_json& r) {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, "%.3f [%.3f, %.3f]", r["rate"].get<double>(),
-                        r["wilson95"][0].get<double>(), r["wilson95"][1].get<double>());
-          return std::string(buf);
-        };
-        std::printf("%-6ld %-40s %6ld %22s %22s\n", j["point"].get<long>(),
-                    j["grid"].dump().c_str(), j["runs"].get<long>(), rate(j["ok_rate"]).c_str(),
-                    rate(j["collision_rate"]).c_str());
+      return 0;
+    }
+    std::printf("%-48s %6s %22s %22s\n", o.by.empty() ? "point: grid" : "group", "runs",
+                "success (Wilson 95%)", "collision (Wilson 95%)");
+    // A group as key=value, or key in [from, to) for a bin.
+    auto group_text = [](const nlohmann::ordered_json& g) {
+      std::string text;
+      for (const auto& [key, value] : g.items()) {
+        char buf[96];
+        if (value.is_object()) {
+          std::snprintf(buf, sizeof buf, " in [%.4g, %.4g)", value["from"].get<double>(),
+                        value["to"].get<double>());
+        } else {
+          std::snprintf(buf, sizeof buf, "=%s", value.get<std::string>().c_str());
+        }
+        text += (text.empty() ? "" : " ") + key + buf;
       }
+      return text.empty() ? std::string("-") : text;
+    };
+    for (const auto& j : out) {
+      const std::string label = j.contains("group") ? group_text(j["group"])
+                                                    : std::to_string(j["point"].get<long>()) +
+                                                          ": " + group_text(j["grid"]);
+      std::printf("%-48s %6ld %22s %22s\n", label.c_str(), j["runs"].get<long>(),
+                  rate_text(j["success_rate"]).c_str(), rate_text(j["collision_rate"]).c_str());
     }
     return 0;
   } catch (const Error& e) {
@@ -331,12 +355,11 @@ int batch_replay_command(const BatchOptions& o) {
     spec.base_name = info.base_name;
     spec.base_dir = info.base_dir;
     spec.runs_per_point = info.runs_per_point;
+    const batch::RunValues run = batch::run_values(spec, o.point, o.run_index);
     std::vector<Override> values;
-    for (const world::Override& v : batch::run_overrides(spec, o.point, o.run_index)) {
-      values.push_back({v.key, v.value});
-    }
+    for (const world::Override& v : run.overrides) values.push_back({v.key, v.value});
     nlohmann::ordered_json drawn = nlohmann::ordered_json::object();
-    for (size_t i = 0; i < spec.vary.size(); ++i) drawn[values[i].key] = values[i].value;
+    for (const world::Override& d : run.drawn) drawn[d.key] = d.value;
     if (drawn.dump() != stored->drawn) {
       spdlog::error("replay of point {} run {} draws {} against the row's {}", o.point, o.run_index,
                     drawn.dump(), stored->drawn);
@@ -365,6 +388,8 @@ int batch_replay_command(const BatchOptions& o) {
                        same(again.detection_time, stored->detection_time) &&
                        same(again.angle_error_deg, stored->angle_error_deg) &&
                        same(again.min_clearance, stored->min_clearance) &&
+                       same(again.detection_distance, stored->detection_distance) &&
+                       same(again.goal_time, stored->goal_time) &&
                        again.path_length == stored->path_length &&
                        again.simulated_s == stored->simulated_s;
     if (!equal) {
@@ -407,15 +432,17 @@ int batch_export_command(const BatchOptions& o) {
     };
     std::string out =
         "point,run,seed,outcome,error,contact_time_s,contact_obstacle,detection_time_s,"
-        "angle_error_deg,min_clearance_m,path_length_m,simulated_s,wall_s";
+        "angle_error_deg,detection_distance_m,min_clearance_m,goal_time_s,path_length_m,"
+        "simulated_s,wall_s";
     for (const std::string& k : keys) out += "," + csv_field(k);
     out += "\n";
     for (const batch::RunRow& r : rows) {
       out += std::to_string(r.point) + "," + std::to_string(r.run) + "," + r.seed + "," +
              r.outcome + "," + csv_field(r.error) + "," + number(r.contact_time) + "," +
              csv_field(r.contact_obstacle) + "," + number(r.detection_time) + "," +
-             number(r.angle_error_deg) + "," + number(r.min_clearance) + "," +
-             number(r.path_length) + "," + number(r.simulated_s) + "," + number(r.wall_s);
+             number(r.angle_error_deg) + "," + number(r.detection_distance) + "," +
+             number(r.min_clearance) + "," + number(r.goal_time) + "," + number(r.path_length) +
+             "," + number(r.simulated_s) + "," + number(r.wall_s);
       const nlohmann::ordered_json drawn = nlohmann::ordered_json::parse(r.drawn);
       for (const std::string& k : keys) {
         out += "," + csv_field(drawn.contains(k) ? drawn[k].get<std::string>() : "");

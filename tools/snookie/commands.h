@@ -79,8 +79,11 @@ struct BatchOptions {
   CLI::App* replay = nullptr;
   CLI::App* export_ = nullptr;
   bool csv = false;
-  std::string shard;                // run: "I/N"
-  std::vector<std::string> inputs;  // merge: the shards' files
+  std::string shard;                 // run: "I/N"
+  std::vector<std::string> by;       // report: group by these drawn values
+  int bins = 10;                     // report: bins of a numeric --by key
+  std::vector<std::string> compare;  // report: two results files
+  std::vector<std::string> inputs;   // merge: the shards' files
   CLI::App* merge = nullptr;
 };
 void add_batch_options(CLI::App& app, BatchOptions& o);

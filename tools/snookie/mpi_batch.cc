@@ -56,7 +56,9 @@ nlohmann::json to_json(const batch::RunRow& r) {
           {"min_clearance", optional(r.min_clearance)},
           {"path_length", r.path_length},
           {"simulated_s", r.simulated_s},
-          {"wall_s", r.wall_s}};
+          {"wall_s", r.wall_s},
+          {"detection_distance", optional(r.detection_distance)},
+          {"goal_time", optional(r.goal_time)}};
 }
 
 batch::RunRow from_json(const nlohmann::json& j) {
@@ -76,6 +78,8 @@ batch::RunRow from_json(const nlohmann::json& j) {
   r.path_length = j.at("path_length").get<double>();
   r.simulated_s = j.at("simulated_s").get<double>();
   r.wall_s = j.at("wall_s").get<double>();
+  r.detection_distance = optional(j.at("detection_distance"));
+  r.goal_time = optional(j.at("goal_time"));
   return r;
 }
 
