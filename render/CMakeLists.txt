@@ -9,6 +9,7 @@ set(SNOOKIE_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FI
     "TrueType font for labels (fonts-dejavu-core)")
 
 add_library(snookie_render STATIC
+  batch_plots.cc
   camera.cc
   canvas.cc
   dashboard.cc

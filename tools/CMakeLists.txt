@@ -11,7 +11,7 @@ add_executable(snookie
 target_link_libraries(snookie PRIVATE snookie_lib CLI11::CLI11 spdlog::spdlog)
 add_dependencies(snookie snookie_mesh_import)  # reads meshes with it
 if(SNOOKIE_BUILD_RENDER)
-  target_sources(snookie PRIVATE snookie/render_command.cc)
+  target_sources(snookie PRIVATE snookie/render_command.cc snookie/batch_plots_command.cc)
   target_link_libraries(snookie PRIVATE snookie_render)
   target_compile_definitions(snookie PRIVATE SNOOKIE_HAVE_RENDER)
 endif()

@@ -35,6 +35,9 @@ void fill_outcome(RunRow& row, const Outcome& o, double simulated_s) {
   if (o.first_contact) {
     row.contact_time = o.first_contact->time;
     row.contact_obstacle = o.first_contact->obstacle;
+    row.contact_x = o.first_contact->point[0];
+    row.contact_y = o.first_contact->point[1];
+    row.contact_z = o.first_contact->point[2];
   }
   for (const AvoidanceEvent& e : o.events) {
     if (e.phase != Phase::kReverse) continue;  // the first reverse is the detection

@@ -23,10 +23,16 @@ CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT N
                    contact_time REAL, contact_obstacle TEXT NOT NULL, detection_time REAL,
                    angle_error_deg REAL, min_clearance REAL, path_length REAL NOT NULL,
                    simulated_s REAL NOT NULL, wall_s REAL NOT NULL, detection_distance REAL,
-                   goal_time REAL, PRIMARY KEY (point, run));
+                   goal_time REAL, contact_x REAL, contact_y REAL, contact_z REAL,
+                   PRIMARY KEY (point, run));
 )";
 
-constexpr int kRunColumns = 17;  // before the columns of the drawn values
+constexpr int kRunColumns = 20;  // before the columns of the drawn values
+// The run's own columns, in the order of the table and of RunRow.
+constexpr const char* kRunColumnNames =
+    "point, run, seed, drawn, grid, outcome, error, contact_time, contact_obstacle, "
+    "detection_time, angle_error_deg, min_clearance, path_length, simulated_s, wall_s, "
+    "detection_distance, goal_time, contact_x, contact_y, contact_z";
 
 // An SQL identifier: the key path in double quotes.
 std::string quoted(const std::string& name) {
@@ -230,6 +236,9 @@ void ResultsStore::write(const RunRow& r) {
   sqlite3_bind_double(s, 15, r.wall_s);
   bind(s, 16, r.detection_distance);
   bind(s, 17, r.goal_time);
+  bind(s, 18, r.contact_x);
+  bind(s, 19, r.contact_y);
+  bind(s, 20, r.contact_z);
   // A column per drawn value: a number as REAL, any other YAML as its text.
   const nlohmann::json drawn = nlohmann::json::parse(r.drawn.empty() ? "{}" : r.drawn);
   for (size_t i = 0; i < impl_->keys.size(); ++i) {
@@ -252,7 +261,8 @@ void ResultsStore::write(const RunRow& r) {
 
 std::vector<RunRow> ResultsStore::rows() const {
   std::vector<RunRow> out;
-  sqlite3_stmt* s = impl_->prepare("SELECT * FROM runs ORDER BY point, run");
+  sqlite3_stmt* s = impl_->prepare(
+      (std::string("SELECT ") + kRunColumnNames + " FROM runs ORDER BY point, run").c_str());
   while (sqlite3_step(s) == SQLITE_ROW) {
     RunRow r;
     r.point = static_cast<long>(sqlite3_column_int64(s, 0));
@@ -272,6 +282,9 @@ std::vector<RunRow> ResultsStore::rows() const {
     r.wall_s = sqlite3_column_double(s, 14);
     r.detection_distance = real(s, 15);
     r.goal_time = real(s, 16);
+    r.contact_x = real(s, 17);
+    r.contact_y = real(s, 18);
+    r.contact_z = real(s, 19);
     out.push_back(std::move(r));
   }
   sqlite3_finalize(s);

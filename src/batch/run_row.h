@@ -8,15 +8,16 @@ namespace snookie::batch {
 
 struct RunRow {
   long point = 0, run = 0;
-  std::string seed;                          // the run's seed, 16 hex digits
-  std::string drawn;                         // the drawn values: a JSON object, key -> YAML text
-  std::string grid;                          // the grid values among them (the point's), likewise
-  std::string outcome;                       // ok, reached, timeout, collision, diverged or error
-  std::string error;                         // the message, with outcome error
-  std::optional<double> contact_time;        // first contact [s]
-  std::string contact_obstacle;              // its obstacle
-  std::optional<double> detection_time;      // the first wall detection [s]
-  std::optional<double> angle_error_deg;     // of its direction estimate [deg]
+  std::string seed;                    // the run's seed, 16 hex digits
+  std::string drawn;                   // the drawn values: a JSON object, key -> YAML text
+  std::string grid;                    // the grid values among them (the point's), likewise
+  std::string outcome;                 // ok, reached, timeout, collision, diverged or error
+  std::string error;                   // the message, with outcome error
+  std::optional<double> contact_time;  // first contact [s]
+  std::string contact_obstacle;        // its obstacle
+  std::optional<double> contact_x, contact_y, contact_z;  // its point, world frame [m]
+  std::optional<double> detection_time;                   // the first wall detection [s]
+  std::optional<double> angle_error_deg;                  // of its direction estimate [deg]
   std::optional<double> min_clearance;       // hull to obstacles [m]; none without obstacles
   double path_length = 0;                    // of the centre of gravity [m]
   double simulated_s = 0;                    // simulated time [s]

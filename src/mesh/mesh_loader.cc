@@ -9,7 +9,11 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string_view>
+#include <tuple>
 #include <utility>
 
 #include "mesh/binary_stl.h"
@@ -24,6 +28,48 @@ using math::Vec3;
 
 [[noreturn]] void fail(const std::string& file, const std::string& message) {
   throw Error(file, 0, 0, "", message);
+}
+
+// The meshes the importer read, in file coordinates, by file (its absolute path, size and
+// modification time) and limits: a batch that places one file in thousands of worlds starts
+// the importer once. Bounded: at most kCachedMeshes files of up to kCachedTriangles each.
+struct ImportKey {
+  std::string path;
+  std::uintmax_t size = 0;
+  std::int64_t mtime = 0;
+  std::size_t max_triangles = 0;
+  double max_coordinate = 0;
+  bool operator<(const ImportKey& o) const {
+    return std::tie(path, size, mtime, max_triangles, max_coordinate) <
+           std::tie(o.path, o.size, o.mtime, o.max_triangles, o.max_coordinate);
+  }
+};
+constexpr std::size_t kCachedMeshes = 32, kCachedTriangles = 1'000'000;
+std::mutex import_cache_mutex;
+std::map<ImportKey, std::shared_ptr<const TriangleMesh>> import_cache;
+
+ImportKey import_key(const fs::path& file, const MeshLimits& limits) {
+  std::error_code ec;
+  ImportKey k;
+  k.path = fs::absolute(file, ec).lexically_normal().string();
+  k.size = fs::file_size(file, ec);
+  k.mtime = static_cast<std::int64_t>(fs::last_write_time(file, ec).time_since_epoch().count());
+  k.max_triangles = limits.max_triangles;
+  k.max_coordinate = limits.max_coordinate;
+  return k;
+}
+
+std::shared_ptr<const TriangleMesh> imported_before(const ImportKey& key) {
+  std::lock_guard<std::mutex> lock(import_cache_mutex);
+  const auto it = import_cache.find(key);
+  return it == import_cache.end() ? nullptr : it->second;
+}
+
+void remember_import(const ImportKey& key, const TriangleMesh& mesh) {
+  if (mesh.triangles.size() > kCachedTriangles) return;
+  std::lock_guard<std::mutex> lock(import_cache_mutex);
+  if (import_cache.size() >= kCachedMeshes) import_cache.clear();
+  import_cache[key] = std::make_shared<const TriangleMesh>(mesh);
 }
 
 // Triangulated, with points and lines split off and dropped; assimp checks its own output
@@ -229,9 +275,14 @@ TriangleMesh load_mesh(const fs::path& file, const MeshPlacement& placement,
       return finish_mesh(std::move(*stl), name, placement, limits);
     }
   }
+  const ImportKey key = import_key(file, limits);
+  if (std::shared_ptr<const TriangleMesh> cached = imported_before(key)) {
+    return finish_mesh(TriangleMesh(*cached), name, placement, limits);
+  }
   const std::string& importer = mesh_importer_program();
   if (importer.empty()) fail(name, missing_importer_message());
   TriangleMesh mesh = import_in_program(name, limits, importer, importer_arguments(name, limits));
+  remember_import(key, mesh);
   return finish_mesh(std::move(mesh), name, placement, limits);
 }
 

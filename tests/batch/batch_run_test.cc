@@ -46,7 +46,8 @@ std::string key_of(const RunRow& r) {
          " " + r.grid + " " + r.outcome + " " + r.error + " " + opt(r.contact_time) + " " +
          r.contact_obstacle + " " + opt(r.detection_time) + " " + opt(r.angle_error_deg) + " " +
          opt(r.min_clearance) + " " + std::to_string(r.path_length) + " " +
-         std::to_string(r.simulated_s) + " " + opt(r.detection_distance) + " " + opt(r.goal_time);
+         std::to_string(r.simulated_s) + " " + opt(r.detection_distance) + " " + opt(r.goal_time) +
+         " " + opt(r.contact_x) + " " + opt(r.contact_y) + " " + opt(r.contact_z);
 }
 
 std::vector<std::string> run_all(const world::FieldSpec& spec, int jobs) {

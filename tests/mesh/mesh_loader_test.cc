@@ -293,6 +293,34 @@ TEST(MeshLoader, PolygonsAreTriangulated) {
   EXPECT_NEAR(signed_volume(m), 1, 1e-12);
 }
 
+// A file read once is not imported again while it is unchanged (a batch places one file in
+// thousands of worlds): the second load is the same mesh, placed anew; a file changed since is
+// read again.
+TEST(MeshLoader, AnUnchangedFileIsImportedOnceAndAChangedOneAgain) {
+  TempDir dir;
+  const fs::path file = dir.path() / "shape.obj";
+  write_bytes(file,
+              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const TriangleMesh first = load_mesh(file);
+  MeshPlacement moved;
+  moved.position = Vec3(5, 0, 0);
+  moved.scale = Vec3(2, 2, 2);
+  const TriangleMesh again = load_mesh(file), placed = load_mesh(file, moved);
+  EXPECT_EQ(again.vertices, first.vertices);
+  EXPECT_EQ(again.triangles, first.triangles);
+  ASSERT_EQ(placed.vertices.size(), first.vertices.size());
+  for (size_t i = 0; i < first.vertices.size(); ++i) {
+    EXPECT_EQ(placed.vertices[i], Vec3(5, 0, 0) + 2 * first.vertices[i]);
+  }
+  EXPECT_NEAR(signed_volume(placed), 8, 1e-12);
+  // A tetrahedron in its place: another size, another modification time.
+  write_bytes(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  const TriangleMesh changed = load_mesh(file);
+  EXPECT_EQ(changed.triangles.size(), 4U);
+  EXPECT_NEAR(signed_volume(changed), 1.0 / 6, 1e-12);
+}
+
 // An importer that has not sent the whole mesh by the deadline is killed, and the file named.
 // Any loop in assimp looks like this from outside; here a real 80k-triangle OBJ meets a 1 ms
 // budget it cannot keep (the same file loads with the default budget).

@@ -19,6 +19,7 @@
 #include "batch/results_store.h"
 #include "batch/sampling.h"
 #include "batch/statistics.h"
+#include "batch_plots_command.h"
 #include "command_support.h"
 #include "commands.h"
 #include "io/digest.h"
@@ -63,6 +64,7 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
                    "Two results files on the same seeds: paired success, McNemar's exact test")
       ->expected(2);
   report->add_flag("--json", o.json, "Print JSON instead of a table");
+  report->add_option("--plots", o.plots, "Also write success_rate.png and failures.png here");
   CLI::App* replay =
       app.add_subcommand("replay", "Run one run of a batch again from its results file");
   replay->add_option("results", o.results, "Results file (SQLite)")->required();
@@ -71,6 +73,9 @@ void add_batch_options(CLI::App& app, BatchOptions& o) {
       ->required()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("-o,--out", o.out_dir, "Also write the run folder here");
+  replay->add_flag(
+      "--render", o.render,
+      "Also write its pictures and video into that folder (views, path, dashboard, mp4)");
   CLI::App* exporter = app.add_subcommand("export", "Every run of a batch as CSV on stdout");
   exporter->add_option("results", o.results, "Results file (SQLite)")->required();
   exporter->add_flag("--csv", o.csv, "As CSV (the one format so far)")->required();
@@ -296,7 +301,15 @@ int batch_report_command(const BatchOptions& o) {
                   "missing; expected a results file (or --compare A B)");
     }
     const batch::ResultsStore store = batch::ResultsStore::open(o.results);
-    const nlohmann::ordered_json out = batch::report(store.rows(), o.by, o.bins);
+    const std::vector<batch::RunRow> rows = store.rows();
+    const nlohmann::ordered_json out = batch::report(rows, o.by, o.bins);
+    if (!o.plots.empty()) {
+#ifdef SNOOKIE_HAVE_RENDER
+      write_batch_plots(out, o.by, rows, store.info(), o.plots);
+#else
+      throw Error("<options>", 0, 0, "--plots", "this snookie was built without rendering");
+#endif
+    }
     if (o.json) {
       std::cout << out.dump(2) << "\n";
       return 0;
@@ -366,6 +379,13 @@ int batch_replay_command(const BatchOptions& o) {
       return 1;
     }
     Simulation s(World::parse(info.base_world, info.base_name, info.base_dir, values));
+    if (o.render && o.out_dir.empty()) {
+      throw Error("<options>", 0, 0, "--render", "expected -o DIR too: the folder for the video");
+    }
+#ifndef SNOOKIE_HAVE_RENDER
+    if (o.render)
+      throw Error("<options>", 0, 0, "--render", "this snookie was built without rendering");
+#endif
     const std::filesystem::path out = o.out_dir;
     std::unique_ptr<io::OutputDir> staged;
     if (!out.empty()) {
@@ -377,21 +397,29 @@ int batch_replay_command(const BatchOptions& o) {
     batch::fill_outcome(again, outcome, s.time());
     if (staged) {
       s.write_run_folder(staged->staging().string(), 0);
+#ifdef SNOOKIE_HAVE_RENDER
+      if (o.render) {
+        render_run_folder(
+            staged->staging(),
+            "point " + std::to_string(o.point) + " run " + std::to_string(o.run_index), false);
+      }
+#endif
       staged->commit();
     }
     auto same = [](const std::optional<double>& a, const std::optional<double>& b) {
       return a.has_value() == b.has_value() && (!a || *a == *b);
     };
-    const bool equal = again.outcome == stored->outcome && again.error == stored->error &&
-                       same(again.contact_time, stored->contact_time) &&
-                       again.contact_obstacle == stored->contact_obstacle &&
-                       same(again.detection_time, stored->detection_time) &&
-                       same(again.angle_error_deg, stored->angle_error_deg) &&
-                       same(again.min_clearance, stored->min_clearance) &&
-                       same(again.detection_distance, stored->detection_distance) &&
-                       same(again.goal_time, stored->goal_time) &&
-                       again.path_length == stored->path_length &&
-                       again.simulated_s == stored->simulated_s;
+    const bool equal =
+        again.outcome == stored->outcome && again.error == stored->error &&
+        same(again.contact_time, stored->contact_time) &&
+        again.contact_obstacle == stored->contact_obstacle &&
+        same(again.detection_time, stored->detection_time) &&
+        same(again.angle_error_deg, stored->angle_error_deg) &&
+        same(again.min_clearance, stored->min_clearance) &&
+        same(again.detection_distance, stored->detection_distance) &&
+        same(again.goal_time, stored->goal_time) && same(again.contact_x, stored->contact_x) &&
+        same(again.contact_y, stored->contact_y) && same(again.contact_z, stored->contact_z) &&
+        again.path_length == stored->path_length && again.simulated_s == stored->simulated_s;
     if (!equal) {
       spdlog::error("replay of point {} run {} differs from its row: {} against {}", o.point,
                     o.run_index, again.outcome, stored->outcome);
@@ -403,6 +431,9 @@ int batch_replay_command(const BatchOptions& o) {
   } catch (const Error& e) {
     spdlog::error("{}", e.what());
     return kUsageError;
+  } catch (const std::exception& e) {  // a failed render: nothing was committed
+    spdlog::error("{}", e.what());
+    return 1;
   }
 }
 

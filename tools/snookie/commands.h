@@ -83,6 +83,8 @@ struct BatchOptions {
   std::vector<std::string> by;       // report: group by these drawn values
   int bins = 10;                     // report: bins of a numeric --by key
   std::vector<std::string> compare;  // report: two results files
+  std::string plots;                 // report: a folder for its plots
+  bool render = false;               // replay: pictures and video into its run folder
   std::vector<std::string> inputs;   // merge: the shards' files
   CLI::App* merge = nullptr;
 };

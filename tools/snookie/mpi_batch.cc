@@ -58,7 +58,8 @@ nlohmann::json to_json(const batch::RunRow& r) {
           {"simulated_s", r.simulated_s},
           {"wall_s", r.wall_s},
           {"detection_distance", optional(r.detection_distance)},
-          {"goal_time", optional(r.goal_time)}};
+          {"goal_time", optional(r.goal_time)},
+          {"contact_point", {optional(r.contact_x), optional(r.contact_y), optional(r.contact_z)}}};
 }
 
 batch::RunRow from_json(const nlohmann::json& j) {
@@ -80,6 +81,9 @@ batch::RunRow from_json(const nlohmann::json& j) {
   r.wall_s = j.at("wall_s").get<double>();
   r.detection_distance = optional(j.at("detection_distance"));
   r.goal_time = optional(j.at("goal_time"));
+  r.contact_x = optional(j.at("contact_point").at(0));
+  r.contact_y = optional(j.at("contact_point").at(1));
+  r.contact_z = optional(j.at("contact_point").at(2));
   return r;
 }
 

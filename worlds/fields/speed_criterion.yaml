@@ -1,5 +1,5 @@
 # A sweep of cruise speed by detection criterion against a wall drawn at random for each run:
-# its incidence uniform in ±60° and its distance along the heading 1-2 m (15 runs per grid
+# its incidence uniform in ±80° and its distance along the heading 1-2 m (15 runs per grid
 # point, 120 runs). Does the paper's detector, tuned at 0.1 m/s, hold at other speeds? Each
 # run starts at 0.1 m/s, and the autopilot takes it to the speed of its grid point.
 world:
@@ -20,5 +20,5 @@ vary:
   mission.avoidance.criterion: {grid: [both, norm]}
 generate:
   - type: walls
-    incidence_deg: {uniform: [-60, 60]}
+    incidence_deg: {uniform: [-80, 80]}
     distance: {uniform: [1.0, 2.0]}
