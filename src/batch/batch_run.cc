@@ -137,10 +137,10 @@ void run_batch(const world::FieldSpec& given, const BatchOptions& options,
   };
   std::deque<RunRow> theirs;
   const DeliverRow deliver = [&](RunRow row) { theirs.push_back(std::move(row)); };
-  const auto wait = options.remote ? std::chrono::milliseconds(5) : std::chrono::milliseconds(1000);
+  const auto wait = options.remote ? std::chrono::milliseconds(1) : std::chrono::milliseconds(1000);
   while (true) {
     std::unique_lock<std::mutex> lock(mutex);
-    // With other processes out, wait the 5 ms even when the local threads are done.
+    // With other processes out, wait the millisecond even when the local threads are done.
     ready.wait_for(lock, wait,
                    [&] { return !finished.empty() || (running == 0 && !options.remote); });
     std::deque<RunRow> batch;

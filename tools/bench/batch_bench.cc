@@ -6,7 +6,9 @@
 #include <string>
 
 #include "batch/batch_run.h"
+#include "batch/generators.h"
 #include "world/field_spec.h"
+#include "world/world_file.h"
 
 namespace {
 
@@ -26,6 +28,25 @@ void BM_BatchRunOne(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BatchRunOne)->Unit(benchmark::kMillisecond);
+
+// A generated field's own cost per run: the piles of worlds/fields/cylinder_forest.yaml (12
+// vertical cylinders, placed by rejection), then the world with them loaded; to be read
+// against BM_BatchRunOne (no generator) and the forest's 90 s run.
+void BM_GenerateForest(benchmark::State& state) {
+  const snookie::world::FieldSpec spec = snookie::world::load_field_spec(
+      std::string(SNOOKIE_WORLDS_DIR) + "/fields/cylinder_forest.yaml");
+  long run = 0;
+  for (auto _ : state) {
+    const auto values = snookie::batch::run_overrides(spec, 0, run++);
+    if (state.range(0)) {
+      const snookie::model::Model m =
+          snookie::world::load_world_string(spec.base_world, spec.base_name, spec.base_dir, values);
+      benchmark::DoNotOptimize(m.obstacles.size());
+    }
+    benchmark::DoNotOptimize(values.size());
+  }
+}
+BENCHMARK(BM_GenerateForest)->Arg(0)->Arg(1)->ArgName("load")->Unit(benchmark::kMicrosecond);
 
 // 16 runs of 15 s on `jobs` threads; runs_per_s counts them.
 void BM_BatchPool(benchmark::State& state) {
