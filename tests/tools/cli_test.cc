@@ -220,6 +220,21 @@ TEST_F(CliTest, BatchRunOfAGeneratedForestReplaysEachRun) {
   EXPECT_EQ(all.at("only_a_succeeds"), 0);
   EXPECT_DOUBLE_EQ(all.at("mcnemar_exact_p").get<double>(), 1.0);
 
+  // Plots: a PNG of each, the rate against the drawn speed (its first numeric key).
+  const fs::path plots = dir_ / "plots";
+  const Result plotted = snookie("-q batch report " + quote(results.string()) +
+                                 " --by mission.speed --plots " + quote(plots.string()));
+  ASSERT_EQ(plotted.status, 0) << plotted.err;
+  for (const char* png : {"success_rate.png", "failures.png"}) {
+    const std::string bytes = read(plots / png);
+    ASSERT_GT(bytes.size(), 8u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
+  // --render needs the folder to put the video in.
+  const Result no_dir = snookie("batch replay " + quote(results.string()) + " 0 0 --render");
+  EXPECT_EQ(no_dir.status, 2);
+  EXPECT_NE(no_dir.err.find("expected -o DIR too"), std::string::npos) << no_dir.err;
+
   const fs::path full = write_world(
       "full.yaml", world +
                        "generate:\n  - {type: spheres, count: 100, radius: 0.2, spacing: 0.1,\n"
