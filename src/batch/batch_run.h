@@ -21,8 +21,8 @@ void fill_outcome(RunRow& row, const Outcome& outcome, double simulated_s);
 RunRow run_one(const world::FieldSpec& spec, long point, long run);
 
 // Hands runs to other processes and brings their rows back (MPI: tools/snookie/mpi_batch.cc):
-// called on the writing thread about every millisecond while a batch runs. `take` gives the next run
-// not yet started (false when none is left); `deliver` passes a finished row on to be written.
+// called on the writing thread about every millisecond while a batch runs. `take` gives the next
+// run not yet started (false when none is left); `deliver` passes a finished row on to be written.
 // Returns whether any of theirs is still out.
 using TakeRun = std::function<bool(long& point, long& run)>;
 using DeliverRow = std::function<void(RunRow row)>;
