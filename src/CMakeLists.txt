@@ -40,6 +40,7 @@ add_library(snookie_lib ${_snookie_kind}
   flow/dipole.cc
   flow/mirror_images.cc
   geometry/nearest_surface.cc
+  geometry/obstacle_index.cc
   geometry/obstacles.cc
   geometry/shape_check.cc
   hydro/added_mass.cc

@@ -22,6 +22,7 @@ add_executable(snookie_tests
   flow/dipole_test.cc
   flow/mirror_images_test.cc
   geometry/nearest_surface_test.cc
+  geometry/obstacle_index_test.cc
   geometry/shape_check_test.cc
   hydro/added_mass_test.cc
   hydro/capsule_test.cc

@@ -13,6 +13,44 @@ void finalize(Model& model, const VehicleParams& params) {
   for (const geometry::Obstacle& o : model.obstacles) {
     model.obstacle_bounds.push_back(geometry::bounding_sphere(o.shape));
   }
+  // A scan of a few dozen bounds is as cheap as a walk down a tree (BM_StepForest).
+  constexpr size_t kIndexFrom = 32;
+  model.obstacle_index =
+      model.obstacles.size() >= kIndexFrom
+          ? std::make_shared<const geometry::ObstacleIndex>(model.obstacle_bounds)
+          : nullptr;
+}
+
+namespace {
+
+bool indexed(const Model& m) {
+  return m.obstacle_index && m.obstacle_index->size() == m.obstacles.size() &&
+         m.obstacle_bounds.size() == m.obstacles.size();
+}
+
+void all(const Model& m, std::vector<int>& out) {
+  for (size_t i = 0; i < m.obstacles.size(); ++i) out.push_back(static_cast<int>(i));
+}
+
+}  // namespace
+
+void obstacles_near(const Model& m, const math::Vec3& p, double reach, std::vector<int>& out) {
+  out.clear();
+  if (indexed(m)) {
+    m.obstacle_index->near_point(p, reach, out);
+  } else {
+    all(m, out);
+  }
+}
+
+void obstacles_near(const Model& m, const math::Vec3& a, const math::Vec3& b, double reach,
+                    std::vector<int>& out) {
+  out.clear();
+  if (indexed(m)) {
+    m.obstacle_index->near_segment(a, b, reach, out);
+  } else {
+    all(m, out);
+  }
 }
 
 }  // namespace snookie::model

@@ -15,6 +15,7 @@
 #include "control/wall_avoidance.h"
 #include "flow/flow_model.h"
 #include "geometry/nearest_surface.h"
+#include "geometry/obstacle_index.h"
 #include "geometry/obstacles.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
@@ -96,7 +97,11 @@ struct Model {
   StartState start;
   std::vector<geometry::Obstacle> obstacles;
   std::vector<geometry::BoundingSphere> obstacle_bounds;  // one per obstacle, for culling
-  std::optional<Goal> goal;                               // none: no navigation task
+  // A tree over obstacle_bounds (finalize builds it for 32 obstacles or more): the stages ask
+  // it which obstacles are near; without it (fewer obstacles, or a model whose obstacles
+  // changed since), they scan them all.
+  std::shared_ptr<const geometry::ObstacleIndex> obstacle_index;
+  std::optional<Goal> goal;  // none: no navigation task
   control::Schedule schedule;
   Mission mission;
   control::Mixer mixer;  // pseudo-inverse of the thruster matrix, priority mixing
@@ -104,8 +109,15 @@ struct Model {
   SimParams sim;
 };
 
-// Fills the derived members (vehicle, limits, mixer, obstacle bounds) from the vehicle
-// params, the water and the obstacles.
+// Fills the derived members (vehicle, limits, mixer, obstacle bounds and their index) from the
+// vehicle params, the water and the obstacles.
 void finalize(Model& model, const VehicleParams& params);
+
+// The obstacles near p (within `reach` of their bounding spheres; the unbounded always), in
+// increasing order, into `out` (cleared): through the index when it is current, else all.
+void obstacles_near(const Model& model, const math::Vec3& p, double reach, std::vector<int>& out);
+// The same for the segment a-b.
+void obstacles_near(const Model& model, const math::Vec3& a, const math::Vec3& b, double reach,
+                    std::vector<int>& out);
 
 }  // namespace snookie::model

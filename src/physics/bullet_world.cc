@@ -2,7 +2,9 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <variant>
 
 #include "mesh/mesh_query.h"
@@ -19,6 +21,10 @@ math::Quat from_bt(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()};
 // plane overlaps every bounding box, so the broad phase cannot cull it. Far above Bullet's
 // contact-breaking threshold (0.02 m), so no stale contact point survives the skip.
 constexpr double kWallSkipDistance = 0.25;  // [m]
+// An obstacle joins Bullet's world when its bounding sphere comes within this (plus the hull's
+// radius and twice its travel per step) of the capsule's axis, and leaves it kLeaveSlack
+// farther out: far beyond Bullet's contact reach (about 2 cm here) [m].
+constexpr double kEnterMargin = 0.25, kLeaveSlack = 0.25;
 
 // A contact point this close counts as touching [m].
 constexpr double kTouchTolerance = 1e-6;
@@ -168,7 +174,75 @@ struct BulletWorld::Impl {
   };
   std::vector<WallRef> walls;
   double hull_half_segment = 0, hull_radius = 0;  // capsule: half cylinder length, radius [m]
-  math::Vec3 r_GB = math::Vec3::Zero();           // capsule centre relative to G, body axes [m]
+  // Which obstacles Bullet holds. With the model's index, only those near the hull (and every
+  // unbounded one): each step adds those whose bounds come within `enter` of the capsule and
+  // removes those beyond `enter` + kLeaveSlack, so that Bullet's per-object passes (activation,
+  // bounding boxes, islands) cost nothing for far obstacles. Without an index, all of them.
+  const model::Model* model = nullptr;
+  bool near_only = false;
+  std::vector<char> in_world;  // per obstacle
+  std::vector<int> members, candidates;
+  std::vector<char> is_candidate;  // per obstacle, set only while update_members runs
+  bool updated = false;            // members chosen at least once
+  math::Vec3 last_a = math::Vec3::Zero(), last_b = math::Vec3::Zero();  // the axis then [m]
+
+  void add_to_world(size_t i) {
+    world.addCollisionObject(obstacles[i].get(), btBroadphaseProxy::StaticFilter,
+                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    in_world[i] = 1;
+  }
+
+  // Keeps the near obstacles in Bullet for a step of dt with the hull's present motion.
+  void update_members(double dt) {
+    if (!near_only) return;
+    const btTransform& t = hull->getCenterOfMassTransform();
+    const math::Mat3 r = from_bt(t.getRotation()).toRotationMatrix();
+    const math::Vec3 centre = from_bt(t.getOrigin()) + r * r_GB, axis = r.col(0);
+    const math::Vec3 a = centre - hull_half_segment * axis, b = centre + hull_half_segment * axis;
+    // Chosen again once the axis has moved a quarter of the margin: till then every obstacle
+    // left out stays more than 3/4 of it away, far beyond Bullet's reach.
+    const double moved = std::max((a - last_a).norm(), (b - last_b).norm());
+    if (updated && moved < 0.25 * kEnterMargin) return;
+    updated = true;
+    last_a = a;
+    last_b = b;
+    // Farther than any point of the hull moves in two steps, plus Bullet's contact reach.
+    const double travel = from_bt(hull->getLinearVelocity()).norm() * dt +
+                          from_bt(hull->getAngularVelocity()).norm() *
+                              (hull_half_segment + hull_radius + r_GB.norm()) * dt;
+    const double enter = hull_radius + kEnterMargin + 2 * travel;
+    model::obstacles_near(*model, a, b, enter + kLeaveSlack, candidates);
+    if (is_candidate.size() != obstacles.size()) is_candidate.assign(obstacles.size(), 0);
+    for (const int i : candidates) is_candidate[static_cast<size_t>(i)] = 1;
+    // Out: members no longer among the candidates.
+    size_t kept = 0;
+    for (const int i : members) {
+      if (is_candidate[static_cast<size_t>(i)]) {
+        members[kept++] = i;
+      } else {
+        world.removeCollisionObject(obstacles[static_cast<size_t>(i)].get());
+        in_world[static_cast<size_t>(i)] = 0;
+      }
+    }
+    members.resize(kept);
+    // In: candidates within `enter`, in increasing order.
+    bool added = false;
+    for (const int i : candidates) {
+      const auto k = static_cast<size_t>(i);
+      if (in_world[k]) continue;
+      const geometry::BoundingSphere& s = model->obstacle_bounds[k];
+      const math::Vec3 ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double u = len2 > 0 ? std::clamp((s.center - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      if ((a + u * ab - s.center).norm() > enter + s.radius) continue;
+      add_to_world(k);
+      members.push_back(i);
+      added = true;
+    }
+    if (added) std::sort(members.begin(), members.end());
+    for (const int i : candidates) is_candidate[static_cast<size_t>(i)] = 0;
+  }
+  math::Vec3 r_GB = math::Vec3::Zero();  // capsule centre relative to G, body axes [m]
 
   // Marks the walls that are far from the capsule (the segment swept by a sphere of radius a).
   void mark_far_walls() {
@@ -263,9 +337,8 @@ struct BulletWorld::Impl {
     object->setActivationState(ISLAND_SLEEPING);  // static: no per-step bounding-box update
     if (const auto* w = std::get_if<geometry::Wall>(&shape))
       walls.push_back({object.get(), w->point, w->normal});
-    world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
-                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     obstacles.push_back(std::move(object));
+    in_world.push_back(0);
   }
 
   void collect_contacts() {
@@ -342,12 +415,21 @@ BulletWorld::BulletWorld(const model::Model& model) : impl_(std::make_unique<Imp
   for (size_t i = 0; i < model.obstacles.size(); ++i) {
     s.add_obstacle(static_cast<int>(i), model.obstacles[i].shape);
   }
+  s.model = &model;
+  s.near_only = model.obstacle_index && model.obstacle_index->size() == model.obstacles.size() &&
+                model.obstacle_bounds.size() == model.obstacles.size();
+  for (size_t i = 0; i < model.obstacles.size(); ++i) {
+    // Unbounded obstacles (walls) stay; the others come and go with the hull (update_members).
+    if (!s.near_only || !std::isfinite(model.obstacle_bounds[i].radius)) s.add_to_world(i);
+  }
 }
 
 BulletWorld::~BulletWorld() {
   Impl& s = *impl_;
   s.world.removeRigidBody(s.hull.get());
-  for (auto& o : s.obstacles) s.world.removeCollisionObject(o.get());
+  for (size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (s.in_world[i]) s.world.removeCollisionObject(s.obstacles[i].get());
+  }
 }
 
 void BulletWorld::set_state(const BodyState& state) {
@@ -373,6 +455,7 @@ void BulletWorld::step(double dt, const math::Vec3& a_W, const math::Vec3& alpha
   s.force_W = s.mass * a_W;
   s.torque_W = r * s.inertia_B * r.transpose() * alpha_W;
   s.mark_far_walls();
+  s.update_members(dt);
   s.world.stepSimulation(dt, /*maxSubSteps=*/0);  // exactly one internal tick of dt
   s.collect_contacts();
 }

@@ -1,6 +1,7 @@
 // The hull's clearance from the obstacles, measured at the controller's ticks: an outcome metric
 // (Outcome::min_clearance), not an input of the controller.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "geometry/nearest_surface.h"
@@ -28,7 +29,17 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
   const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
   if (d.axis_distance.size() != m.obstacles.size()) d.axis_distance.assign(m.obstacles.size(), {});
   double best = bound;
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+  // The obstacles whose bounds come within the run's least clearance of the axis (all while
+  // there is none yet), in increasing order; the bounds below pick among them.
+  if (std::isfinite(best)) {
+    model::obstacles_near(m, centre - half * axis, centre + half * axis,
+                          best + v.params.radius + kSlack + 1e-9, d.candidates);
+  } else {
+    d.candidates.resize(m.obstacles.size());
+    for (size_t i = 0; i < m.obstacles.size(); ++i) d.candidates[i] = static_cast<int>(i);
+  }
+  for (const int k : d.candidates) {
+    const auto i = static_cast<size_t>(k);
     Data::AxisDistance& last = d.axis_distance[i];
     const double moved = (centre - last.centre).norm() + half * (axis - last.axis).norm();
     if (last.distance - moved - v.params.radius > best + kSlack) continue;

@@ -63,6 +63,7 @@ struct Data {
   // Per obstacle, the mesh triangle nearest N when it was last queried (-1 before): the warm
   // start of the next query, which moves little between steps. Speed only; answers are the same.
   std::vector<int> surface_hint;
+  std::vector<int> candidates;  // scratch: the obstacles an index query returned
   // Per obstacle, the hull axis's last measured distance and where the axis was then: the
   // distance changes no faster than the axis's points move, which bounds it at the next tick.
   struct AxisDistance {

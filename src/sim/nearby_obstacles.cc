@@ -12,7 +12,10 @@ void find_nearby_obstacles(const model::Model& m, Data& d) {
   if (d.surface_hint.size() != m.obstacles.size()) d.surface_hint.assign(m.obstacles.size(), -1);
   const double reach = v.params.radius + m.sensors.obstacle_range;
   const bool cull = m.obstacle_bounds.size() == m.obstacles.size();  // set by model::finalize
-  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+  // The index's candidates (a superset of what the cull below keeps), in increasing order.
+  model::obstacles_near(m, d.p_WN, reach + 1e-9, d.candidates);  // the slack: rounding
+  for (const int k : d.candidates) {
+    const auto i = static_cast<size_t>(k);
     if (cull) {  // skip what its bounding sphere puts out of reach
       const geometry::BoundingSphere& b = m.obstacle_bounds[i];
       if ((d.p_WN - b.center).squaredNorm() > (reach + b.radius) * (reach + b.radius)) continue;

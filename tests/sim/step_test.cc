@@ -189,5 +189,53 @@ schedule:
   }
 }
 
+// Far obstacles cost nothing and change nothing: a forest run gives, bit for bit, the same
+// outcome, detections, clearance and path with 10 000 spheres added 200 m away (far outside
+// the sensors' range and the hull's reach), which the obstacle index keeps out of every
+// stage and out of Bullet.
+TEST(Step, TenThousandFarObstaclesChangeNothing) {
+  std::string forest =
+      "vehicle: {file: vehicles/snookie.yaml}\n"
+      "start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}\n"
+      "mission: {speed: 0.1, depth: 2, avoidance: {criterion: norm}}\n"
+      "simulation: {duration: 30, dt: 0.001}\n"
+      "obstacles:\n";
+  const double piles[][3] = {{1.3, 0.2, 0.1},   {1.9, -0.7, 0.12}, {2.4, 0.6, 0.08},
+                             {2.8, -0.2, 0.15}, {3.3, 1.1, 0.1},   {3.6, -1.2, 0.06}};
+  int k = 0;
+  for (const auto& p : piles) {
+    forest += "  - {name: pile" + std::to_string(k++) + ", type: cylinder, center: [" + str(p[0]) +
+              ", " + str(p[1]) + ", -2], axis: [0, 0, 1], radius: " + str(p[2]) + ", length: 4}\n";
+  }
+  std::string crowded = forest;
+  for (int i = 0; i < 10000; ++i) {
+    crowded.append("  - {name: far").append(std::to_string(i)).append(", type: sphere, center: [");
+    crowded.append(str(200 + (i % 100) * 2.0)).append(", ").append(str((i / 100) * 2.0 - 100));
+    crowded.append(", -2], radius: 0.5}\n");
+  }
+  const model::Model a = world::load_world_string(forest, "<forest>", SNOOKIE_WORLDS_DIR);
+  const model::Model b = world::load_world_string(crowded, "<crowded>", SNOOKIE_WORLDS_DIR);
+  ASSERT_EQ(b.obstacles.size(), 10006u);
+  Data da = make_data(a), db = make_data(b);
+  run(a, da);
+  run(b, db);
+  EXPECT_EQ(da.outcome.result, db.outcome.result);
+  ASSERT_EQ(da.outcome.events.size(), db.outcome.events.size());
+  ASSERT_GT(da.outcome.events.size(), 0u);  // it detected something
+  for (size_t i = 0; i < da.outcome.events.size(); ++i) {
+    EXPECT_EQ(da.outcome.events[i].time, db.outcome.events[i].time) << i;
+    EXPECT_EQ(da.outcome.events[i].angle_error, db.outcome.events[i].angle_error) << i;
+  }
+  EXPECT_EQ(da.outcome.min_clearance, db.outcome.min_clearance);
+  EXPECT_EQ(da.outcome.first_contact.has_value(), db.outcome.first_contact.has_value());
+  if (da.outcome.first_contact) {
+    EXPECT_EQ(da.outcome.first_contact->time, db.outcome.first_contact->time);
+    EXPECT_EQ(da.outcome.first_contact->obstacle, db.outcome.first_contact->obstacle);
+  }
+  EXPECT_EQ(da.p_WB, db.p_WB);
+  EXPECT_EQ(da.q_WB.coeffs(), db.q_WB.coeffs());
+  EXPECT_EQ(da.outcome.distance_travelled, db.outcome.distance_travelled);
+}
+
 }  // namespace
 }  // namespace snookie::sim

@@ -1,6 +1,11 @@
 // Cost of one physics step and the real-time factor of whole runs (Google Benchmark).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
 #include "sim/stages.h"
 #include "sim/step.h"
 #include "world/world_file.h"
@@ -35,13 +40,13 @@ schedule:
   return snookie::world::load_world_string(yaml, "<bench>", SNOOKIE_WORLDS_DIR);
 }
 
-// One 1 ms physics step (hull + 10 obstacles), recording off.
-void BM_Step(benchmark::State& state) {
-  const Model m = ten_obstacle_model();
+// Steps of `m` from its start, begun again (outside the timing) after `steps`; us_per_step
+// reports the cost of one.
+void time_steps(benchmark::State& state, const Model& m, long steps) {
   snookie::sim::Data d = snookie::sim::make_data(m);
   for (auto _ : state) {
     snookie::sim::step(m, d);
-    if (d.step_count >= 50000) {  // keep the hull inside the field
+    if (d.step_count >= steps || d.done) {
       state.PauseTiming();
       d = snookie::sim::make_data(m);
       state.ResumeTiming();
@@ -50,6 +55,11 @@ void BM_Step(benchmark::State& state) {
   state.counters["us_per_step"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// One 1 ms physics step (hull + 10 obstacles), recording off.
+void BM_Step(benchmark::State& state) {
+  time_steps(state, ten_obstacle_model(), 50000);  // 50 s: the hull stays inside the field
 }
 BENCHMARK(BM_Step);
 
@@ -131,6 +141,64 @@ void BM_RocksClosedLoop(benchmark::State& state) {
   run_whole(state, m);
 }
 BENCHMARK(BM_RocksClosedLoop)->Unit(benchmark::kMillisecond);
+
+// A forest of n vertical cylinders (radius 0.1 m) about 1 m apart (a jittered square grid
+// ahead of the start, the nearest 1.5 m away), the Fig. 9 mission with the norm criterion: the
+// world of the large-worlds measurements.
+std::string forest_yaml(long n) {
+  std::string yaml =
+      "vehicle: {file: vehicles/snookie.yaml}\n"
+      "start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}\n"
+      "mission: {speed: 0.1, depth: 2, avoidance: {criterion: norm}}\n"
+      "simulation: {duration: 1.0e6, dt: 0.001}\n"
+      "output: {record_interval: 1.0e9}\n"
+      "obstacles:\n";
+  const long side = static_cast<long>(std::ceil(std::sqrt(static_cast<double>(n))));
+  std::uint64_t h = 12345;
+  auto jitter = [&] {  // a fixed pseudo-random sequence in [-0.3, 0.3]
+    h = h * 6364136223846793005ULL + 1442695040888963407ULL;
+    return 0.6 * (static_cast<double>(h >> 11) * 0x1.0p-53) - 0.3;
+  };
+  for (long k = 0; k < n; ++k) {
+    const double x = 1.5 + static_cast<double>(k / side) + jitter();
+    const double y = static_cast<double>(k % side) - 0.5 * static_cast<double>(side) + jitter();
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "  - {name: c%ld, type: cylinder, center: [%.6f, %.6f, -2], axis: [0, 0, 1], "
+                  "radius: 0.1, length: 4}\n",
+                  k, x, y);
+    yaml += line;
+  }
+  return yaml;
+}
+
+// One closed-loop step (sensors on, the autopilot with avoidance) among n cylinders; the run
+// starts again every 20 s so that the hull stays in the forest. index:0 drops the model's
+// obstacle index, so that every stage and Bullet take every obstacle (as before it): the
+// paired comparison in one run.
+void BM_StepForest(benchmark::State& state) {
+  Model m = snookie::world::load_world_string(forest_yaml(state.range(0)), "<forest>",
+                                              SNOOKIE_WORLDS_DIR);
+  if (state.range(1) == 0) m.obstacle_index.reset();
+  time_steps(state, m, 20000);
+}
+BENCHMARK(BM_StepForest)
+    ->ArgsProduct({{10, 100, 1000, 10000, 100000}, {0, 1}})
+    ->ArgNames({"N", "index"});
+
+// Loading that forest's world file (YAML text to Model).
+void BM_LoadForest(benchmark::State& state) {
+  const std::string yaml = forest_yaml(state.range(0));
+  for (auto _ : state) {
+    const Model m = snookie::world::load_world_string(yaml, "<forest>", SNOOKIE_WORLDS_DIR);
+    benchmark::DoNotOptimize(m.obstacles.size());
+  }
+}
+BENCHMARK(BM_LoadForest)
+    ->RangeMultiplier(10)
+    ->Range(10, 100000)
+    ->ArgName("N")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
