@@ -175,15 +175,15 @@ int batch_run_command(const BatchOptions& o) {
         [&](const batch::RunRow& row) {
           store.write(row);
           ++written;
-          ok += row.outcome == "ok" ? 1 : 0;
+          ok += batch::succeeded(row) ? 1 : 0;
         },
         [&](long done, long total) {
           const double s =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           const double rate = s > 0 ? static_cast<double>(done) / s : 0;
           const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
-          spdlog::info("batch: {}/{} runs, {:.2f} runs/s, ETA {:.0f} s, ok {:.1f}%", done, total,
-                       rate, eta, done > 0 ? 100.0 * static_cast<double>(ok) / done : 0.0);
+          spdlog::info("batch: {}/{} runs, {:.2f} runs/s, ETA {:.0f} s, success {:.1f}%", done,
+                       total, rate, eta, done > 0 ? 100.0 * static_cast<double>(ok) / done : 0.0);
         });
     spdlog::info("batch: {} runs written to {}", written, o.results);
     return 0;
