@@ -8,8 +8,11 @@
 #include <sstream>
 #include <string>
 
+#include "geometry/nearest_surface.h"
 #include "math/arrays.h"
+#include "mesh/mesh_query.h"
 #include "sim/step.h"
+#include "tests/support/mesh_reference.h"
 #include "tests/support/mesh_writer.h"
 #include "tests/support/shapes.h"
 #include "world/world_file.h"
@@ -289,6 +292,88 @@ TEST(Collision, MinimumClearanceUnderABarBetweenAxisPointsIsTheGap) {
       EXPECT_LT(d.outcome.min_clearance, 1e-6);
       EXPECT_GT(d.outcome.min_clearance, -1e-4);
     }
+  }
+}
+
+// A seabed of a million triangles (a fractal sheet, tests/support/shapes.h) under the coasting
+// hull, placed so that a rise ahead reaches up to it: the first contact comes at the step where
+// a brute-force clearance (every nearby triangle, the axis sampled every 0.25 mm) first
+// reaches zero, and the floor's nearest surface, as the sensors ask it, is the brute-force
+// nearest point of all its triangles.
+TEST(Collision, AMillionTriangleSeabedTouchesWhereBruteForceSaysAndIsNearestAsBruteForce) {
+  constexpr int kCells = 707;  // 2·707² = 999 698 triangles over 40 m: cells of 5.7 cm
+  constexpr double kSize = 40, kDepth = -0.8, kRelief = 0.6;
+  // A seed whose rise 1-2.5 m ahead is higher than anything under the start.
+  auto height = [&](double x, unsigned long long seed) {
+    return mesh::fractal_seabed_height(x, 0, kSize, kDepth, kRelief, seed);
+  };
+  unsigned long long seed = 1;
+  double top = -INFINITY;
+  for (;; ++seed) {
+    double ahead = -INFINITY, under = -INFINITY;
+    for (double x = -0.6; x <= 2.5; x += 0.01) {
+      const double h = std::max(
+          {height(x, seed), mesh::fractal_seabed_height(x, 0.12, kSize, kDepth, kRelief, seed),
+           mesh::fractal_seabed_height(x, -0.12, kSize, kDepth, kRelief, seed)});
+      (x < 0.6 ? under : ahead) = std::max(x < 0.6 ? under : ahead, h);
+    }
+    if (ahead > under + 0.05) {
+      top = ahead;
+      break;
+    }
+  }
+  auto seabed = std::make_shared<const mesh::TriangleMesh>(
+      mesh::fractal_seabed(kCells, kSize, kDepth, kRelief, seed));
+  ASSERT_EQ(seabed->triangles.size(), 999698u);
+  const double z0 = top + kRadius - 0.02;  // the hull's bottom 2 cm under the rise's top
+
+  model::Model m = coasting("  []", ", stop_on_contact: true", 6);
+  m.start.p_WB = Vec3(0, 0, z0);
+  geometry::Mesh floor;
+  floor.query = std::make_shared<const mesh::MeshQuery>(seabed);
+  m.obstacles.push_back({"seabed", floor});
+  const model::VehicleParams params = m.vehicle.params;
+  model::finalize(m, params);
+  Data d = make_data(m);
+  run(m, d);
+  ASSERT_TRUE(d.outcome.first_contact.has_value());
+  EXPECT_EQ(d.outcome.first_contact->obstacle, "seabed");
+  const double t = d.outcome.first_contact->time;
+  EXPECT_GT(t, 1.0);  // on the rise ahead (at least 1 m from the start), not at the start
+
+  // Brute force: the triangles within 1 m of the hull there, every one tried for axis points
+  // every 0.25 mm.
+  const double half = kHalfLength - kRadius;
+  mesh::TriangleMesh near;
+  near.vertices = seabed->vertices;
+  for (const auto& tri : seabed->triangles) {
+    const Vec3& v = seabed->vertices[static_cast<size_t>(tri[0])];
+    if (std::abs(v.x() - kSpeed * t) < 1.0 && std::abs(v.y()) < 1.0) near.triangles.push_back(tri);
+  }
+  auto clearance_at = [&](double time) {
+    double best = INFINITY;
+    for (double s = -half; s <= half + 1e-12; s += 0.00025) {
+      best = std::min(best, std::sqrt(mesh::smallest_distance2_brute_force(
+                                near, Vec3(kSpeed * time + s, 0, z0))));
+    }
+    return best - kRadius;
+  };
+  // The contact step starts touching (to the axis sampling's 0.1 mm), the step before does not.
+  EXPECT_LT(clearance_at(t), 1e-4) << "t = " << t;
+  EXPECT_GT(clearance_at(t - kDt), -1e-4) << "t = " << t;
+  EXPECT_GT(clearance_at(t - 20 * kDt), 0) << "t = " << t;  // 1 cm back: clear
+  // Where: on the seabed, to Bullet's contact precision.
+  EXPECT_LT(std::sqrt(mesh::smallest_distance2_brute_force(
+                near, math::from_array(d.outcome.first_contact->point))),
+            1e-4);
+
+  // The nearest surface, as stage 1 asks it, for points over the seabed.
+  for (int k = 0; k < 12; ++k) {
+    const Vec3 p(-15 + 2.7 * k, 9 - 1.6 * k, 0.3 * (k % 4) - 0.5);
+    const geometry::SurfacePoint fast = geometry::nearest_surface(floor, p);
+    const mesh::NearestPoint slow = mesh::nearest_brute_force(*seabed, p);
+    EXPECT_NEAR(fast.distance, slow.distance, 1e-12) << k;
+    EXPECT_LT((fast.point - slow.point).norm(), 1e-9) << k;
   }
 }
 

@@ -101,4 +101,64 @@ TriangleMesh cylinder_mesh(double radius, double half_height, int sectors) {
   return m;
 }
 
+namespace {
+
+// A lattice value in [-1, 1] from a hash of (octave, i, j, seed): SplitMix64's finaliser.
+double lattice(int octave, long i, long j, unsigned long long seed) {
+  unsigned long long x = seed ^ (static_cast<unsigned long long>(octave) << 58) ^
+                         (static_cast<unsigned long long>(i) * 0x9e3779b97f4a7c15ULL) ^
+                         (static_cast<unsigned long long>(j) * 0xc2b2ae3d27d4eb4fULL);
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return static_cast<double>(x >> 11) * 0x1.0p-52 - 1.0;
+}
+
+double smooth(double t) { return t * t * (3 - 2 * t); }
+
+}  // namespace
+
+double fractal_seabed_height(double x, double y, double size, double depth, double relief,
+                             unsigned long long seed) {
+  double h = 0, amplitude = 1, total = 0, frequency = 4 / size;  // 4 bumps across at first
+  for (int octave = 0; octave < 6; ++octave) {
+    const double u = x * frequency, v = y * frequency;
+    const double fu = std::floor(u), fv = std::floor(v);
+    const long i = static_cast<long>(fu), j = static_cast<long>(fv);
+    const double su = smooth(u - fu), sv = smooth(v - fv);
+    const double a = lattice(octave, i, j, seed), b = lattice(octave, i + 1, j, seed);
+    const double c = lattice(octave, i, j + 1, seed), d = lattice(octave, i + 1, j + 1, seed);
+    h += amplitude * ((a + (b - a) * su) + ((c + (d - c) * su) - (a + (b - a) * su)) * sv);
+    total += amplitude;
+    amplitude *= 0.55;
+    frequency *= 2;
+  }
+  return depth + relief * h / total;
+}
+
+TriangleMesh fractal_seabed(int cells, double size, double depth, double relief,
+                            unsigned long long seed) {
+  TriangleMesh m;
+  m.name = "seabed";
+  const int n = cells + 1;
+  m.vertices.reserve(static_cast<size_t>(n) * static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = -0.5 * size + size * i / cells, y = -0.5 * size + size * j / cells;
+      m.vertices.emplace_back(x, y, fractal_seabed_height(x, y, size, depth, relief, seed));
+    }
+  }
+  m.triangles.reserve(2 * static_cast<size_t>(cells) * static_cast<size_t>(cells));
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const int v00 = j * n + i, v10 = v00 + 1, v01 = v00 + n, v11 = v01 + 1;
+      m.triangles.push_back({v00, v10, v11});  // counter-clockwise seen from above
+      m.triangles.push_back({v00, v11, v01});
+    }
+  }
+  m.closed = false;
+  return m;
+}
+
 }  // namespace snookie::mesh

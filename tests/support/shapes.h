@@ -29,4 +29,14 @@ TriangleMesh box_mesh(const math::Vec3& half_extents);
 // sectors; the centres have `sectors` triangles each): 4·sectors triangles facing outwards.
 TriangleMesh cylinder_mesh(double radius, double half_height, int sectors);
 
+// A fractal seabed: the square [-size/2, size/2]² of `cells` × `cells` squares, two triangles
+// each (2·cells² triangles, facing up), its height z = depth + relief·h(x, y), h a sum of six
+// octaves of smoothed value noise (each octave twice the frequency and 0.55 times the
+// amplitude of the one before; |h| < 1), drawn from `seed`. An open sheet.
+TriangleMesh fractal_seabed(int cells, double size, double depth, double relief,
+                            unsigned long long seed);
+// Its height at (x, y), exactly as the vertices have it (between vertices the mesh is linear).
+double fractal_seabed_height(double x, double y, double size, double depth, double relief,
+                             unsigned long long seed);
+
 }  // namespace snookie::mesh

@@ -7,7 +7,11 @@ set -euo pipefail
 snookie=$1 mpirun=$2 worlds=$3
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-mpi=("$mpirun" --allow-run-as-root --oversubscribe -np 2)
+# OpenMPI's own start-up allocations are reported as leaks at exit under LeakSanitizer (the
+# sanitizer build): the ranks run without leak detection; the batch code is leak-checked by
+# the other batch tests.
+mpi=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+     "$mpirun" --allow-run-as-root --oversubscribe -np 2)
 
 cat >"$dir/spec.yaml" <<YAML
 world:

@@ -2,11 +2,13 @@
 // with a rounded top, a pipe and a tank with an opening, so that they can be rebuilt from
 // source. Deterministic: the same program writes the same files.
 //
-//   make_assets [DIR]
+//   make_assets [DIR]            the assets/ meshes
+//   make_assets DIR --seabed     only seabed.stl, a million triangles (not kept in the tree)
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -118,6 +120,20 @@ TriangleMesh tank() {
 
 int main(int argc, char** argv) {
   const fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path("assets");
+  if (argc > 2 && std::string(argv[2]) == "--seabed") {
+    // A million-triangle fractal seabed, 40 m square about 4 m deep (binary STL, 50 MB, read
+    // in process): too large to keep in the tree; written on request for large worlds.
+    try {
+      fs::create_directories(dir);
+      snookie::mesh::write_stl(snookie::mesh::fractal_seabed(707, 40, -4, 0.6, 1),
+                               dir / "seabed.stl", /*binary=*/true);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "make_assets: %s\n", e.what());
+      return 1;
+    }
+    std::printf("wrote seabed.stl to %s\n", dir.string().c_str());
+    return 0;
+  }
   try {
     fs::create_directories(dir);
     snookie::mesh::write_obj(boulder(), dir / "boulder.obj");
