@@ -207,28 +207,9 @@ std::vector<world::Override> run_overrides(const world::FieldSpec& spec, long po
 }
 
 std::vector<std::string> drawn_keys(const world::FieldSpec& spec) {
+  // Every run draws the same values by the same names: the first run's are the keys.
   std::vector<std::string> keys;
-  for (const world::VariedValue& v : spec.vary) keys.push_back(v.key);
-  for (const Generator& g : spec.generate) {
-    if (g.count != 1) continue;
-    const std::vector<std::pair<const Parameter*, const char*>> numbers = {
-        {&g.radius, "radius"},     {&g.length, "length"},
-        {&g.size[0], "size_x"},    {&g.size[1], "size_y"},
-        {&g.size[2], "size_z"},    {&g.scale, "scale"},
-        {&g.distance, "distance"}, {&g.incidence_deg, "incidence_deg"}};
-    // In the order generate_obstacles draws them.
-    const std::vector<const char*> order =
-        g.kind == Generator::Kind::kWalls ? std::vector<const char*>{"incidence_deg", "distance"}
-        : g.kind == Generator::Kind::kCylinders ? std::vector<const char*>{"radius", "length"}
-        : g.kind == Generator::Kind::kSpheres   ? std::vector<const char*>{"radius"}
-        : g.kind == Generator::Kind::kBoxes ? std::vector<const char*>{"size_x", "size_y", "size_z"}
-                                            : std::vector<const char*>{"scale"};
-    for (const char* name : order) {
-      for (const auto& [p, n] : numbers) {
-        if (std::string(n) == name && p->drawn) keys.push_back(g.key + "." + name);
-      }
-    }
-  }
+  for (const world::Override& d : run_values(spec, 0, 0).drawn) keys.push_back(d.key);
   return keys;
 }
 

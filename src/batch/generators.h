@@ -29,6 +29,7 @@ struct RunValues {
 RunValues run_values(const world::FieldSpec& spec, long point, long run);
 
 // The keys of RunValues::drawn, which every run of the spec has: a column of the results each.
+// Throws as generate_obstacles does.
 std::vector<std::string> drawn_keys(const world::FieldSpec& spec);
 
 // Every value that makes run `run` at grid point `point`: the drawn values (draw_values),

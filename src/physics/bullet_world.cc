@@ -225,22 +225,17 @@ struct BulletWorld::Impl {
       }
     }
     members.resize(kept);
-    // In: candidates within `enter`, in increasing order.
+    for (const int i : candidates) is_candidate[static_cast<size_t>(i)] = 0;
+    // In: those within `enter`, in increasing order.
+    model::obstacles_near(*model, a, b, enter, candidates);
     bool added = false;
     for (const int i : candidates) {
-      const auto k = static_cast<size_t>(i);
-      if (in_world[k]) continue;
-      const geometry::BoundingSphere& s = model->obstacle_bounds[k];
-      const math::Vec3 ab = b - a;
-      const double len2 = ab.squaredNorm();
-      const double u = len2 > 0 ? std::clamp((s.center - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      if ((a + u * ab - s.center).norm() > enter + s.radius) continue;
-      add_to_world(k);
+      if (in_world[static_cast<size_t>(i)]) continue;
+      add_to_world(static_cast<size_t>(i));
       members.push_back(i);
       added = true;
     }
     if (added) std::sort(members.begin(), members.end());
-    for (const int i : candidates) is_candidate[static_cast<size_t>(i)] = 0;
   }
   math::Vec3 r_GB = math::Vec3::Zero();  // capsule centre relative to G, body axes [m]
 

@@ -30,14 +30,9 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
   if (d.axis_distance.size() != m.obstacles.size()) d.axis_distance.assign(m.obstacles.size(), {});
   double best = bound;
   // The obstacles whose bounds come within the run's least clearance of the axis (all while
-  // there is none yet), in increasing order; the bounds below pick among them.
-  if (std::isfinite(best)) {
-    model::obstacles_near(m, centre - half * axis, centre + half * axis,
-                          best + v.params.radius + kSlack + 1e-9, d.candidates);
-  } else {
-    d.candidates.resize(m.obstacles.size());
-    for (size_t i = 0; i < m.obstacles.size(); ++i) d.candidates[i] = static_cast<int>(i);
-  }
+  // there is none yet: an infinite reach), in increasing order; the bounds below pick among them.
+  model::obstacles_near(m, centre - half * axis, centre + half * axis,
+                        best + v.params.radius + kSlack + 1e-9, d.candidates);
   for (const int k : d.candidates) {
     const auto i = static_cast<size_t>(k);
     Data::AxisDistance& last = d.axis_distance[i];
