@@ -46,6 +46,7 @@ add_library(snookie_lib ${_snookie_kind}
   hydro/added_mass.cc
   hydro/capsule.cc
   hydro/drag.cc
+  hydro/hull_motion.cc
   hydro/kirchhoff.cc
   hydro/restoring.cc
   io/digest.cc

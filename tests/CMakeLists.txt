@@ -27,6 +27,7 @@ add_executable(snookie_tests
   hydro/added_mass_test.cc
   hydro/capsule_test.cc
   hydro/drag_test.cc
+  hydro/hull_motion_test.cc
   hydro/kirchhoff_test.cc
   hydro/restoring_test.cc
   io/output_dir_test.cc

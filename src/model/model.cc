@@ -53,4 +53,15 @@ void obstacles_near(const Model& m, const math::Vec3& a, const math::Vec3& b, do
   }
 }
 
+hydro::HullPlant hull_plant(const Model& m) {
+  const Vehicle& v = m.vehicle;
+  return {v.mu,
+          v.mu_inv,
+          v.drag,
+          v.r_GB,
+          m.water.density,
+          v.mass * m.water.gravity,
+          m.water.density * m.water.gravity * v.volume};
+}
+
 }  // namespace snookie::model

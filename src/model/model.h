@@ -17,6 +17,7 @@
 #include "geometry/nearest_surface.h"
 #include "geometry/obstacle_index.h"
 #include "geometry/obstacles.h"
+#include "hydro/hull_motion.h"
 #include "math/rotation.h"
 #include "model/vehicle.h"
 #include "snookie/types.h"
@@ -119,5 +120,9 @@ void obstacles_near(const Model& model, const math::Vec3& p, double reach, std::
 // The same for the segment a-b.
 void obstacles_near(const Model& model, const math::Vec3& a, const math::Vec3& b, double reach,
                     std::vector<int>& out);
+
+// The hull's plant (virtual mass, drag, weight and buoyancy) as the motion's ODE takes it: a view
+// into the model, valid while it lives.
+hydro::HullPlant hull_plant(const Model& model);
 
 }  // namespace snookie::model

@@ -8,7 +8,6 @@
 #include "sim/stages.h"
 
 namespace snookie::sim {
-namespace {
 
 // Hull clearance: the least signed distance from the capsule's axis to each obstacle's surface
 // less the radius (geometry::nearest_surface_to_segment: exact while the axis is outside),
@@ -21,7 +20,7 @@ namespace {
 // an obstacle is no nearer to the axis than at its last query less the farthest any axis point
 // has moved since. One whose bound is farther than radius + bound is not queried. The slack
 // keeps rounding in the bounds from skipping an obstacle at exactly the minimum.
-double hull_clearance(const model::Model& m, Data& d, double bound) {
+double clearance_below(const model::Model& m, Data& d, double bound) {
   constexpr double kSlack = 1e-6;  // [m]
   const model::Vehicle& v = m.vehicle;
   const double half = 0.5 * v.params.length - v.params.radius;
@@ -54,11 +53,9 @@ double hull_clearance(const model::Model& m, Data& d, double bound) {
   return best;
 }
 
-}  // namespace
-
 void measure_clearance(const model::Model& m, Data& d) {
   if (d.tick == 0 || m.obstacles.empty()) return;
-  d.outcome.min_clearance = hull_clearance(m, d, d.outcome.min_clearance);
+  d.outcome.min_clearance = clearance_below(m, d, d.outcome.min_clearance);
 }
 
 }  // namespace snookie::sim

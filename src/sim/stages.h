@@ -22,10 +22,15 @@ void read_imu(const model::Model& m, Data& d);
 void control(const model::Model& m, Data& d);
 // 5: thrust + drag (eqs 15-16) + restoring wrench, then ν̇ from Kirchhoff's equations (12-14).
 void compute_wrench(const model::Model& m, Data& d);
-// 6: Bullet advances the hull by one step with ν̇; contacts give the collision outcome.
+// 6: the hull over one step: a fourth-order Runge-Kutta step of eqs (12)-(16) in free water, and
+// Bullet's contact-resolving steps (of at most kContactStep) where the hull could touch an
+// obstacle within the step; contacts give the collision outcome.
 void integrate(const model::Model& m, Data& d);
 // At the controller's ticks: the hull's least clearance from the obstacles, an outcome metric.
 void measure_clearance(const model::Model& m, Data& d);
+// The hull's clearance from the obstacles [m] where it is below `bound`, else `bound`: exact,
+// querying only the obstacles that could be nearer than `bound` (bounds cached in Data).
+double clearance_below(const model::Model& m, Data& d, double bound);
 // A navigation task's goal: reaching it ends the run (`reached` without contact); the last
 // step without it and without contact makes the run a `timeout`.
 void check_goal(const model::Model& m, Data& d);

@@ -1,14 +1,17 @@
 // Free motion of the hull: conservation laws of Kirchhoff's equations in an ideal fluid, the Munk
-// moment, and an independent RK4 integration of eqs (12)-(16) against the Bullet-integrated run.
+// moment, terminal speed and coasting against their closed forms, and an independent RK4
+// integration of eqs (12)-(16) against the simulator's, with its order of convergence.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "control/mixer.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -99,26 +102,31 @@ output: {record_interval: 1}
 
 TEST(FreeMotion, IdealFluidConservesEnergyAndImpulse) {
   double turned = 0;
-  const Drift d1 = ideal_fluid_drift(1e-3, &turned);
+  const Drift d1 = ideal_fluid_drift(1e-2, &turned);
   // The hull really tumbles (otherwise conservation of the impulse would be trivial).
   EXPECT_GT(turned, 0.5);
-  // Bullet's semi-implicit Euler conserves these only to O(dt): over 10 s at dt = 1 ms the
-  // measured relative drifts are energy 1.3e-3, linear impulse 5.4e-4, angular impulse
-  // 7.5e-4. Tolerances: about 3x that.
-  EXPECT_LT(d1.energy, 4e-3);
-  EXPECT_LT(d1.linear, 2e-3);
-  EXPECT_LT(d1.angular, 2.5e-3);
+  // Fourth-order Runge-Kutta conserves these to O(dt⁴): over 10 s at dt = 10 ms the measured
+  // relative drifts are energy 4.4e-11, linear impulse 1.6e-10, angular impulse 4.4e-10 (the
+  // first-order step before it left 1.3e-3, 5.4e-4 and 7.5e-4 at 1 ms). Tolerances about 3x.
+  EXPECT_LT(d1.energy, 1.5e-10);
+  EXPECT_LT(d1.linear, 5e-10);
+  EXPECT_LT(d1.angular, 1.5e-9);
   RecordProperty("energy_drift", str(d1.energy));
   RecordProperty("linear_impulse_drift", str(d1.linear));
   RecordProperty("angular_impulse_drift", str(d1.angular));
-  // The drift is the integrator's, not the equations': it halves with dt (ratio 2 for first
-  // order; 1.6 to 2.4 excludes both a step-independent leak and second order).
-  const Drift d2 = ideal_fluid_drift(5e-4);
+  // The drift is the integrator's, not the equations': halving dt divides it by 2⁴ = 16
+  // (12 to 20 excludes both a step-independent leak and third or fifth order).
+  const Drift d2 = ideal_fluid_drift(5e-3);
   for (double ratio : {d1.energy / d2.energy, d1.linear / d2.linear, d1.angular / d2.angular}) {
-    EXPECT_GT(ratio, 1.6);
-    EXPECT_LT(ratio, 2.4);
+    EXPECT_GT(ratio, 12);
+    EXPECT_LT(ratio, 20);
+    RecordProperty("drift_ratio", str(ratio));
   }
   RecordProperty("energy_drift_half_dt", str(d2.energy));
+  // At 1 ms what is left is rounding (measured 1.2e-14).
+  const Drift d3 = ideal_fluid_drift(1e-3);
+  EXPECT_LT(d3.energy, 1e-12);
+  RecordProperty("energy_drift_1ms", str(d3.energy));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -145,9 +153,11 @@ simulation: {dt: 0.001, duration: 3}
 
   Data d = make_data(m);
   step(m, d);
-  // ν̇ of the first step, and Bullet's Ω after it (exactly q̇·dt): rounding only.
+  // ν̇ of the first step: rounding only; Ω after it is q̇·dt to first order in dt (the Munk
+  // moment changes as the hull turns: measured relative difference 7.8e-8).
   EXPECT_NEAR(d.nu_dot(4), q_dot, 1e-12 * std::abs(q_dot));
-  EXPECT_NEAR(d.w_B.y(), q_dot * m.sim.dt, 1e-12 * std::abs(q_dot));
+  EXPECT_NEAR(d.w_B.y(), q_dot * m.sim.dt, 1e-6 * std::abs(q_dot * m.sim.dt));
+  RecordProperty("first_step_rate_relative", str(std::abs(d.w_B.y() / (q_dot * m.sim.dt) - 1)));
   // No other component moves at first: no force, and no roll or yaw moment.
   EXPECT_NEAR(d.nu_dot.head<3>().norm(), 0, 1e-12);
   EXPECT_NEAR(d.nu_dot(3), 0, 1e-12);
@@ -214,11 +224,12 @@ simulation: {dt: 0.001, duration: 30}
     prev = th;
   }
   ASSERT_LT(d.step_count, 30000) << "no turning point within 30 s";
-  // The O(dt) energy drift (1e-3 over 10 s, see above) shifts the turning point and the rate
-  // slightly; measured (turning point at 5.2 s, θ0 = 26.03°): angle 4.4e-4 rad beyond
-  // 180° - θ0, rate 1.9e-4 above q_90. Tolerances about 5x.
-  EXPECT_NEAR(theta(d), kPi - theta0, 2e-3);
-  EXPECT_NEAR(rate_at_90, q90, 1e-3 * q90);
+  // Measured (turning point at 5.2 s, θ0 = 26.03°): angle 5e-8 rad from 180° - θ0 (the
+  // turning point is taken at the first step past it, where the rate is near zero), rate
+  // 3.2e-8 relative from q_90 (taken at the step past 90°, where the rate is near its
+  // maximum). The first-order step before left 4.4e-4 rad and 1.9e-4. Tolerances about 20x.
+  EXPECT_NEAR(theta(d), kPi - theta0, 1e-6);
+  EXPECT_NEAR(rate_at_90, q90, 1e-6 * q90);
   RecordProperty("turning_point_s", str(d.t));
   RecordProperty("theta0_deg", str(math::rad_to_deg(theta0)));
   RecordProperty("theta_turn_deg", str(math::rad_to_deg(theta(d))));
@@ -364,10 +375,12 @@ const std::vector<Piece>& manoeuvre() {
   return pieces;
 }
 
-std::string manoeuvre_yaml(double dt, const std::string& cg_offset) {
+std::string manoeuvre_yaml(double dt, const std::string& cg_offset,
+                           const std::string& more_overrides = "") {
   std::ostringstream y;
   y.precision(17);
-  y << "vehicle: {file: vehicles/snookie.yaml, overrides: {cg_offset: " << cg_offset << "}}\n"
+  y << "vehicle: {file: vehicles/snookie.yaml, overrides: {cg_offset: " << cg_offset
+    << more_overrides << "}}\n"
     << "start:\n  position: [0.5, -1, -4]\n  heading_deg: 20\n  pitch_deg: 5\n"
     << "  velocity: [0.15, 0.02, -0.01]\n  angular_velocity_deg_s: [3, -2, 4]\n"
     << "simulation: {dt: " << dt << ", duration: 10}\n"
@@ -414,7 +427,7 @@ struct Errors {
 
 // Runs the simulator and compares each of its steps with the reference, whose samples are
 // `stride` to a step.
-Errors compare_with_bullet(const model::Model& m, const std::vector<State>& ref, long stride) {
+Errors compare_with_simulator(const model::Model& m, const std::vector<State>& ref, long stride) {
   Data d = make_data(m);
   Errors e;
   for (size_t n = static_cast<size_t>(stride); n < ref.size(); n += static_cast<size_t>(stride)) {
@@ -454,7 +467,7 @@ void expect_matches(const std::string& cg_offset, double tol_p, double tol_q, do
   EXPECT_GT(turned, 1.0);
   EXPECT_GT(rate, 0.5);
 
-  const Errors e = compare_with_bullet(m, ref, 2);  // every 1 ms step
+  const Errors e = compare_with_simulator(m, ref, 2);  // every 1 ms step
   EXPECT_LT(e.position, tol_p);
   EXPECT_LT(e.orientation, tol_q);
   EXPECT_LT(e.velocity, tol_v);
@@ -465,45 +478,177 @@ void expect_matches(const std::string& cg_offset, double tol_p, double tol_q, do
   ::testing::Test::RecordProperty("max_rate_error_rad_s", str(e.rate));
 }
 
-// THE KEY TEST: the Bullet-integrated motion (Kirchhoff accelerations handed to Bullet as force
-// and torque) follows the same equations as a plain RK4 integration of (12)-(16).
-// Bullet is semi-implicit Euler, first order: its global error is O(dt). Measured over 10 s at
-// dt = 1 ms (max over all steps): position 2.9e-4 m, orientation 1.9e-3 rad, velocity
-// 2.5e-4 m/s, rate 4.6e-4 rad/s; tolerances are about 3x that. Rk4.BulletErrorIsFirstOrderInDt
-// shows that this remainder is discretisation; a modelling error is far larger (dropping the
-// Munk term U_i U_k from eq (13) in the reference gives 0.08 m and 2.6 rad).
-TEST(Rk4, BulletRunMatchesIndependentIntegration) {
-  expect_matches("[0, 0, 0]", 1e-3, 6e-3, 1e-3, 1.5e-3);
+// THE KEY TEST: the simulator's motion (its own fourth-order Runge-Kutta step, stage 6) follows
+// the same equations as a plain RK4 integration of (12)-(16) written index by index from the
+// paper. Measured over 10 s at dt = 1 ms (max over all steps): position 1.5e-13 m, orientation
+// 6.6e-13 rad, velocity 9.7e-14 m/s, rate 4.3e-13 rad/s: the two agree to rounding, and a
+// modelling error is far larger (dropping the Munk term U_i U_k from eq (13) in the reference
+// gives 0.08 m and 2.6 rad). Tolerances 1e-10, far above rounding in any build.
+TEST(Rk4, SimulatorMatchesIndependentIntegration) {
+  expect_matches("[0, 0, 0]", 1e-10, 1e-10, 1e-10, 1e-10);
 }
 
 // The same with the centre of gravity 2 cm below the hull centre: μ gains the off-diagonal
 // coupling of the added mass moved to G, drag acts off G, and buoyancy rights the hull.
-// Measured: 2.7e-4 m, 4.3e-4 rad, 9.5e-5 m/s, 2.4e-4 rad/s; tolerances about 3x.
-TEST(Rk4, BulletRunMatchesIndependentIntegrationWithLowCentreOfGravity) {
-  expect_matches("[0, 0, -0.02]", 1e-3, 1.5e-3, 3e-4, 8e-4);
+// Measured: 3.3e-13 m, 5.9e-12 rad, 5.1e-13 m/s, 2.7e-11 rad/s; tolerances 1e-10 and 1e-9.
+TEST(Rk4, SimulatorMatchesIndependentIntegrationWithLowCentreOfGravity) {
+  expect_matches("[0, 0, -0.02]", 1e-10, 1e-10, 1e-10, 1e-9);
 }
 
-// The difference to RK4 is Bullet's discretisation error: halving dt halves it.
-TEST(Rk4, BulletErrorIsFirstOrderInDt) {
-  const model::Model m1 = load(manoeuvre_yaml(0.001, "[0, 0, 0]"));
-  const model::Model m2 = load(manoeuvre_yaml(0.0005, "[0, 0, 0]"));
+// The difference to the reference is the simulator's discretisation error, fourth order: halving
+// dt from 50 ms to 25 ms divides it by 2⁴ = 16. Without drag: eqs (15)-(16) are not smooth where
+// the surge speed |u|u or the cross-flow √(v² + w²) pass through zero, and RK4 loses its order
+// in the steps across (with drag the ratios measured 5.6 to 19, the errors themselves still
+// 1e-7 m at 50 ms and 7e-10 m at 10 ms).
+TEST(Rk4, ErrorIsFourthOrderInDt) {
+  const std::string no_drag = ", drag: {c_forward: 0, c_side: 0}";
+  const model::Model m1 = load(manoeuvre_yaml(0.05, "[0, 0, 0]", no_drag));
+  const model::Model m2 = load(manoeuvre_yaml(0.025, "[0, 0, 0]", no_drag));
   const std::vector<State> ref = rk4_reference(m1, kRk4Step, kSample);
-  // The reference itself is converged: with 2.5x the RK4 step it moves by less than 1e-8
+  // The reference itself is converged: with 2.5x the RK4 step it moves by 1.4e-13
   // (RK4's error falls like h⁴), far below the errors measured here.
   const std::vector<State> coarse = rk4_reference(m1, 2.5 * kRk4Step, kSample);
   double ref_change = 0;
   for (size_t n = 0; n < ref.size(); ++n) {
     ref_change = std::max(ref_change, (ref[n] - coarse[n]).cwiseAbs().maxCoeff());
   }
-  EXPECT_LT(ref_change, 1e-8);
-  const Errors e1 = compare_with_bullet(m1, ref, 2);
-  const Errors e2 = compare_with_bullet(m2, ref, 1);
-  // First order: ratio 2 (measured 2.0 for each); 1.7 to 2.3 excludes zeroth and second order.
+  EXPECT_LT(ref_change, 1e-11);
+  RecordProperty("reference_change", str(ref_change));
+  const Errors e1 = compare_with_simulator(m1, ref, 100);
+  const Errors e2 = compare_with_simulator(m2, ref, 50);
+  RecordProperty("position_error_50ms", str(e1.position));
+  RecordProperty("orientation_error_50ms", str(e1.orientation));
+  RecordProperty("position_error_25ms", str(e2.position));
+  // Fourth order: ratio 16 (measured 15.9 to 16.1); 12 to 20 excludes third and fifth order.
   for (double ratio : {e1.position / e2.position, e1.orientation / e2.orientation,
                        e1.velocity / e2.velocity, e1.rate / e2.rate}) {
-    EXPECT_GT(ratio, 1.7);
-    EXPECT_LT(ratio, 2.3);
+    EXPECT_GT(ratio, 12);
+    EXPECT_LT(ratio, 20);
+    RecordProperty("error_ratio", str(ratio));
   }
+}
+
+// The manoeuvre of docs/physics.md (worlds/open_loop_manoeuvre.yaml: surge 20 N, heave 2 N,
+// yaw 0.3 N m for 4 s, then surge 10 N, heave -1.5 N, pitch 0.1 N m, yaw -0.2 N m; 10 s from
+// 0.2 m/s) at dt = 10 ms ends within 1 mm and 1 mrad of the reference at 0.1 ms, as does every
+// step of it. The reference's thruster forces are the mixer's for each piece's wrench.
+TEST(Rk4, TenMillisecondStepsFollowTheManoeuvreToAMillimetre) {
+  model::Model m = world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/open_loop_manoeuvre.yaml");
+  m.sim.dt = 0.01;
+  const Plant p = plant_of(m);
+  ASSERT_EQ(m.schedule.pieces.size(), 2u);
+  State x;
+  const Quat q0 = m.start.q_WB.normalized();
+  x << m.start.p_WB, q0.w(), q0.x(), q0.y(), q0.z(), m.start.v_B, m.start.w_B;
+  Data d = make_data(m);
+  double position = 0, orientation = 0;
+  for (long k = 0; k < 1000; ++k) {
+    const double t = static_cast<double>(k) * 0.01;
+    const control::SchedulePiece& piece = m.schedule.pieces[t < 4 - 1e-9 ? 0 : 1];
+    const Eigen::VectorXd f = control::mix(m.mixer, piece.wrench);
+    for (int j = 0; j < 100; ++j) x = rk4_step(p, f, x, kRk4Step);
+    step(m, d);
+    ASSERT_EQ(d.outcome.result, Result::kOk) << d.outcome.diverged_reason;
+    position = std::max(position, (d.p_WB - x.segment<3>(0)).norm());
+    orientation = std::max(orientation, d.q_WB.angularDistance(quat_of(x)));
+  }
+  // It goes somewhere: metres of travel and a turn.
+  EXPECT_GT((d.p_WB - m.start.p_WB).norm(), 3.0);
+  EXPECT_GT(d.q_WB.angularDistance(m.start.q_WB), 0.3);
+  // The issue's target is 1 mm and 1 mrad; measured 8.0e-8 m and 9.4e-8 rad (the first-order
+  // step before left 1.2 mm and 33 mrad at 1 ms).
+  EXPECT_LT(position, 1e-6);
+  EXPECT_LT(orientation, 1e-6);
+  RecordProperty("max_position_error_m", str(position));
+  RecordProperty("max_orientation_error_rad", str(orientation));
+  RecordProperty("end_position_error_m", str((d.p_WB - x.segment<3>(0)).norm()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed forms of straight motion at dt = 10 ms.
+
+// Surge along the axis with G at the hull centre: no sway, heave or turn appears, and
+// μ11 u̇ = F - k u|u| with k = ½ ρ c_fd A_f (eq 15). From rest under a constant thrust F the
+// speed approaches the terminal speed u_t = √(F/k) as u = u_t tanh(t/τ), τ = μ11/(k u_t), and
+// the distance is x = (μ11/k) ln cosh(t/τ). Without thrust from u0 the hull coasts as
+// u = u0/(1 + t/τ0), τ0 = μ11/(k u0), covering x = (μ11/k) ln(1 + t/τ0): it slows to u0/10 in
+// 9τ0 after (μ11/k) ln 10.
+struct Straight {
+  model::Model m;
+  double k = 0, mu11 = 0;
+};
+Straight straight(double speed, double surge) {
+  Straight s;
+  s.m = load(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -5], velocity: [)" +
+             str(speed) + R"(, 0, 0]}
+schedule: [{t: 0, thrusters: [)" +
+             str(surge / 4) + ", " + str(surge / 4) + ", " + str(surge / 4) + ", " +
+             str(surge / 4) + R"(, 0, 0]}]
+simulation: {dt: 0.01, duration: 60}
+)");
+  s.k = 0.5 * s.m.water.density * s.m.vehicle.params.c_forward * s.m.vehicle.drag.area_forward;
+  s.mu11 = s.m.vehicle.mu(0, 0);
+  return s;
+}
+
+TEST(FreeMotion, ReachesTerminalSpeedAsTheClosedFormAtTenMillisecondSteps) {
+  const double force = 4;
+  Straight s = straight(0, force);
+  // The mixer gives the surge wrench exactly (no saturation): τ_x = F.
+  Data d = make_data(s.m);
+  const double u_t = std::sqrt(force / s.k), tau = s.mu11 / (s.k * u_t);
+  double speed_error = 0, distance_error = 0;
+  while (d.step_count < 6000) {
+    step(s.m, d);
+    speed_error = std::max(speed_error, std::abs(d.v_B.x() - u_t * std::tanh(d.t / tau)));
+    distance_error = std::max(distance_error,
+                              std::abs(d.p_WB.x() - s.mu11 / s.k * std::log(std::cosh(d.t / tau))));
+  }
+  EXPECT_GT(60 / tau, 5);  // the run reaches the terminal speed
+  EXPECT_NEAR(d.v_B.x(), u_t, 1e-6 * u_t);
+  // Measured: 6.1e-14 m/s and 3.7e-13 m over 60 s; tolerances far below the error of a
+  // first-order step (about u_t dt/τ ~ 1e-3 m/s at the start) and above rounding.
+  EXPECT_LT(speed_error, 1e-11);
+  EXPECT_LT(distance_error, 1e-10);
+  // Nothing but surge: no sway, heave or turn appears.
+  EXPECT_LT(d.v_B.tail<2>().norm() + d.w_B.norm(), 1e-12);
+  EXPECT_LT((d.p_WB - Vec3(d.p_WB.x(), 0, -5)).norm(), 1e-12);
+  RecordProperty("terminal_speed_m_s", str(u_t));
+  RecordProperty("max_speed_error_m_s", str(speed_error));
+  RecordProperty("max_distance_error_m", str(distance_error));
+}
+
+TEST(FreeMotion, CoastsToAStopAsTheClosedFormAtTenMillisecondSteps) {
+  const double u0 = 1.0;
+  Straight s = straight(u0, 0);
+  Data d = make_data(s.m);
+  const double tau0 = s.mu11 / (s.k * u0);
+  double speed_error = 0, distance_error = 0, stop_time = NAN, stop_distance = NAN;
+  while (d.step_count < 6000) {
+    const double before = d.v_B.x(), x_before = d.p_WB.x(), t_before = d.t;
+    step(s.m, d);
+    speed_error = std::max(speed_error, std::abs(d.v_B.x() - u0 / (1 + d.t / tau0)));
+    distance_error =
+        std::max(distance_error, std::abs(d.p_WB.x() - s.mu11 / s.k * std::log1p(d.t / tau0)));
+    if (before > 0.1 * u0 && d.v_B.x() <= 0.1 * u0) {  // interpolated within the step
+      const double f = (before - 0.1 * u0) / (before - d.v_B.x());
+      stop_time = t_before + f * (d.t - t_before);
+      stop_distance = x_before + f * (d.p_WB.x() - x_before);
+    }
+  }
+  ASSERT_TRUE(std::isfinite(stop_time)) << "never slowed to a tenth within 60 s";
+  // Linear interpolation across a 10 ms step of a curve with u'' ~ u0/τ0² adds ~1e-5 relative.
+  EXPECT_NEAR(stop_time, 9 * tau0, 1e-4 * 9 * tau0);
+  EXPECT_NEAR(stop_distance, s.mu11 / s.k * std::log(10.0), 1e-4 * s.mu11 / s.k * std::log(10.0));
+  // Measured: 8.6e-14 m/s and 1.3e-12 m over 60 s.
+  EXPECT_LT(speed_error, 1e-11);
+  EXPECT_LT(distance_error, 1e-10);
+  RecordProperty("stop_time_s", str(stop_time));
+  RecordProperty("stop_distance_m", str(stop_distance));
+  RecordProperty("max_speed_error_m_s", str(speed_error));
+  RecordProperty("max_distance_error_m", str(distance_error));
 }
 
 }  // namespace
