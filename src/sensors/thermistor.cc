@@ -85,14 +85,26 @@ namespace {
 int substeps(double dt) { return std::max(1, static_cast<int>(dt / kPaperSubstep + 0.5)); }
 }  // namespace
 
-double step_paper(const Thermistor& p, double T, double speed, double T_inf, double dt) {
-  const int n = substeps(dt);
-  const double h = dt / n;
-  // The loop is eq (2) with eq (1)'s conductance hoisted out: the speed is constant over dt.
-  const double g = conductance(p, speed), i2 = p.current * p.current, h_c = h / p.C;
+namespace {
+// Euler sub-steps `first` to n - 1 of h, the conductance g0 + (i/n) dg at sub-step i: eq (2)
+// with eq (1)'s conductance evaluated at the step's ends and interpolated.
+double step_paper_from(const Thermistor& p, double T, double g0, double dg, double T_inf, double h,
+                       int first, int n) {
+  const double i2 = p.current * p.current, h_c = h / p.C, inv_n = 1.0 / n;
   const double r_ref = p.R0 * std::exp(p.beta / p.T0);  // R = r_ref · exp(-β/T)
-  for (int i = 0; i < n; ++i) T += h_c * (i2 * r_ref * std::exp(-p.beta / T) - g * (T - T_inf));
+  for (int i = first; i < n; ++i) {
+    const double g = g0 + (i * inv_n) * dg;
+    T += h_c * (i2 * r_ref * std::exp(-p.beta / T) - g * (T - T_inf));
+  }
   return T;
+}
+}  // namespace
+
+double step_paper(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
+                  double dt) {
+  const int n = substeps(dt);
+  const double g0 = conductance(p, speed0), dg = conductance(p, speed1) - g0;
+  return step_paper_from(p, T, g0, dg, T_inf, dt / n, 0, n);
 }
 
 namespace {
@@ -120,25 +132,36 @@ double expm1_small(double y) {
 
 }  // namespace
 
-double step_fast(const Thermistor& p, double T, double speed, double T_inf, double dt) {
+double step_fast(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
+                 double dt) {
   const int n = substeps(dt);
   const int pieces = (n % 2 == 0) ? 2 : 1;
   const int per_piece = n / pieces;
   const double h = dt / n;
   const double inv_c = 1.0 / p.C;
-  const double g = conductance(p, speed), i2 = p.current * p.current;
+  const double g0 = conductance(p, speed0), dg = conductance(p, speed1) - g0;
+  const double i2 = p.current * p.current;
   double r = resistance(p, T);
   for (int k = 0; k < pieces; ++k) {
+    // The conductance at the piece's first sub-step, and its rise over each further one: the
+    // linear ODE's forcing grows by q per sub-step, q = -(Δg/n)(T - T∞)/C.
+    const double g = g0 + (static_cast<double>(k * per_piece) / n) * dg;
+    const double q = -(dg / n) * (T - T_inf) * inv_c;
     const double inv_t = 1.0 / T;
     const double p_el = i2 * r;                                         // eq (3)
     const double f0 = (p_el - g * (T - T_inf)) * inv_c;                 // eq (2)
     const double jh = (p_el * p.beta * inv_t * inv_t - g) * inv_c * h;  // ∂f/∂T · h
-    if (jh <= -1)
-      return step_paper(p, T, speed, T_inf, (pieces - k) * per_piece * h);  // unstable Euler
-    // Σ_{j<N} (1 + Jh)^j · h = ((1 + Jh)^N - 1) / J; its limit N·h as J -> 0.
-    const double gain =
-        std::abs(jh) > 1e-15 ? expm1_small(per_piece * log1p_small(jh)) / jh * h : per_piece * h;
-    const double t_next = T + f0 * gain;
+    if (jh <= -1) {  // unstable Euler: the paper's scheme over the rest of the step
+      return step_paper_from(p, T, g0, dg, T_inf, h, k * per_piece, n);
+    }
+    // The N sub-steps y' = a y + h (f0 + i q) with a = 1 + Jh sum to h (f0 S1 + q S2), with
+    // S1 = Σ_{j<N} a^j = (a^N - 1)/(Jh) and S2 = Σ_{j<N} (N-1-j) a^j = (S1 - N)/(Jh); their
+    // limits N and N(N-1)/2 as Jh -> 0 (S2 by its series where the difference would cancel).
+    const double n_p = per_piece;
+    const double s1 = std::abs(jh) > 1e-15 ? expm1_small(n_p * log1p_small(jh)) / jh : n_p;
+    const double s2 = std::abs(n_p * jh) > 1e-4 ? (s1 - n_p) / jh
+                                                : n_p * (n_p - 1) / 2 * (1 + (n_p - 2) / 3 * jh);
+    const double t_next = T + h * (f0 * s1 + q * s2);
     // eq (4) at the new temperature from the old one: R' = R exp(β (T' - T) / (T T')).
     if (k + 1 < pieces) r *= 1 + expm1_small(p.beta * (t_next - T) * inv_t / t_next);
     T = t_next;

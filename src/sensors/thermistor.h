@@ -42,17 +42,31 @@ double time_constant(const Thermistor& p, double T, double speed, double T_inf);
 // dU/dv at the steady state for speed v > 0 [V/(m/s)] (implicit differentiation).
 double steady_sensitivity(const Thermistor& p, double speed, double T_inf);
 
-// Integrators over one physics step dt with the speed held constant.
+// Integrators over one physics step dt, the flow speed going from `speed0` at its start to
+// `speed1` at its end: the conductance of eq (1) is interpolated linearly across the step, so
+// that a flow changing smoothly is followed to second order in dt rather than lagging by half a
+// step (as a speed held over the step would). With speed0 == speed1 the speed is constant.
 inline constexpr double kPaperSubstep = 1e-5;  // §III: Euler steps of 0.01 ms [s]
 
 // §III exactly: explicit Euler with sub-steps of 0.01 ms (the last one shortened so that they
-// add up to dt).
-double step_paper(const Thermistor& p, double T, double speed, double T_inf, double dt);
+// add up to dt), each with the conductance at its start.
+double step_paper(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
+                  double dt);
 
 // The same Euler scheme in closed form: over each half of dt the ODE is linearised at its start,
-// f(T) ≈ f0 + J (T - T_start), and the N Euler sub-steps of length h on that linear ODE sum to
-// T_start + f0 ((1 + J h)^N - 1) / J. Two evaluations per physics step instead of 100; agrees
-// with step_paper to about 2 µV in the hardest step response (0 -> 0.1 m/s).
-double step_fast(const Thermistor& p, double T, double speed, double T_inf, double dt);
+// f(T) ≈ f0 + J (T - T_start), with the conductance at the half's middle, and the N Euler
+// sub-steps of length h on that linear ODE sum to T_start + f0 ((1 + J h)^N - 1) / J. Two
+// evaluations per physics step instead of 100; agrees with step_paper to about 2 µV in the
+// hardest step response (0 -> 0.1 m/s).
+double step_fast(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
+                 double dt);
+
+// The same with the speed constant over the step.
+inline double step_paper(const Thermistor& p, double T, double speed, double T_inf, double dt) {
+  return step_paper(p, T, speed, speed, T_inf, dt);
+}
+inline double step_fast(const Thermistor& p, double T, double speed, double T_inf, double dt) {
+  return step_fast(p, T, speed, speed, T_inf, dt);
+}
 
 }  // namespace snookie::sensors

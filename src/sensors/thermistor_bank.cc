@@ -40,12 +40,14 @@ SumCoefficients euler_sum_coefficients(int n) {
   return c;
 }
 
-Block euler_sum(const SumCoefficients& c, const Block& x) {  // F_N(x), as two shorter chains
+// P(x) = (F_N(x) - 1)/x = Σ_{k>=1} c_k x^(k-1), as two shorter chains. Both sums of the
+// linear ODE's sub-steps follow: S1 = Σ_{j<N} (1+x)^j = N (1 + x P) and, for a forcing that
+// grows by one unit per sub-step, S2 = Σ_{j<N} (N-1-j) (1+x)^j = (S1 - N)/x = N P.
+Block euler_tail(const SumCoefficients& c, const Block& x) {
   const Block x2 = x.square();
-  const Block low =
-      c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * (c[5] + x * c[6])))));
+  const Block low = c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * (c[5] + x * c[6]))));
   const Block high = c[7] + x * (c[8] + x * (c[9] + x * (c[10] + x * (c[11] + x * c[12]))));
-  return low + (x * x2 * x2.square()) * high;  // low + x⁷ high
+  return low + (x2 * x2 * x2) * high;  // low + x⁶ high
 }
 
 // e^z for the small exponent of eq (4)'s ratio R(T')/R(T) = exp(β (T' - T)/(T T')) over half a
@@ -88,8 +90,10 @@ void resistances(const ThermistorBank& b, const Eigen::VectorXd& T, Eigen::Vecto
   R.array() = b.r_ref * (-b.beta / T.array()).exp();  // eq (4)
 }
 
-void step_bank(const ThermistorBank& b, SensorIntegrator integrator, const Eigen::VectorXd& speed,
-               double T_inf, double dt, Eigen::VectorXd& T, Eigen::VectorXd& R) {
+void step_bank(const ThermistorBank& b, SensorIntegrator integrator, const Eigen::VectorXd& speed0,
+               const Eigen::VectorXd& speed1, double T_inf, double dt, Eigen::VectorXd& T,
+               Eigen::VectorXd& R) {
+  const bool constant = &speed0 == &speed1;
   const int n_sub = substeps(dt);
   const double h = dt / n_sub;
   const int pieces = (n_sub % 2 == 0) ? 2 : 1;  // step_fast: two halves of dt
@@ -102,28 +106,38 @@ void step_bank(const ThermistorBank& b, SensorIntegrator integrator, const Eigen
     const Block n = load(b.n, start, count), inv_C = load(b.inv_C, start, count);
     const Block beta = load(b.beta, start, count), r_ref = load(b.r_ref, start, count);
     const Block i2 = load(b.i2, start, count);
-    const Block v = load(speed, start, count).abs();
+    // eq (1): A + B|v|ⁿ (0ⁿ = exp(-inf) = 0) at the step's ends, interpolated across it.
+    const Block g0 = A + B * (n * load(speed0, start, count).abs().log()).exp();
+    const Block dg = constant
+                         ? Block::Zero().eval()
+                         : (A + B * (n * load(speed1, start, count).abs().log()).exp() - g0).eval();
     Block t = load(T, start, count);
-    const Block g = A + B * (n * v.log()).exp();  // eq (1): A + B|v|ⁿ; 0ⁿ = exp(-inf) = 0
-    Block r;                                      // R(t) [Ω]
+    Block r;  // R(t) [Ω]
     bool fallback = false;
     if (integrator == SensorIntegrator::kPaper) {  // §III: explicit Euler at 0.01 ms
+      const double inv_n = 1.0 / n_sub;
       for (int i = 0; i < n_sub; ++i) {
+        const Block g = g0 + (i * inv_n) * dg;
         t += h * inv_C * (i2 * r_ref * (-beta / t).exp() - g * (t - T_inf));
       }
       r = r_ref * (-beta / t).exp();
     } else {  // step_fast: N Euler sub-steps of the linearised ODE summed in closed form
       r = r_ref * (-beta / t).exp();  // eq (4) at the step's start; carried from there on
       Block inv_t = t.inverse();
+      const double inv_n = 1.0 / n_sub;
       for (int k = 0; k < pieces && !fallback; ++k) {
+        // The conductance at the piece's first sub-step, and the forcing's rise per sub-step
+        // after it (thermistor.cc, step_fast).
+        const Block g = g0 + (k * per_piece * inv_n) * dg;
+        const Block q = -(inv_n * dg) * (t - T_inf) * inv_C;
         const Block p_el = i2 * r;                                        // eq (3)
         const Block f0 = (p_el - g * (t - T_inf)) * inv_C;                // eq (2)
         const Block jh = (p_el * beta * inv_t.square() - g) * inv_C * h;  // ∂f/∂T · h
         // Outside the polynomial's range (an unusual thermistor, or an unstable Euler step)
         // the scalar code takes over.
         fallback = ((per_piece * jh).abs() >= kSumRange).any();
-        const Block gain = (per_piece * h) * euler_sum(sum_coefficients, jh);
-        const Block t_next = t + f0 * gain;
+        const Block tail = per_piece * euler_tail(sum_coefficients, jh);  // N P = S2
+        const Block t_next = t + h * (f0 * (per_piece + jh * tail) + q * tail);
         const Block inv_next = t_next.inverse();
         // eq (4) at the new temperature from the old one: R' = R exp(β (T' - T) / (T T')).
         const Block z = beta * (t_next - t) * inv_t * inv_next;
@@ -139,7 +153,8 @@ void step_bank(const ThermistorBank& b, SensorIntegrator integrator, const Eigen
     for (Eigen::Index i = 0; i < count; ++i) {
       const auto s = static_cast<size_t>(start + i);
       if (fallback) {
-        T[start + i] = step_fast(b.params[s], T[start + i], speed[start + i], T_inf, dt);
+        T[start + i] =
+            step_fast(b.params[s], T[start + i], speed0[start + i], speed1[start + i], T_inf, dt);
         R[start + i] = b.r_ref[start + i] * std::exp(-b.beta[start + i] / T[start + i]);
       } else {
         T[start + i] = t[i];

@@ -28,12 +28,18 @@ struct ThermistorBank {
 // eq (4) for every sensor [Ω].
 void resistances(const ThermistorBank& bank, const Eigen::VectorXd& T, Eigen::VectorXd& R);
 
-// One physics step of dt for every sensor, speeds held constant: T [K] is updated in place and
-// R [Ω] set to R(T). `integrator` kPaper selects step_paper's scheme, else step_fast's; `fast`
-// carries R through the step by eq (4)'s ratio R(T')/R(T) rather than recomputing it (a few ulp
-// apart).
+// One physics step of dt for every sensor, the speeds going from speed0 to speed1 across it
+// (thermistor.h): T [K] is updated in place and R [Ω] set to R(T). `integrator` kPaper selects
+// step_paper's scheme, else step_fast's; `fast` carries R through the step by eq (4)'s ratio
+// R(T')/R(T) rather than recomputing it (a few ulp apart).
 void step_bank(const ThermistorBank& bank, SensorIntegrator integrator,
-               const Eigen::VectorXd& speed, double T_inf, double dt, Eigen::VectorXd& T,
-               Eigen::VectorXd& R);
+               const Eigen::VectorXd& speed0, const Eigen::VectorXd& speed1, double T_inf,
+               double dt, Eigen::VectorXd& T, Eigen::VectorXd& R);
+// The same with the speeds constant over the step.
+inline void step_bank(const ThermistorBank& bank, SensorIntegrator integrator,
+                      const Eigen::VectorXd& speed, double T_inf, double dt, Eigen::VectorXd& T,
+                      Eigen::VectorXd& R) {
+  step_bank(bank, integrator, speed, speed, T_inf, dt, T, R);
+}
 
 }  // namespace snookie::sensors

@@ -75,10 +75,11 @@ struct Data {
   // Stage 2: flow at the sensors.
   Eigen::VectorXd sensor_speed;           // v_s = (v - V)·s, eq (7) [m/s]
   Eigen::VectorXd sensor_plane_distance;  // to the nearest tangent plane [m]; inf if none
-  // Stage 3: thermistors.
-  Eigen::VectorXd sensor_temperature;  // [K]
-  Eigen::VectorXd sensor_resistance;   // [Ω]
-  Eigen::VectorXd sensor_voltage;      // U = R·I [V]
+  // Stage 3: thermistors, integrated over the step from the previous step's flow to this one's.
+  Eigen::VectorXd sensor_speed_before;  // v_s at the previous step [m/s]
+  Eigen::VectorXd sensor_temperature;   // [K]
+  Eigen::VectorXd sensor_resistance;    // [Ω]
+  Eigen::VectorXd sensor_voltage;       // U = R·I [V]
 
   // Stage 3, the IMU, keeps the controller's clock.
   long next_control_step = 0;  // step at which the controller runs next

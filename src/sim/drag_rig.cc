@@ -45,10 +45,11 @@ DragRigTrace run_drag_rig(const DragRig& rig, const flow::FlowModel& flow) {
       const double speed = std::abs(vs);
       if (k == 0) {
         T[i] = sensors::steady_temperature(p, speed, rig.water_temperature);
-      } else {
+      } else {  // over the step from the previous sample's flow to this one's, as stage 3
+        const double before = std::abs(out.speed[i].back());
         T[i] = rig.integrator == SensorIntegrator::kPaper
-                   ? sensors::step_paper(p, T[i], speed, rig.water_temperature, rig.dt)
-                   : sensors::step_fast(p, T[i], speed, rig.water_temperature, rig.dt);
+                   ? sensors::step_paper(p, T[i], before, speed, rig.water_temperature, rig.dt)
+                   : sensors::step_fast(p, T[i], before, speed, rig.water_temperature, rig.dt);
       }
       out.speed[i].push_back(vs);
       out.voltage[i].push_back(sensors::voltage(p, T[i]));

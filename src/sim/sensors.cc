@@ -8,10 +8,14 @@ namespace snookie::sim {
 
 void update_sensors(const model::Model& m, Data& d) {
   const sensors::ThermistorBank& bank = m.vehicle.thermistors;
-  // eqs (1)-(4) for all sensors at once; eq (1) takes |v_s|, which the bank applies.
-  sensors::step_bank(bank, m.sensors.integrator, d.sensor_speed, m.water.temperature, m.sim.dt,
-                     d.sensor_temperature, d.sensor_resistance);
+  // eqs (1)-(4) for all sensors at once, over the step that ends now: the flow goes from the
+  // previous step's to this one's (at the first step they are the same, and the thermistors
+  // are at their steady state). eq (1) takes |v_s|, which the bank applies.
+  if (d.sensor_speed_before.size() != d.sensor_speed.size()) d.sensor_speed_before = d.sensor_speed;
+  sensors::step_bank(bank, m.sensors.integrator, d.sensor_speed_before, d.sensor_speed,
+                     m.water.temperature, m.sim.dt, d.sensor_temperature, d.sensor_resistance);
   d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5): U = R·I
+  d.sensor_speed_before = d.sensor_speed;
 }
 
 void settle_sensors(const model::Model& m, Data& d) {
@@ -21,6 +25,7 @@ void settle_sensors(const model::Model& m, Data& d) {
   d.sensor_temperature.resize(n);
   d.sensor_resistance.resize(n);
   d.sensor_voltage.resize(n);
+  d.sensor_speed_before = d.sensor_speed;
   for (Eigen::Index i = 0; i < n; ++i) {
     const Thermistor& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
     d.sensor_temperature[i] =

@@ -10,7 +10,8 @@ namespace snookie::sim {
 void find_nearby_obstacles(const model::Model& m, Data& d);
 // 2: flow velocity v_s along each sensor's preferred direction (eqs 6-7).
 void compute_sensor_flow(const model::Model& m, Data& d);
-// 3: thermistor temperatures and voltages over the step (eqs 1-5).
+// 3: thermistor temperatures and voltages over the step (eqs 1-5) that ends at this step's
+// flow, which goes from the previous step's to this one's across it.
 void update_sensors(const model::Model& m, Data& d);
 // Thermistors at their steady state for the current flow (start of a run).
 void settle_sensors(const model::Model& m, Data& d);

@@ -37,15 +37,25 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
         T[i] = T_ref[static_cast<size_t>(i)] =
             steady_temperature(ps[static_cast<size_t>(i)], 0.0, kTInf);
       }
+      Eigen::VectorXd v_before = Eigen::VectorXd::Zero(n);
       for (int step = 0; step < 300; ++step) {  // 0.3 s with the flow changing every step
         for (int i = 0; i < n; ++i) v[i] = step < 150 ? speed(rng) : 0.1 * i;
-        step_bank(bank, paper ? SensorIntegrator::kPaper : SensorIntegrator::kFast, v, kTInf, 1e-3,
-                  T, R);
+        // Every third step holds the speed; the others ramp from the previous step's.
+        const bool hold = step % 3 == 0;
+        const SensorIntegrator integrator =
+            paper ? SensorIntegrator::kPaper : SensorIntegrator::kFast;
+        if (hold) {
+          step_bank(bank, integrator, v, kTInf, 1e-3, T, R);
+        } else {
+          step_bank(bank, integrator, v_before, v, kTInf, 1e-3, T, R);
+        }
         for (int i = 0; i < n; ++i) {
           const auto k = static_cast<size_t>(i);
-          T_ref[k] = paper ? step_paper(ps[k], T_ref[k], v[i], kTInf, 1e-3)
-                           : step_fast(ps[k], T_ref[k], v[i], kTInf, 1e-3);
+          const double v0 = hold ? v[i] : v_before[i];
+          T_ref[k] = paper ? step_paper(ps[k], T_ref[k], v0, v[i], kTInf, 1e-3)
+                           : step_fast(ps[k], T_ref[k], v0, v[i], kTInf, 1e-3);
         }
+        v_before = v;
       }
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<size_t>(i);

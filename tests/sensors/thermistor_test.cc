@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -201,6 +202,86 @@ TEST(Thermistor, FastIntegratorAgreesWithPaperInStepResponses) {
     overall = std::max(overall, worst);
   }
   RecordProperty("max_fast_paper_difference_uV", std::to_string(1e6 * overall));
+}
+
+// Across a step whose flow goes from v0 to v1, the paper's Euler sub-steps take the conductance
+// of eq (1) interpolated linearly between the two ends, each at its sub-step's start.
+TEST(Thermistor, PaperIntegratorRampsTheConductanceAcrossTheStep) {
+  const Thermistor p;
+  const double g0 = kA + kB * std::pow(0.05, kN), g1 = kA + kB * std::pow(0.3, kN);
+  for (double dt : {1e-3, 1e-2}) {
+    double T_ref = kTinf + 10;
+    const int n = static_cast<int>(std::lround(dt / 1e-5));
+    for (int i = 0; i < n; ++i) {
+      const double g = g0 + (g1 - g0) * i / n;
+      T_ref += 1e-5 * (kI * kI * paper_resistance(T_ref) - g * (T_ref - kTinf)) / kC;
+    }
+    EXPECT_NEAR(step_paper(p, kTinf + 10, 0.05, 0.3, kTinf, dt), T_ref, 1e-10) << dt;
+  }
+}
+
+// The fast integrator sums the same sub-steps of the linearised ODE in closed form, the ramp
+// included. One step from the steady state with the flow changing by up to 0.05 m/s across it:
+// measured at most 1.3 µV apart at 1 ms, 124 µV at 10 ms, where each half of the step is a
+// fifth of the thermistor's time constant and the linearisation at its start (second order in
+// the half's length) shows; 0.2 m/s gives 2 and 203 µV. Tolerances 3x.
+TEST(Thermistor, FastIntegratorFollowsARampAsPaper) {
+  const Thermistor p;
+  for (double dt : {1e-3, 1e-2}) {
+    double worst = 0;
+    for (double v0 : {0.02, 0.05, 0.1, 0.3, 1.0}) {
+      for (double change : {-0.02, 0.02, 0.05}) {
+        const double T = bisect_steady(v0), v1 = v0 + change;
+        worst = std::max(worst, std::abs(voltage(p, step_fast(p, T, v0, v1, kTinf, dt)) -
+                                         voltage(p, step_paper(p, T, v0, v1, kTinf, dt))));
+      }
+    }
+    EXPECT_LT(worst, dt == 1e-3 ? 4e-6 : 4e-4) << dt;
+    std::printf("dt %g ms: max one-step |U_fast - U_paper| = %.3g uV\n", 1e3 * dt, 1e6 * worst);
+  }
+}
+
+// A flow that changes smoothly, v(t) = 0.15 + 0.1 sin(2π·2 t), sampled once a step: with the
+// conductance ramped between the samples the voltage converges to second order in the step
+// (error ratio 4 when dt halves), against the paper's scheme fed the exact v(t) at every
+// 0.01 ms sub-step; with the speed held over each step, as before, to first order (ratio 2).
+TEST(Thermistor, RampedFlowConvergesToSecondOrderInTheStep) {
+  const Thermistor p;
+  auto v = [](double t) { return 0.15 + 0.1 * std::sin(2 * std::numbers::pi * 2 * t); };
+  // The reference, sampled every 10 ms over 1 s.
+  std::vector<double> ref;
+  double T = bisect_steady(v(0));
+  ref.push_back(T);
+  for (int k = 0; k < 100; ++k) {
+    for (int i = 0; i < 1000; ++i) {
+      const double t = k * 1e-2 + i * 1e-5;
+      T += 1e-5 * heat_balance(T, v(t)) / kC;
+    }
+    ref.push_back(T);
+  }
+  auto error = [&](double dt, bool ramp, bool fast) {
+    const int per_sample = static_cast<int>(std::lround(1e-2 / dt));
+    double T_s = ref[0], worst = 0;
+    for (int k = 0; k < 100; ++k) {
+      for (int j = 0; j < per_sample; ++j) {
+        const double t0 = k * 1e-2 + j * dt;
+        const double v1 = ramp ? v(t0 + dt) : v(t0);
+        T_s = fast ? step_fast(p, T_s, v(t0), v1, kTinf, dt)
+                   : step_paper(p, T_s, v(t0), v1, kTinf, dt);
+      }
+      worst = std::max(worst, std::abs(voltage(p, T_s) - voltage(p, ref[k + 1])));
+    }
+    return worst;
+  };
+  for (bool fast : {false, true}) {
+    const double e10 = error(1e-2, true, fast), e5 = error(5e-3, true, fast);
+    const double h10 = error(1e-2, false, fast), h5 = error(5e-3, false, fast);
+    EXPECT_NEAR(e10 / e5, 4, 0.5) << fast;
+    EXPECT_NEAR(h10 / h5, 2, 0.25) << fast;
+    EXPECT_LT(e10, 0.1 * h10) << fast;
+    std::printf("%s: ramped %.3g / %.3g uV at 10 / 5 ms; held %.3g / %.3g uV\n",
+                fast ? "fast" : "paper", 1e6 * e10, 1e6 * e5, 1e6 * h10, 1e6 * h5);
+  }
 }
 
 TEST(Thermistor, SpeedSignDoesNotMatter) {
