@@ -26,10 +26,11 @@ Block load(const Vector& a, Eigen::Index start, Eigen::Index count) {
 
 // The N Euler sub-steps of a linear ODE with J h = x sum to ((1 + x)^N - 1)/x times h, i.e.
 // N h · F_N(x) with the binomial polynomial F_N(x) = Σ_{k<N} C(N, k+1)/N · x^k. Its terms are
-// bounded by (N x)^k/(k+1)!, so for |N x| < 0.1 the thirteen of k <= 12 give it to rounding
-// (the rest sum to < 2e-24). Cheaper and more direct than e^{N ln(1+x)} - 1: no log, no exp,
-// no division, no special case at x = 0. For Snookie's sensors x ≈ -5e-4 and N x ≈ -0.025.
-constexpr double kSumRange = 0.1;  // of |N x|
+// bounded by (N x)^k/(k+1)!, so for |N x| < 0.3 the thirteen of k <= 12 give it to rounding
+// (the rest sum to < 2e-18). Cheaper and more direct than e^{N ln(1+x)} - 1: no log, no exp,
+// no division, no special case at x = 0. For Snookie's sensors x ≈ -5e-4, and N x ≈ -0.025 at
+// a 1 ms step, -0.25 at 10 ms.
+constexpr double kSumRange = 0.3;  // of |N x|
 constexpr int kSumTerms = 13;
 using SumCoefficients = std::array<double, kSumTerms>;
 

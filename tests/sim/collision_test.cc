@@ -36,14 +36,14 @@ constexpr double kDt = 0.001;         // [s]
 // V × μV = 0 for V along the axis), so the hull coasts at exactly kSpeed along world +x from the
 // origin. `obstacles` is the YAML list; `extra` goes into the simulation map.
 model::Model coasting(const std::string& obstacles, const std::string& extra = "",
-                      double duration = 1.5) {
+                      double duration = 1.5, double dt = kDt) {
   std::ostringstream y;
   y.precision(17);
   y << "vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {c_forward: 0, c_side: 0}}}\n"
     << "start: {position: [0, 0, 0], velocity: [" << kSpeed << ", 0, 0]}\n"
     << "obstacles:\n"
     << obstacles << "\n"
-    << "simulation: {dt: " << kDt << ", duration: " << duration << extra << "}\n";
+    << "simulation: {dt: " << dt << ", duration: " << duration << extra << "}\n";
   return load(y.str());
 }
 
@@ -125,6 +125,35 @@ TEST(Collision, StopOnContactEndsTheRun) {
   EXPECT_NEAR(d.t, d.outcome.first_contact->time + kDt, 1e-9);
   EXPECT_LT(d.t, 1.0);
   EXPECT_EQ(d.outcome.contact_steps, 1);
+}
+
+// With 10 ms steps the free flight is one Runge-Kutta step each, and the steps that could reach
+// the wall are cut into Bullet steps of 1 ms: the contact is found within one of those of
+// gap/speed, the hull no deeper than one such step's travel, and the wall holds it. A wall
+// alongside at 5 mm is still no contact.
+TEST(Collision, TenMillisecondStepsMeetTheWallWithinAContactStep) {
+  const double gap = 0.3, x_wall = kHalfLength + gap, dt = 0.01, contact_step = 0.001;
+  const model::Model m = coasting(
+      "  - {name: front_wall, type: wall, point: [" + num(x_wall) + ", 0, 0], normal: [-1, 0, 0]}",
+      "", 1.5, dt);
+  Data d = make_data(m);
+  run(m, d);
+  ASSERT_TRUE(d.outcome.first_contact.has_value());
+  const double t_expected = gap / kSpeed;
+  EXPECT_GE(d.outcome.first_contact->time, t_expected - 1e-9);
+  EXPECT_LE(d.outcome.first_contact->time, t_expected + contact_step + 1e-9);
+  EXPECT_LE(d.outcome.first_contact->depth, kSpeed * contact_step + 1e-9);
+  EXPECT_NEAR(d.t, m.sim.duration, 1e-9);
+  EXPECT_LT(d.p_WB.x() + kHalfLength, x_wall + kSpeed * contact_step + 1e-6);
+
+  const model::Model side = coasting("  - {name: side_wall, type: wall, point: [0, " +
+                                         num(-(kRadius + 0.005)) + ", 0], normal: [0, 1, 0]}",
+                                     "", 1.5, dt);
+  Data ds = make_data(side);
+  run(side, ds);
+  EXPECT_EQ(ds.outcome.result, Result::kOk);
+  EXPECT_EQ(ds.outcome.contact_steps, 0);
+  EXPECT_NEAR(ds.p_WB.x(), kSpeed * side.sim.duration, 1e-9);
 }
 
 struct Ahead {

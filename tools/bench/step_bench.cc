@@ -133,6 +133,30 @@ void BM_Fig9ClosedLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_Fig9ClosedLoop)->Arg(0)->Arg(1)->ArgName("paper")->Unit(benchmark::kMillisecond);
 
+// The step-size study's cost (docs/physics.md): the closed-loop Fig. 9 run (fig9_wall45) and
+// the open-loop manoeuvre (open_loop_manoeuvre) at dt = 1, 2, 5, 10 ms with fast (0) or paper
+// (1) sensors; us_per_simulated_s is the cost of a simulated second (compare within one run).
+void dt_study(benchmark::State& state, const char* world) {
+  Model m = snookie::world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/" + world);
+  m.sim.dt = 1e-3 * static_cast<double>(state.range(0));
+  m.sensors.integrator =
+      state.range(1) ? snookie::SensorIntegrator::kPaper : snookie::SensorIntegrator::kFast;
+  run_whole(state, m);
+  state.counters["us_per_simulated_s"] =
+      benchmark::Counter(m.sim.duration * static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_DtStudyFig9(benchmark::State& state) { dt_study(state, "fig9_wall45.yaml"); }
+void BM_DtStudyManoeuvre(benchmark::State& state) { dt_study(state, "open_loop_manoeuvre.yaml"); }
+BENCHMARK(BM_DtStudyFig9)
+    ->ArgsProduct({{1, 2, 5, 10}, {0, 1}})
+    ->ArgNames({"dt_ms", "paper"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DtStudyManoeuvre)
+    ->ArgsProduct({{1, 2, 5, 10}, {0, 1}})
+    ->ArgNames({"dt_ms", "paper"})
+    ->Unit(benchmark::kMillisecond);
+
 // 10 s of the closed-loop rocks run (five triangle meshes and a floor): what the hull-clearance
 // query at each controller tick costs once obstacles are meshes; real_time_factor as above.
 void BM_RocksClosedLoop(benchmark::State& state) {
