@@ -72,6 +72,9 @@ struct Data {
     math::Vec3 centre = math::Vec3::Zero(), axis = math::Vec3::Zero();
   };
   std::vector<AxisDistance> axis_distance;
+  // Stage 6: a lower bound on the hull's clearance [m] and where its axis was then: the steps
+  // that cannot reach an obstacle skip the clearance query until the axis has moved that far.
+  AxisDistance free_space;
   // Stage 2: flow at the sensors.
   Eigen::VectorXd sensor_speed;           // v_s = (v - V)·s, eq (7) [m/s]
   Eigen::VectorXd sensor_plane_distance;  // to the nearest tangent plane [m]; inf if none

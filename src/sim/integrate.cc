@@ -20,14 +20,27 @@ constexpr double kContactStep = 1e-3;
 // points could move in the step at its present speeds: Bullet's contact reach, with room [m].
 constexpr double kNearClearance = 0.02;
 
+// The clearance is asked this much farther out than the step needs, so that the answer (or the
+// lower bound it gives) lets the following steps skip the query until the hull has moved as far.
+constexpr double kLookAhead = 0.25;  // [m]
+
 // Whether the hull could come within Bullet's reach of an obstacle during this step.
 bool near_obstacle(const model::Model& m, Data& d) {
   if (m.obstacles.empty()) return false;
-  const model::VehicleParams& p = m.vehicle.params;
-  const double lever = 0.5 * p.length + m.vehicle.r_GB.norm();  // from G to any hull point
+  const model::Vehicle& v = m.vehicle;
+  const double lever = 0.5 * v.params.length + v.r_GB.norm();  // from G to any hull point
   const double travel = (d.v_B.norm() + d.w_B.norm() * lever) * m.sim.dt;
   const double bound = kNearClearance + 2 * travel;
-  return clearance_below(m, d, bound) < bound;
+  // The clearance falls no faster than the axis's points move (sim/clearance.cc).
+  const double half = 0.5 * v.params.length - v.params.radius;
+  const math::Vec3 centre = d.p_WB + d.q_WB * v.r_GB, axis = d.q_WB * math::Vec3::UnitX();
+  Data::AxisDistance& last = d.free_space;
+  const double moved = (centre - last.centre).norm() + half * (axis - last.axis).norm();
+  if (last.distance - moved >= bound) return false;
+  last.distance = clearance_below(m, d, bound + kLookAhead);
+  last.centre = centre;
+  last.axis = axis;
+  return last.distance < bound;
 }
 
 // One Bullet step of h [s] from the state in Data with body accelerations nu_dot, starting at
