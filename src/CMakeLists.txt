@@ -77,9 +77,11 @@ add_library(snookie_lib ${_snookie_kind}
   sim/integrate.cc
   sim/nearby_obstacles.cc
   sim/record.cc
+  sim/self_motion.cc
   sim/sensor_flow.cc
   sim/sensors.cc
   sim/step.cc
+  sim/wall_direction.cc
   sim/wrench.cc
   world/field_spec.cc
   world/overrides.cc

@@ -53,8 +53,10 @@ add_executable(snookie_tests
   sim/drag_rig_test.cc
   sim/free_motion_test.cc
   sim/imu_test.cc
+  sim/self_motion_test.cc
   sim/sensor_flow_test.cc
   sim/step_test.cc
+  sim/wall_direction_test.cc
   tools/cli_test.cc
   world/field_spec_test.cc
   world/malformed_test.cc

@@ -8,6 +8,14 @@ const char* criterion_name(DetectionCriterion c) {
   return c == DetectionCriterion::kNorm ? "norm" : "both";
 }
 
+const char* detector_name(Detector d) {
+  return d == Detector::kCompensated ? "compensated" : "paper";
+}
+
+const char* estimator_name(Estimator e) {
+  return e == Estimator::kPattern ? "pattern" : "population";
+}
+
 double high_pass(double y_prev, double u, double u_prev, double h, double tau) {
   return std::exp(-h / tau) * y_prev + (u - u_prev);
 }

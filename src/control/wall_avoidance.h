@@ -16,10 +16,25 @@ namespace snookie::control {
 enum class DetectionCriterion { kBoth, kNorm };
 const char* criterion_name(DetectionCriterion c);  // "both", "norm"
 
+// What the criterion looks at. kPaper: the filtered voltages themselves (§VI). kCompensated: the
+// filtered residual U - U_pred, U_pred the voltages the vehicle's own motion would give in free
+// water (sim/self_motion.h), so that its turns and sideslip raise no detection.
+enum class Detector { kPaper, kCompensated };
+const char* detector_name(Detector d);  // "paper", "compensated"
+
+// How a detection's direction to the obstacle is estimated. kPopulation: §VI's population
+// vector of the filtered input. kPattern (needs the compensated detector): the direction whose
+// tangent plane, in the vehicle's own flow model, best explains the residual's pattern
+// (sim/wall_direction.h).
+enum class Estimator { kPopulation, kPattern };
+const char* estimator_name(Estimator e);  // "population", "pattern"
+
 struct AvoidanceParams {
   bool enabled = false;
   double filter_tau = 2.0;  // high-pass time constant [s]
   DetectionCriterion criterion = DetectionCriterion::kBoth;
+  Detector detector = Detector::kPaper;
+  Estimator estimator = Estimator::kPopulation;
   double difference_threshold = 1e-3;  // largest pairwise filtered difference must exceed [V]
   double norm_threshold = 1e-3;        // Euclidean norm of the filtered voltages must exceed [V]
   // Backward speed at which the reverse ends and the turn begins [m/s]. The paper says 0.5 m/s;

@@ -10,6 +10,7 @@
 #include "hydro/drag.h"
 #include "math/arrays.h"
 #include "sim/stages.h"
+#include "sim/wall_direction.h"
 
 namespace snookie::sim {
 
@@ -28,15 +29,19 @@ void record_event(Data& d, Phase phase) {
 // the motors run full reverse.
 bool avoid_walls(const model::Model& m, Data& d, double tick) {
   const control::AvoidanceParams& p = m.mission.avoidance;
-  if (d.filtered_voltage.size() != d.sensor_voltage.size()) {
-    d.filtered_voltage = Eigen::VectorXd::Zero(d.sensor_voltage.size());
-    d.last_voltage = d.sensor_voltage;
+  // The detector's input: the voltages, or what the vehicle's own motion does not explain.
+  const bool compensated = p.detector == control::Detector::kCompensated;
+  if (compensated) estimate_self_motion(m, d);
+  const Eigen::VectorXd& u = compensated ? d.self_motion.residual : d.sensor_voltage;
+  if (d.filtered_voltage.size() != u.size()) {
+    d.filtered_voltage = Eigen::VectorXd::Zero(u.size());
+    d.last_voltage = u;
   }
-  for (Eigen::Index i = 0; i < d.sensor_voltage.size(); ++i) {
-    d.filtered_voltage[i] = control::high_pass(d.filtered_voltage[i], d.sensor_voltage[i],
-                                               d.last_voltage[i], tick, p.filter_tau);
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    d.filtered_voltage[i] =
+        control::high_pass(d.filtered_voltage[i], u[i], d.last_voltage[i], tick, p.filter_tau);
   }
-  d.last_voltage = d.sensor_voltage;
+  d.last_voltage = u;
 
   switch (d.phase) {
     case Phase::kCruise: {
@@ -45,10 +50,18 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         return false;
       }
       if (!control::wall_detected(d.filtered_voltage, p)) return false;
-      std::vector<math::Vec3> r;
-      for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
-      const math::Vec3 d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
-      const math::Vec3 mirrored = control::mirror_velocity(d.q_WB * d.v_B, d_est);
+      math::Vec3 d_est;
+      if (p.estimator == control::Estimator::kPattern) {
+        const WallEstimate w = estimate_wall_direction(m, d.self_motion, d.self_motion.residual);
+        d_est = d.self_motion.q_WB * w.direction_B;
+      } else {
+        std::vector<math::Vec3> r;
+        for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
+        d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
+      }
+      // The compensated detector knows its velocity only by its estimate.
+      const math::Vec3 v_W = compensated ? d.self_motion.q_WB * d.self_motion.v_B : d.q_WB * d.v_B;
+      const math::Vec3 mirrored = control::mirror_velocity(v_W, d_est);
       d.pending_bearing = std::atan2(mirrored.y(), mirrored.x());
       record_event(d, Phase::kReverse);
       AvoidanceEvent& e = d.outcome.events.back();
@@ -124,6 +137,10 @@ void autopilot_tick(const model::Model& m, Data& d) {
   // gives surge what is left.
   if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
+  if (m.mission.avoidance.enabled &&
+      m.mission.avoidance.detector == control::Detector::kCompensated) {
+    command_self_motion(m, d);
+  }
 }
 
 }  // namespace

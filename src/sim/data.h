@@ -14,6 +14,7 @@
 #include "flow/flow_model.h"
 #include "math/rotation.h"
 #include "model/model.h"
+#include "sim/self_motion.h"
 #include "snookie/outcome.h"
 
 namespace snookie::physics {
@@ -98,12 +99,14 @@ struct Data {
   ExternalController external_controller;  // when set, replaces the autopilot
   Eigen::VectorXd commands;                // its last motor commands [-1, 1]
   // Wall avoidance (§VI).
-  Eigen::VectorXd filtered_voltage;  // high-pass filtered U [V]
-  Eigen::VectorXd last_voltage;      // U at the previous controller tick [V]
+  Eigen::VectorXd
+      filtered_voltage;          // the detector's high-pass filtered input: U, or U - U_pred [V]
+  Eigen::VectorXd last_voltage;  // that input at the previous controller tick [V]
   Phase phase = Phase::kCruise;
   double armed_from = 0;       // detection allowed from this time [s]
   double pending_bearing = 0;  // bearing of the mirrored velocity [rad]
   Eigen::VectorXd thrust;      // per-thruster force [N], held between ticks
+  SelfMotion self_motion;      // the compensated detector's estimate (sim/self_motion.h)
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();
   math::Vec6 tau_drag = math::Vec6::Zero();

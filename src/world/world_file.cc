@@ -196,6 +196,32 @@ void read_mission(MapReader m, model::Mission& mission) {
       r.fail("criterion",
              "expected both (the paper's: difference and norm) or norm; got '" + criterion + "'");
     }
+    std::string detector = control::detector_name(a.detector);
+    r.read("detector", detector, false);
+    if (detector == "paper") {
+      a.detector = control::Detector::kPaper;
+    } else if (detector == "compensated") {
+      a.detector = control::Detector::kCompensated;
+    } else {
+      r.fail("detector",
+             "expected paper (the voltages themselves) or compensated (less the vehicle's own "
+             "motion); got '" +
+                 detector + "'");
+    }
+    std::string estimator = control::estimator_name(a.estimator);
+    r.read("estimator", estimator, false);
+    if (estimator == "population") {
+      a.estimator = control::Estimator::kPopulation;
+    } else if (estimator == "pattern") {
+      if (a.detector != control::Detector::kCompensated) {
+        r.fail("estimator",
+               "pattern needs `detector: compensated` (it fits the residual of the vehicle's own "
+               "motion)");
+      }
+      a.estimator = control::Estimator::kPattern;
+    } else {
+      r.fail("estimator", "expected population (the paper's) or pattern; got '" + estimator + "'");
+    }
     double diff_mv = 1e3 * a.difference_threshold, norm_mv = 1e3 * a.norm_threshold;
     r.read("difference_threshold_mv", diff_mv, Range::kNonNegative, false);
     r.read("norm_threshold_mv", norm_mv, Range::kNonNegative, false);

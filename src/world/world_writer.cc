@@ -179,6 +179,8 @@ std::string resolved_world_yaml(const model::Model& m) {
     e << YAML::Key << "enabled" << YAML::Value << a.enabled;
     e << YAML::Key << "filter_tau" << YAML::Value << a.filter_tau;
     e << YAML::Key << "criterion" << YAML::Value << control::criterion_name(a.criterion);
+    e << YAML::Key << "detector" << YAML::Value << control::detector_name(a.detector);
+    e << YAML::Key << "estimator" << YAML::Value << control::estimator_name(a.estimator);
     e << YAML::Key << "difference_threshold_mv" << YAML::Value << 1e3 * a.difference_threshold;
     e << YAML::Key << "norm_threshold_mv" << YAML::Value << 1e3 * a.norm_threshold;
     e << YAML::Key << "reverse_speed" << YAML::Value << a.reverse_speed;
