@@ -21,28 +21,32 @@ constexpr double kAlpha = 0.02, kBeta = 1e-4;
 // The observer's sub-step within a tick [s].
 constexpr double kSubstep = 1e-3;
 
-// v_s of each sensor for the nose moving with the estimated velocity through still water: the
-// flow model without obstacles (the nose's dipole), in body axes.
+// v_s of each sensor for the nose moving with the estimated velocity through still water.
 void predict_flow(const model::Model& m, SelfMotion& s) {
-  const model::Vehicle& v = m.vehicle;
-  const flow::Nose nose{math::Vec3::Zero(), s.v_B + s.w_B.cross(v.r_GN), v.params.radius};
-  const auto n = static_cast<Eigen::Index>(v.sensors.size());
-  s.speed.resize(n);
   static const std::vector<flow::TangentPlane> kNoPlanes;
+  body_sensor_speeds(m, s.v_B + s.w_B.cross(m.vehicle.r_GN), kNoPlanes, s.speed);
+}
+
+}  // namespace
+
+void body_sensor_speeds(const model::Model& m, const math::Vec3& nose_velocity_B,
+                        const std::vector<flow::TangentPlane>& planes, Eigen::VectorXd& speed) {
+  const model::Vehicle& v = m.vehicle;
+  const flow::Nose nose{math::Vec3::Zero(), nose_velocity_B, v.params.radius};
+  const auto n = static_cast<Eigen::Index>(v.sensors.size());
+  speed.resize(n);
   for (Eigen::Index start = 0; start < n; start += flow::kBatch) {
     const Eigen::Index count = std::min<Eigen::Index>(flow::kBatch, n - start);
     const model::Vehicle::SensorBatch& batch =
         v.sensor_batches[static_cast<size_t>(start / flow::kBatch)];
     flow::PointBatch flow;
-    m.sensors.flow->velocities(nose, kNoPlanes, batch.position_N, flow);
+    m.sensors.flow->velocities(nose, planes, batch.position_N, flow);
     for (Eigen::Index i = 0; i < count; ++i) {  // eq (7)
-      s.speed[start + i] =
+      speed[start + i] =
           (flow.row(i).transpose() - nose.velocity).dot(batch.direction.row(i).transpose());
     }
   }
 }
-
-}  // namespace
 
 void estimate_self_motion(const model::Model& m, Data& d) {
   SelfMotion& s = d.self_motion;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "math/rotation.h"
 #include "model/model.h"
@@ -28,6 +29,11 @@ struct SelfMotion {
   Eigen::VectorXd voltage;                  // U_pred [V]
   Eigen::VectorXd residual;                 // U - U_pred [V]
 };
+
+// v_s (eq 7) of every sensor for the nose moving with nose_velocity_B [m/s] beside `planes`,
+// all in body axes with the nose's centre at the origin: the vehicle's own flow model.
+void body_sensor_speeds(const model::Model& m, const math::Vec3& nose_velocity_B,
+                        const std::vector<flow::TangentPlane>& planes, Eigen::VectorXd& speed);
 
 // At a controller tick (after the IMU is read): the observer carries the last estimate to now
 // through the vehicle's dynamics (hydro::rk4_step with the commanded thrust), then takes the

@@ -24,21 +24,8 @@ math::Vec3 direction(double alpha, double beta) {
 // `planes`, body axes.
 void flow_speeds(const model::Model& m, const math::Vec3& velocity,
                  const std::vector<flow::TangentPlane>& planes, Eigen::VectorXd& out) {
-  const model::Vehicle& v = m.vehicle;
-  const flow::Nose nose{math::Vec3::Zero(), velocity, v.params.radius};
-  const auto n = static_cast<Eigen::Index>(v.sensors.size());
-  out.resize(n);
-  for (Eigen::Index start = 0; start < n; start += flow::kBatch) {
-    const Eigen::Index count = std::min<Eigen::Index>(flow::kBatch, n - start);
-    const model::Vehicle::SensorBatch& batch =
-        v.sensor_batches[static_cast<size_t>(start / flow::kBatch)];
-    flow::PointBatch f;
-    m.sensors.flow->velocities(nose, planes, batch.position_N, f);
-    for (Eigen::Index i = 0; i < count; ++i) {
-      out[start + i] =
-          std::abs((f.row(i).transpose() - velocity).dot(batch.direction.row(i).transpose()));
-    }
-  }
+  body_sensor_speeds(m, velocity, planes, out);
+  out = out.cwiseAbs();
 }
 
 // The Nelder-Mead simplex method (reflection 1, expansion 2, contraction and shrink 1/2) from
