@@ -40,6 +40,11 @@ void fill_outcome(RunRow& row, const Outcome& o, double simulated_s) {
     row.contact_z = o.first_contact->point[2];
   }
   for (const AvoidanceEvent& e : o.events) {
+    if (e.phase != Phase::kReverse) continue;  // a reverse is a detection
+    ++row.detections;
+    if (!std::isfinite(e.obstacle_distance)) ++row.false_detections;  // nothing in range
+  }
+  for (const AvoidanceEvent& e : o.events) {
     if (e.phase != Phase::kReverse) continue;  // the first reverse is the detection
     row.detection_time = e.time;
     const double norm = std::hypot(e.true_direction[0], e.true_direction[1], e.true_direction[2]);

@@ -38,6 +38,8 @@ struct Group {
   std::map<std::string, long> outcomes;
   long success = 0;
   std::vector<double> clearance, detection;
+  long false_detections = 0;
+  double simulated_s = 0;
 };
 
 void add(Group& g, const RunRow& r) {
@@ -46,6 +48,8 @@ void add(Group& g, const RunRow& r) {
   g.success += succeeded(r) ? 1 : 0;
   if (r.min_clearance) g.clearance.push_back(*r.min_clearance);
   if (r.detection_distance) g.detection.push_back(*r.detection_distance);
+  g.false_detections += r.false_detections;
+  g.simulated_s += r.simulated_s;
 }
 
 json entry(const Group& g) {
@@ -57,6 +61,10 @@ json entry(const Group& g) {
   j["collision_rate"] = rate(collision, g.runs);
   if (!g.clearance.empty()) j["min_clearance_m"] = quantiles(g.clearance);
   if (!g.detection.empty()) j["detection_distance_m"] = quantiles(g.detection);
+  j["false_detections"] = g.false_detections;
+  // Per minute of simulated time, over all the group's runs.
+  j["false_detections_per_minute"] =
+      g.simulated_s > 0 ? 60.0 * static_cast<double>(g.false_detections) / g.simulated_s : 0.0;
   return j;
 }
 

@@ -24,15 +24,17 @@ CREATE TABLE runs (point INTEGER NOT NULL, run INTEGER NOT NULL, seed TEXT NOT N
                    angle_error_deg REAL, min_clearance REAL, path_length REAL NOT NULL,
                    simulated_s REAL NOT NULL, wall_s REAL NOT NULL, detection_distance REAL,
                    goal_time REAL, contact_x REAL, contact_y REAL, contact_z REAL,
+                   detections INTEGER NOT NULL, false_detections INTEGER NOT NULL,
                    PRIMARY KEY (point, run));
 )";
 
-constexpr int kRunColumns = 20;  // before the columns of the drawn values
+constexpr int kRunColumns = 22;  // before the columns of the drawn values
 // The run's own columns, in the order of the table and of RunRow.
 constexpr const char* kRunColumnNames =
     "point, run, seed, drawn, grid, outcome, error, contact_time, contact_obstacle, "
     "detection_time, angle_error_deg, min_clearance, path_length, simulated_s, wall_s, "
-    "detection_distance, goal_time, contact_x, contact_y, contact_z";
+    "detection_distance, goal_time, contact_x, contact_y, contact_z, detections, "
+    "false_detections";
 
 // An SQL identifier: the key path in double quotes.
 std::string quoted(const std::string& name) {
@@ -239,6 +241,8 @@ void ResultsStore::write(const RunRow& r) {
   bind(s, 18, r.contact_x);
   bind(s, 19, r.contact_y);
   bind(s, 20, r.contact_z);
+  sqlite3_bind_int64(s, 21, r.detections);
+  sqlite3_bind_int64(s, 22, r.false_detections);
   // A column per drawn value: a number as REAL, any other YAML as its text.
   const nlohmann::json drawn = nlohmann::json::parse(r.drawn.empty() ? "{}" : r.drawn);
   for (size_t i = 0; i < impl_->keys.size(); ++i) {
@@ -285,6 +289,8 @@ std::vector<RunRow> ResultsStore::rows() const {
     r.contact_x = real(s, 17);
     r.contact_y = real(s, 18);
     r.contact_z = real(s, 19);
+    r.detections = static_cast<long>(sqlite3_column_int64(s, 20));
+    r.false_detections = static_cast<long>(sqlite3_column_int64(s, 21));
     out.push_back(std::move(r));
   }
   sqlite3_finalize(s);

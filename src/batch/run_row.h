@@ -24,6 +24,8 @@ struct RunRow {
   double wall_s = 0;                         // wall-clock time of the run [s]
   std::optional<double> detection_distance;  // nose centre to the nearest surface then [m]
   std::optional<double> goal_time;           // when the goal was reached [s]
+  long detections = 0;                       // wall detections (reverse manoeuvres) in the run
+  long false_detections = 0;                 // of them, with no obstacle in the sensors' range
 };
 
 }  // namespace snookie::batch

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -47,7 +48,8 @@ std::string key_of(const RunRow& r) {
          r.contact_obstacle + " " + opt(r.detection_time) + " " + opt(r.angle_error_deg) + " " +
          opt(r.min_clearance) + " " + std::to_string(r.path_length) + " " +
          std::to_string(r.simulated_s) + " " + opt(r.detection_distance) + " " + opt(r.goal_time) +
-         " " + opt(r.contact_x) + " " + opt(r.contact_y) + " " + opt(r.contact_z);
+         " " + opt(r.contact_x) + " " + opt(r.contact_y) + " " + opt(r.contact_z) + " " +
+         std::to_string(r.detections) + " " + std::to_string(r.false_detections);
 }
 
 std::vector<std::string> run_all(const world::FieldSpec& spec, int jobs) {
@@ -61,6 +63,25 @@ std::vector<std::string> run_all(const world::FieldSpec& spec, int jobs) {
   std::vector<std::string> keys;
   for (const RunRow& r : rows) keys.push_back(key_of(r));
   return keys;
+}
+
+// Every reverse manoeuvre is a detection; one without an obstacle in the sensors' range is false.
+TEST(BatchRun, DetectionsAreCountedAndThoseWithNothingInRangeAreFalse) {
+  Outcome o;
+  for (const double distance : {0.3, std::numeric_limits<double>::infinity(), 0.2}) {
+    AvoidanceEvent e;
+    e.phase = Phase::kReverse;
+    e.obstacle_distance = distance;
+    o.events.push_back(e);
+    e.phase = Phase::kTurn;
+    o.events.push_back(e);
+  }
+  RunRow r;
+  fill_outcome(r, o, 60);
+  EXPECT_EQ(r.detections, 3);
+  EXPECT_EQ(r.false_detections, 1);
+  ASSERT_TRUE(r.detection_distance.has_value());
+  EXPECT_DOUBLE_EQ(*r.detection_distance, 0.3);  // the first detection's
 }
 
 TEST(BatchRun, OneJobAndTwoGiveTheSameRows) {

@@ -46,6 +46,18 @@ TEST(Report, PerPointCountsOutcomesAndTakesReachedAsSuccess) {
   EXPECT_FALSE(out[1].contains("min_clearance_m"));
 }
 
+// False detections per minute: all of a group's false detections over all its simulated time.
+TEST(Report, FalseDetectionsPerMinuteAreOverTheGroupsSimulatedTime) {
+  std::vector<RunRow> rows = {row(0, 0, "ok", "{}"), row(0, 1, "ok", "{}")};
+  rows[0].simulated_s = 120;
+  rows[0].false_detections = 3;
+  rows[1].simulated_s = 60;
+  rows[1].false_detections = 0;
+  const auto out = report(rows, {});
+  EXPECT_EQ(out[0]["false_detections"], 3);
+  EXPECT_DOUBLE_EQ(out[0]["false_detections_per_minute"].get<double>(), 1.0);  // 3 in 3 min
+}
+
 TEST(Report, ByGroupsOnDrawnValuesAndBinsNumbersWithManyValues) {
   std::vector<RunRow> rows;
   // Speeds 0.0, 0.1, ..., 1.1 (12 values) by criterion; the runs at speed >= 0.6 collide.

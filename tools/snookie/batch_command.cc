@@ -314,8 +314,8 @@ int batch_report_command(const BatchOptions& o) {
       std::cout << out.dump(2) << "\n";
       return 0;
     }
-    std::printf("%-48s %6s %22s %22s\n", o.by.empty() ? "point: grid" : "group", "runs",
-                "success (Wilson 95%)", "collision (Wilson 95%)");
+    std::printf("%-48s %6s %22s %22s %9s\n", o.by.empty() ? "point: grid" : "group", "runs",
+                "success (Wilson 95%)", "collision (Wilson 95%)", "false/min");
     // A group as key=value, or key in [from, to) for a bin.
     auto group_text = [](const nlohmann::ordered_json& g) {
       std::string text;
@@ -335,8 +335,9 @@ int batch_report_command(const BatchOptions& o) {
       const std::string label = j.contains("group") ? group_text(j["group"])
                                                     : std::to_string(j["point"].get<long>()) +
                                                           ": " + group_text(j["grid"]);
-      std::printf("%-48s %6ld %22s %22s\n", label.c_str(), j["runs"].get<long>(),
-                  rate_text(j["success_rate"]).c_str(), rate_text(j["collision_rate"]).c_str());
+      std::printf("%-48s %6ld %22s %22s %9.3f\n", label.c_str(), j["runs"].get<long>(),
+                  rate_text(j["success_rate"]).c_str(), rate_text(j["collision_rate"]).c_str(),
+                  j["false_detections_per_minute"].get<double>());
     }
     return 0;
   } catch (const Error& e) {
