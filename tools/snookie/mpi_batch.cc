@@ -59,7 +59,9 @@ nlohmann::json to_json(const batch::RunRow& r) {
           {"wall_s", r.wall_s},
           {"detection_distance", optional(r.detection_distance)},
           {"goal_time", optional(r.goal_time)},
-          {"contact_point", {optional(r.contact_x), optional(r.contact_y), optional(r.contact_z)}}};
+          {"contact_point", {optional(r.contact_x), optional(r.contact_y), optional(r.contact_z)}},
+          {"detections", r.detections},
+          {"false_detections", r.false_detections}};
 }
 
 batch::RunRow from_json(const nlohmann::json& j) {
@@ -84,6 +86,8 @@ batch::RunRow from_json(const nlohmann::json& j) {
   r.contact_x = optional(j.at("contact_point").at(0));
   r.contact_y = optional(j.at("contact_point").at(1));
   r.contact_z = optional(j.at("contact_point").at(2));
+  r.detections = j.at("detections").get<long>();
+  r.false_detections = j.at("false_detections").get<long>();
   return r;
 }
 
