@@ -48,16 +48,17 @@ double steady_sensitivity(const Thermistor& p, double speed, double T_inf);
 // step (as a speed held over the step would). With speed0 == speed1 the speed is constant.
 inline constexpr double kPaperSubstep = 1e-5;  // §III: Euler steps of 0.01 ms [s]
 
-// §III exactly: explicit Euler with sub-steps of 0.01 ms (the last one shortened so that they
-// add up to dt), each with the conductance at its start.
+// §III exactly: explicit Euler with n = round(dt / 0.01 ms) equal sub-steps of dt/n (0.01 ms
+// when dt is a multiple of it), each with the conductance at its start.
 double step_paper(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
                   double dt);
 
 // The same Euler scheme in closed form: over each half of dt the ODE is linearised at its start,
-// f(T) ≈ f0 + J (T - T_start), with the conductance at the half's middle, and the N Euler
-// sub-steps of length h on that linear ODE sum to T_start + f0 ((1 + J h)^N - 1) / J. Two
-// evaluations per physics step instead of 100; agrees with step_paper to about 2 µV in the
-// hardest step response (0 -> 0.1 m/s).
+// f(T) ≈ f0 + J (T - T_start) with the conductance at the half's first sub-step, plus the
+// forcing q per sub-step by which the conductance's rise lowers f; the N Euler sub-steps of
+// length h on that linear ODE sum to T_start + h (f0 S1 + q S2), S1 = ((1 + J h)^N - 1)/(J h),
+// S2 = (S1 - N)/(J h). Two evaluations per physics step instead of 100; agrees with step_paper
+// to about 2 µV in the hardest step response (0 -> 0.1 m/s).
 double step_fast(const Thermistor& p, double T, double speed0, double speed1, double T_inf,
                  double dt);
 

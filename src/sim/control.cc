@@ -59,7 +59,8 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
         d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
       }
-      // The compensated detector knows its velocity only by its estimate.
+      // The compensated detector mirrors its estimated velocity. (The autopilot's speed loop and
+      // the end of the reverse still read the true surge speed, as they do for the paper's.)
       const math::Vec3 v_W = compensated ? d.self_motion.q_WB * d.self_motion.v_B : d.q_WB * d.v_B;
       const math::Vec3 mirrored = control::mirror_velocity(v_W, d_est);
       d.pending_bearing = std::atan2(mirrored.y(), mirrored.x());

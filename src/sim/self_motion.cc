@@ -99,6 +99,8 @@ void estimate_self_motion(const model::Model& m, Data& d) {
     s.p_WB = x.p_WB + math::Vec3(0, 0, kAlpha * innovation);
     s.q_WB = q_imu;
     s.w_B = w_imu;
+    // The next tick's thermistors start from the flow of the corrected estimate.
+    predict_flow(m, s);
   }
   s.t = d.t;
   s.voltage = s.resistance.array() * bank.current;  // eq (5)

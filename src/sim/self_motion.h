@@ -1,7 +1,7 @@
 // Self-motion compensation (docs/control.md): the vehicle's own estimate of its motion, and the
 // lateral-line voltages that motion alone would give in free water, so that a detector can look
-// at what is left. Everything here is what the vehicle can know: the commanded thrust, its own
-// dynamics model, the IMU at the controller's ticks and its launch velocity; no true state.
+// at what is left. The estimate uses only what the vehicle can know: the commanded thrust, its
+// own dynamics model, the IMU at the controller's ticks and its launch velocity; no true state.
 #pragma once
 
 #include <Eigen/Dense>

@@ -29,8 +29,8 @@ void flow_speeds(const model::Model& m, const math::Vec3& velocity,
 }
 
 // The Nelder-Mead simplex method (reflection 1, expansion 2, contraction and shrink 1/2) from
-// x0 with initial edges `scale`, until the simplex's values agree to 1e-12 of the best or 3 000
-// evaluations; returns the best value and point.
+// x0 with initial edges `scale`, until the simplex's values agree to 1e-12 of the best, its size
+// falls below 1e-9, or 3 000 evaluations; returns the best value and point.
 template <typename F>
 std::pair<double, Eigen::Vector3d> nelder_mead(F&& f, const Eigen::Vector3d& x0,
                                                const Eigen::Vector3d& scale) {
@@ -46,7 +46,11 @@ std::pair<double, Eigen::Vector3d> nelder_mead(F&& f, const Eigen::Vector3d& x0,
     std::array<size_t, 4> order{0, 1, 2, 3};
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
     const size_t best = order[0], worst = order[3], second = order[2];
-    if (v[worst] - v[best] <= 1e-12 * v[best] + 1e-300) break;
+    // Converged when the values agree or the simplex has shrunk to nothing (an exact fit's
+    // values never agree relatively, its best being 0).
+    double size = 0;
+    for (size_t i = 0; i < 4; ++i) size = std::max(size, (x[i] - x[best]).cwiseAbs().maxCoeff());
+    if (v[worst] - v[best] <= 1e-12 * v[best] || size < 1e-9) break;
     const Eigen::Vector3d centre = (x[order[0]] + x[order[1]] + x[order[2]]) / 3;
     const Eigen::Vector3d reflected = centre + (centre - x[worst]);
     const double fr = f(reflected);
@@ -105,9 +109,13 @@ WallEstimate estimate_wall_direction(const model::Model& m, const SelfMotion& s,
   // Least squares on the changes themselves, not only their shape: the magnitude tells a near
   // plane at a small angle from a far one at a larger angle, which the shape alone confuses.
   Eigen::VectorXd speed;
-  auto error = [&](const Eigen::Vector3d& x) {  // x = (α, β, ln gap)
+  // x = (α, β, ln gap); the gap is held within [1 mm, 5 m], where the flow model is finite.
+  auto gap_of = [](double ln_gap) {
+    return std::exp(std::clamp(ln_gap, std::log(1e-3), std::log(5.0)));
+  };
+  auto error = [&](const Eigen::Vector3d& x) {
     const math::Vec3 d = direction(x[0], x[1]);
-    const std::vector<flow::TangentPlane> plane{{0, (v.params.radius + std::exp(x[2])) * d, -d}};
+    const std::vector<flow::TangentPlane> plane{{0, (v.params.radius + gap_of(x[2])) * d, -d}};
     flow_speeds(m, velocity, plane, speed);
     return (speed - free_speed - measured).squaredNorm();
   };
@@ -143,11 +151,11 @@ WallEstimate estimate_wall_direction(const model::Model& m, const SelfMotion& s,
     if (e < best_error) best_error = e, best_x = x;
   }
   const math::Vec3 d = direction(best_x[0], best_x[1]);
-  const std::vector<flow::TangentPlane> plane{{0, (v.params.radius + std::exp(best_x[2])) * d, -d}};
+  const std::vector<flow::TangentPlane> plane{{0, (v.params.radius + gap_of(best_x[2])) * d, -d}};
   flow_speeds(m, velocity, plane, speed);
   const Eigen::VectorXd change = speed - free_speed;
   const double norm = change.norm();
-  best = {d, std::exp(best_x[2]), norm > 0 ? change.dot(measured) / (norm * measured_norm) : 0};
+  best = {d, gap_of(best_x[2]), norm > 0 ? change.dot(measured) / (norm * measured_norm) : 0};
   return best;
 }
 

@@ -14,14 +14,15 @@ namespace snookie::sim {
 struct WallEstimate {
   math::Vec3 direction_B = math::Vec3::UnitX();  // unit, from the nose towards the obstacle
   double gap = 0;    // the plane's distance from the nose surface that fitted best [m]
-  double score = 0;  // cosine similarity of the fitted and measured patterns [-1, 1]
+  double score = 0;  // cosine of the fitted and measured patterns [-1, 1]
 };
 
 // From the residual U - U_pred [V] and the self-motion estimate it was formed with: the measured
 // change of each sensor's flow speed is the residual over its steady sensitivity dU/d|v| at the
-// predicted free-water speed; candidate planes (directions over the forward hemisphere and a
-// little beyond, gaps of 5 to 40 cm) give predicted changes through Model::sensors.flow, and the
-// best cosine similarity wins, refined to a degree.
+// predicted free-water speed; a plane at polar angle α, azimuth β and gap g gives predicted
+// changes through Model::sensors.flow, and the plane whose changes are nearest in least squares
+// wins (a grid of directions up to 100° from the axis and gaps of 2 to 64 cm, then Nelder-Mead
+// from the 24 best grid directions). `score` is the cosine of the fitted and measured patterns.
 WallEstimate estimate_wall_direction(const model::Model& m, const SelfMotion& s,
                                      const Eigen::VectorXd& residual);
 

@@ -70,8 +70,8 @@ TEST(ThermistorBank, MatchesTheScalarKernelsForEveryBankSize) {
 
 // Step lengths other than 1 ms change the number N of Euler sub-steps per piece (1, 3, 2, 3,
 // 20, 100, and 25 for an odd count done in one piece) and with it the Euler sum's polynomial,
-// which has N terms up to N = 13. At 10 ms (N = 500, |N J h| ≈ 0.2) the sum leaves its range
-// and the scalar code runs.
+// which has N terms up to N = 13. At 10 ms N = 500 and |N J h| ≈ 0.2-0.25, within the
+// polynomial's range of 0.3.
 TEST(ThermistorBank, MatchesTheScalarKernelsForOtherStepLengths) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> speed(-0.3, 0.3);

@@ -77,6 +77,8 @@ TEST(SelfMotion, CompensatedDetectorStaysQuietInOpenWater) {
   EXPECT_TRUE(dc.outcome.events.empty()) << "first at " << dc.outcome.events.front().time;
   EXPECT_EQ(dc.outcome.result, Result::kOk);
   EXPECT_GT(o.sideslip, 0.02);  // the turns do leave a sideslip
+  // The vehicle's model is the simulator's and the IMU exact: rounding is all that is left.
+  EXPECT_LT(o.velocity_error, 1e-12);
   std::printf(
       "open water, 120 s: paper %zu events (first at %.2f s); compensated: observer error "
       "%.3g m/s, residual %.3g mV, sideslip up to %.3g m/s\n",
@@ -84,6 +86,21 @@ TEST(SelfMotion, CompensatedDetectorStaysQuietInOpenWater) {
       o.velocity_error, 1e3 * o.residual, o.sideslip);
   RecordProperty("observer_error_m_s", std::to_string(o.velocity_error));
   RecordProperty("residual_mV", std::to_string(1e3 * o.residual));
+}
+
+// The depth gauge's noise reaches the velocity only through the alpha-beta filter's slow
+// correction: with σ = 1 mm per reading the estimate stays within a millimetre per second over
+// the two minutes of turns and a dive (a correction of the wrong sign, or in the wrong frame,
+// feeds the noise back and diverges).
+TEST(SelfMotion, DepthNoiseReachesTheVelocityEstimateOnlyFaintly) {
+  const model::Model m = open_water("compensated", "{depth: {stddev: 0.001}, seed: 5}");
+  Data d = make_data(m);
+  const Observed o = run_observed(m, d);
+  EXPECT_LT(o.velocity_error, 1e-3);
+  EXPECT_GT(o.velocity_error, 0);  // the noise did reach it
+  std::printf("depth noise 1 mm: observer error %.3g m/s, residual %.3g mV, %zu events\n",
+              o.velocity_error, 1e3 * o.residual, d.outcome.events.size());
+  RecordProperty("observer_error_m_s", std::to_string(o.velocity_error));
 }
 
 // Every Fig. 9 world for two minutes: with the compensated detector no collision and no false

@@ -70,7 +70,9 @@ TEST(WallDirection, PatternFitIsWithinTenDegreesForIncidencesUpTo80) {
 
 // The fit inverts the flow model: a residual made from the change a plane makes to the sensors'
 // flow speeds (times their steady sensitivity) gives back the plane's direction and distance,
-// for planes ahead and to either side, near and far.
+// for planes ahead, to either side, tilted, near and far, on and off the fit's grid. (This checks
+// the solver; that the model's residual is what the thermistors give is the closed-loop test
+// above.)
 TEST(WallDirection, RecoversAPlaneFromTheFlowChangeItMakes) {
   const model::Model m = wall_world(0, "detector: compensated, estimator: pattern");
   const model::Vehicle& v = m.vehicle;
@@ -92,8 +94,12 @@ TEST(WallDirection, RecoversAPlaneFromTheFlowChangeItMakes) {
   for (const double alpha_deg : {0.0, 20.0, 40.0, 60.0}) {
     for (const double side : {-1.0, 1.0}) {
       for (const double gap : {0.1, 0.3}) {
-        const double a = alpha_deg * kPi / 180;
-        const math::Vec3 d(std::cos(a), side * std::sin(a), 0);
+        // Off the fit's grid too: 7° more in polar angle and an azimuth of 35° from the side,
+        // so that the plane also leans up or down.
+        const double a = (alpha_deg + (gap < 0.2 ? 0 : 7)) * kPi / 180;
+        const double b = gap < 0.2 ? 0 : 35 * kPi / 180;
+        const math::Vec3 d(std::cos(a), side * std::sin(a) * std::cos(b),
+                           std::sin(a) * std::sin(b));
         const Eigen::VectorXd change = speeds({{0, (v.params.radius + gap) * d, -d}}) - free_speed;
         Eigen::VectorXd residual(8);
         for (int i = 0; i < 8; ++i) {
