@@ -1,9 +1,22 @@
 #include "model/model.h"
 
+#include <cmath>
+#include <numbers>
+
 namespace snookie::model {
 
 void finalize(Model& model, const VehicleParams& params) {
   model.vehicle = build_vehicle(params, model.water.density);
+  if (params.skin_friction) {
+    // Blasius: a laminar boundary layer over the hull's length L on its wetted area S (the
+    // capsule's), C_f = 1.328/√Re_L with Re_L = |V| L/ν, so ½ρ S C_f V² = 0.664 ρ S √(ν/L)
+    // |V|^(3/2).
+    const double a = params.radius, length = params.length;
+    const double wetted =
+        2 * std::numbers::pi * a * (length - 2 * a) + 4 * std::numbers::pi * a * a;
+    model.vehicle.drag.skin_friction =
+        0.664 * model.water.density * wetted * std::sqrt(model.water.kinematic_viscosity / length);
+  }
   model.thrust_limits.resize(static_cast<Eigen::Index>(params.thrusters.size()));
   for (size_t i = 0; i < params.thrusters.size(); ++i) {
     model.thrust_limits[static_cast<Eigen::Index>(i)] = params.thrusters[i].max_force;

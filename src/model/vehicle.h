@@ -44,6 +44,9 @@ struct VehicleParams {
   math::Vec3 cg_offset = math::Vec3::Zero();  // centre of gravity minus centre of buoyancy [m]
   double c_forward = 0.3;                     // c_fd [-]
   double c_side = 0.3;                        // c_sd [-]
+  // Laminar skin friction on the wetted area (docs/physics.md, "Skin friction"); not in the
+  // paper's model, so off by default.
+  bool skin_friction = false;
   std::vector<Thruster> thrusters;
   std::vector<SensorSpec> sensors;
   control::AutopilotGains autopilot;  // §V-D PD gains

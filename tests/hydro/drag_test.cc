@@ -107,5 +107,19 @@ TEST(Drag, SideDragMagnitudeIsIsotropicAroundTheAxis) {
   }
 }
 
+// Skin friction adds -k |V|^(1/2) V along the velocity, whatever its direction, to the form drag.
+TEST(Drag, SkinFrictionAddsAlongTheVelocity) {
+  DragParams p = snookie_drag();
+  const math::Vec3 v(0.3, -0.1, 0.05);
+  const math::Vec3 form = drag_force(v, kRho, p);
+  p.skin_friction = 0.45;
+  const math::Vec3 f = drag_force(v, kRho, p);
+  const math::Vec3 expected = form - 0.45 * std::pow(v.squaredNorm(), 0.25) * v;
+  EXPECT_NEAR((f - expected).norm(), 0, kRel * expected.norm());
+  // The paper's model is unchanged: k = 0 adds nothing, bit for bit.
+  p.skin_friction = 0;
+  EXPECT_EQ(drag_force(v, kRho, p), form);
+}
+
 }  // namespace
 }  // namespace snookie::hydro

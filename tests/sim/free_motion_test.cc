@@ -651,5 +651,38 @@ TEST(FreeMotion, CoastsToAStopAsTheClosedFormAtTenMillisecondSteps) {
   RecordProperty("max_distance_error_m", str(distance_error));
 }
 
+// Laminar skin friction alone (form drag off, `skin_friction: true`): μ11 u̇ = -k u^(3/2) with
+// k = 0.664 ρ S √(ν/L), S the capsule's wetted area, has u = u0/(1 + t/τ)², τ = 2μ11/(k √u0),
+// and x = (2μ11 √u0/k)(1 - 1/(1 + t/τ)); at dt = 10 ms as the closed form.
+TEST(FreeMotion, CoastsUnderSkinFrictionAsTheClosedForm) {
+  const double u0 = 0.3;
+  const model::Model m = load(R"(
+vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {c_forward: 0, c_side: 0, skin_friction: true}}}
+start: {position: [0, 0, -5], velocity: [)" +
+                              str(u0) + R"(, 0, 0]}
+simulation: {dt: 0.01, duration: 60}
+)");
+  const double a = 0.125, length = 0.74;
+  const double wetted = 2 * kPi * a * (length - 2 * a) + 4 * kPi * a * a;  // 0.581 m²
+  const double k =
+      0.664 * m.water.density * wetted * std::sqrt(m.water.kinematic_viscosity / length);
+  EXPECT_NEAR(m.vehicle.drag.skin_friction, k, 1e-12 * k);
+  const double mu11 = m.vehicle.mu(0, 0), tau = 2 * mu11 / (k * std::sqrt(u0));
+  Data d = make_data(m);
+  double speed_error = 0, distance_error = 0;
+  while (d.step_count < 6000) {
+    step(m, d);
+    const double f = 1 + d.t / tau;
+    speed_error = std::max(speed_error, std::abs(d.v_B.x() - u0 / (f * f)));
+    distance_error =
+        std::max(distance_error, std::abs(d.p_WB.x() - 2 * mu11 * std::sqrt(u0) / k * (1 - 1 / f)));
+  }
+  EXPECT_LT(d.v_B.x(), 0.8 * u0);  // the friction is weak (τ ≈ 290 s) but does slow the hull
+  EXPECT_LT(speed_error, 1e-10);
+  EXPECT_LT(distance_error, 1e-9);
+  RecordProperty("k", str(k));
+  RecordProperty("max_speed_error_m_s", str(speed_error));
+}
+
 }  // namespace
 }  // namespace snookie::sim
