@@ -86,6 +86,17 @@ ThermistorBank ThermistorBank::from(const std::vector<Thermistor>& params) {
   return b;
 }
 
+void steady_state(const ThermistorBank& b, const Eigen::VectorXd& speed, double T_inf,
+                  Eigen::VectorXd& T, Eigen::VectorXd& R) {
+  T.resize(speed.size());
+  R.resize(speed.size());
+  for (Eigen::Index i = 0; i < speed.size(); ++i) {
+    const Thermistor& p = b.params[static_cast<size_t>(i)];
+    T[i] = steady_temperature(p, std::abs(speed[i]), T_inf);
+    R[i] = resistance(p, T[i]);
+  }
+}
+
 void resistances(const ThermistorBank& b, const Eigen::VectorXd& T, Eigen::VectorXd& R) {
   R.resize(T.size());
   R.array() = b.r_ref * (-b.beta / T.array()).exp();  // eq (4)

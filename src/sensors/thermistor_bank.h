@@ -25,6 +25,11 @@ struct ThermistorBank {
   Eigen::Index size() const { return A.size(); }
 };
 
+// Every sensor at its steady state for its speed [m/s]: T [K] where dT/dt = 0, R = R(T) [Ω]
+// (the scalar steady_temperature and resistance, sensor by sensor: a run's start).
+void steady_state(const ThermistorBank& bank, const Eigen::VectorXd& speed, double T_inf,
+                  Eigen::VectorXd& T, Eigen::VectorXd& R);
+
 // eq (4) for every sensor [Ω].
 void resistances(const ThermistorBank& bank, const Eigen::VectorXd& T, Eigen::VectorXd& R);
 

@@ -138,10 +138,6 @@ void autopilot_tick(const model::Model& m, Data& d) {
   // gives surge what is left.
   if (full_reverse) d.desired_wrench[0] = -m.thrust_limits.sum();
   control::mix(m.mixer, d.desired_wrench, d.thrust);
-  if (m.mission.avoidance.enabled &&
-      m.mission.avoidance.detector == control::Detector::kCompensated) {
-    command_self_motion(m, d);
-  }
 }
 
 }  // namespace

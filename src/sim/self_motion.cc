@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "hydro/hull_motion.h"
-#include "sensors/thermistor.h"
 #include "sensors/thermistor_bank.h"
 #include "sim/data.h"
 
@@ -63,14 +62,7 @@ void estimate_self_motion(const model::Model& m, Data& d) {
     s.q_WB = q_imu;
     s.w_B = w_imu;
     predict_flow(m, s);
-    const auto n = s.speed.size();
-    s.temperature.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      s.temperature[i] =
-          sensors::steady_temperature(m.vehicle.sensors[static_cast<size_t>(i)].thermistor,
-                                      std::abs(s.speed[i]), m.water.temperature);
-    }
-    sensors::resistances(bank, s.temperature, s.resistance);
+    sensors::steady_state(bank, s.speed, m.water.temperature, s.temperature, s.resistance);
   } else if (d.t > s.t) {
     // The tick in sub-steps of at most kSubstep: the predicted flow changes fast where a
     // sensor's flow passes through zero in a turn (eq (1)'s |v|ⁿ is steepest there), and the
@@ -83,8 +75,8 @@ void estimate_self_motion(const model::Model& m, Data& d) {
     x.q_WB = s.q_WB;
     x.nu << s.v_B, s.w_B;
     for (long k = 0; k < n; ++k) {
-      const math::Vec6 nu_dot = hydro::hull_acceleration(plant, x.q_WB, x.nu, s.tau_thrust);
-      x = hydro::rk4_step(plant, x, s.tau_thrust, nu_dot, h / static_cast<double>(n));
+      const math::Vec6 nu_dot = hydro::hull_acceleration(plant, x.q_WB, x.nu, d.tau_thrust);
+      x = hydro::rk4_step(plant, x, d.tau_thrust, nu_dot, h / static_cast<double>(n));
       s.v_B = x.nu.head<3>();
       s.w_B = x.nu.tail<3>();
       s.speed_before = s.speed;
@@ -105,10 +97,6 @@ void estimate_self_motion(const model::Model& m, Data& d) {
   s.t = d.t;
   s.voltage = s.resistance.array() * bank.current;  // eq (5)
   s.residual = d.sensor_voltage - s.voltage;
-}
-
-void command_self_motion(const model::Model& m, Data& d) {
-  d.self_motion.tau_thrust = m.vehicle.thruster_matrix * d.thrust;
 }
 
 }  // namespace snookie::sim

@@ -22,7 +22,6 @@ struct SelfMotion {
   math::Vec3 p_WB = math::Vec3::Zero();
   math::Quat q_WB = math::Quat::Identity();
   math::Vec3 v_B = math::Vec3::Zero(), w_B = math::Vec3::Zero();
-  math::Vec6 tau_thrust = math::Vec6::Zero();  // commanded since, body axes [N, N m]
   // The lateral line predicted for that motion in free water (the nose's dipole alone).
   Eigen::VectorXd speed, speed_before;      // v_s [m/s]
   Eigen::VectorXd temperature, resistance;  // [K], [Ω]
@@ -35,14 +34,11 @@ struct SelfMotion {
 void body_sensor_speeds(const model::Model& m, const math::Vec3& nose_velocity_B,
                         const std::vector<flow::TangentPlane>& planes, Eigen::VectorXd& speed);
 
-// At a controller tick (after the IMU is read): the observer carries the last estimate to now
-// through the vehicle's dynamics (hydro::rk4_step with the commanded thrust), then takes the
+// At a controller tick (after the IMU is read, before this tick's thrust is chosen): the observer
+// carries the last estimate to now through the vehicle's dynamics (hydro::rk4_step with the
+// thrust commanded at the last tick, Data::tau_thrust of the step before), then takes the
 // IMU's attitude and rates and corrects the vertical velocity by the depth's change; the
 // predicted thermistors are carried over the same interval, and the residual is formed.
 void estimate_self_motion(const model::Model& m, Data& d);
-
-// After the controller has chosen the thrust of this tick: what the observer will hold until the
-// next one.
-void command_self_motion(const model::Model& m, Data& d);
 
 }  // namespace snookie::sim

@@ -1,7 +1,7 @@
 // Stage 3: the thermistors over the step (eqs 1-5), and their steady state at the start.
 #include <cmath>
 
-#include "sensors/thermistor.h"
+#include "sensors/thermistor_bank.h"
 #include "sim/stages.h"
 
 namespace snookie::sim {
@@ -21,18 +21,11 @@ void update_sensors(const model::Model& m, Data& d) {
 void settle_sensors(const model::Model& m, Data& d) {
   find_nearby_obstacles(m, d);
   compute_sensor_flow(m, d);
-  const auto n = d.sensor_speed.size();
-  d.sensor_temperature.resize(n);
-  d.sensor_resistance.resize(n);
-  d.sensor_voltage.resize(n);
   d.sensor_speed_before = d.sensor_speed;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Thermistor& p = m.vehicle.sensors[static_cast<size_t>(i)].thermistor;
-    d.sensor_temperature[i] =
-        sensors::steady_temperature(p, std::abs(d.sensor_speed[i]), m.water.temperature);
-    d.sensor_resistance[i] = sensors::resistance(p, d.sensor_temperature[i]);
-    d.sensor_voltage[i] = sensors::voltage(p, d.sensor_temperature[i]);
-  }
+  const sensors::ThermistorBank& bank = m.vehicle.thermistors;
+  sensors::steady_state(bank, d.sensor_speed, m.water.temperature, d.sensor_temperature,
+                        d.sensor_resistance);
+  d.sensor_voltage.array() = d.sensor_resistance.array() * bank.current;  // eq (5)
 }
 
 }  // namespace snookie::sim
