@@ -2,6 +2,7 @@
 // detection criterion, the population vector, and the stop-reverse-turn manoeuvre.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,21 @@ const char* detector_name(Detector d);  // "paper", "compensated"
 enum class Estimator { kPopulation, kPattern };
 const char* estimator_name(Estimator e);  // "population", "pattern"
 
+// Where the manoeuvre turns. kMirror: §VI's mirrored velocity, V reflected at the obstacle's
+// tangent plane. kAlong: V's part within that plane, so that the hull swims along the wall
+// (the shortest turn away from it); straight at a wall, where nothing of V lies in the plane,
+// to the left of it.
+enum class Steering { kMirror, kAlong };
+const char* steering_name(Steering s);  // "mirror", "along"
+
+// What arms detection again after a manoeuvre. kDelay: a clock, `rearm_delay` after the turn.
+// kSettled: the first tick at which the cruise has settled: the body velocity within
+// `settle_speed_tolerance` of (cruise_speed, 0, 0) (the sway left out for the compensated
+// detector, which predicts the sideslip's flow), the bearing within `bearing_tolerance` of its
+// set point and |r| below `rate_tolerance`. Both rules start the filter afresh.
+enum class Rearm { kDelay, kSettled };
+const char* rearm_name(Rearm r);  // "delay", "settled"
+
 struct AvoidanceParams {
   bool enabled = false;
   double filter_tau = 2.0;  // high-pass time constant [s]
@@ -46,6 +62,12 @@ struct AvoidanceParams {
   // Detection is re-armed this long after the turn ends [s]: the speed-up back to cruise moves
   // every voltage by hundreds of millivolts, which the filter must first forget.
   double rearm_delay = 6.0;
+  Steering steering = Steering::kMirror;
+  Rearm rearm = Rearm::kDelay;
+  double settle_speed_tolerance = 0.005;  // kSettled, and a stop before turning back [m/s]
+  // After this much cruise [m] since the last turn without another detection, the bearing
+  // returns to the course held before the first detection. None: the new bearing is kept (§VI).
+  std::optional<double> resume_distance;
 };
 
 // Exponential high-pass filter, impulse-invariant form: after a unit step of the input at a
@@ -61,5 +83,13 @@ math::Vec3 population_vector(const Eigen::VectorXd& filtered, const std::vector<
 
 // V mirrored at the plane perpendicular to d: V - 2 (V·d̂) d̂.
 math::Vec3 mirror_velocity(const math::Vec3& V, const math::Vec3& d);
+
+// V's part in the plane perpendicular to d: V - (V·d̂) d̂. Where that part is less than a
+// thousandth of |V| (V along d), the unit vector ẑ × d̂ instead (to the left of d seen from
+// above; d vertical, V itself).
+math::Vec3 along_velocity(const math::Vec3& V, const math::Vec3& d);
+
+// The velocity the manoeuvre turns to: mirror_velocity or along_velocity, as `s` says.
+math::Vec3 steer_away(Steering s, const math::Vec3& V, const math::Vec3& d);
 
 }  // namespace snookie::control

@@ -25,6 +25,18 @@ void record_event(Data& d, Phase phase) {
   d.phase = phase;
 }
 
+// Rearm::kSettled: the cruise after a turn has settled: the body velocity (the "translational
+// data" the speed loop reads) at the cruise speed, the bearing and yaw rate (IMU) steady. The
+// paper's detector also needs the sideslip gone, whose slow decay drifts its voltages; the
+// compensated one predicts it.
+bool settled(const control::AvoidanceParams& p, const Data& d) {
+  math::Vec3 off = d.v_B - math::Vec3(p.cruise_speed, 0, 0);
+  if (p.detector == control::Detector::kCompensated) off.y() = 0;
+  return off.norm() < p.settle_speed_tolerance &&
+         std::abs(control::heading_error(d.set_points.bearing, d.imu.yaw)) < p.bearing_tolerance &&
+         std::abs(d.imu.r) < p.rate_tolerance;
+}
+
 // §VI: filter, detect, estimate, and steer the manoeuvre by set points. Returns true while
 // the motors run full reverse.
 bool avoid_walls(const model::Model& m, Data& d, double tick) {
@@ -45,7 +57,21 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
 
   switch (d.phase) {
     case Phase::kCruise: {
-      if (d.t < d.armed_from) {
+      if (d.off_course && p.resume_distance &&
+          d.outcome.distance_travelled - d.turn_end_distance >= *p.resume_distance) {
+        // Clear of the obstacle: back on course, turning on the spot once stopped (a turn at
+        // speed swings the hull into a sideslip, which its nose cannot see ahead of).
+        d.set_points.speed = 0;
+        d.pending_bearing = d.course_bearing;
+        d.turn_waits = true;
+        d.off_course = false;
+        record_event(d, Phase::kTurn);
+        return false;
+      }
+      if (!d.armed) {
+        d.armed = p.rearm == control::Rearm::kDelay ? d.t >= d.armed_from : settled(p, d);
+      }
+      if (!d.armed) {
         d.filtered_voltage.setZero();  // re-armed with a fresh filter: the manoeuvre is forgotten
         return false;
       }
@@ -59,11 +85,19 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         for (const model::Sensor& s : m.vehicle.sensors) r.push_back(s.position_N);
         d_est = d.q_WB * control::population_vector(d.filtered_voltage, r);
       }
-      // The compensated detector mirrors its estimated velocity. (The autopilot's speed loop and
-      // the end of the reverse still read the true surge speed, as they do for the paper's.)
+      // The compensated detector steers from its estimated velocity. (The autopilot's speed loop
+      // and the end of the reverse still read the true surge speed, as they do for the paper's.)
       const math::Vec3 v_W = compensated ? d.self_motion.q_WB * d.self_motion.v_B : d.q_WB * d.v_B;
-      const math::Vec3 mirrored = control::mirror_velocity(v_W, d_est);
-      d.pending_bearing = std::atan2(mirrored.y(), mirrored.x());
+      if (p.steering == control::Steering::kAlong && v_W.dot(d_est) <= 0) {
+        d.filtered_voltage.setZero();  // an obstacle the hull moves away from: no manoeuvre
+        return false;
+      }
+      const math::Vec3 away = control::steer_away(p.steering, v_W, d_est);
+      d.pending_bearing = std::atan2(away.y(), away.x());
+      if (!d.off_course) {
+        d.course_bearing = d.set_points.bearing;
+        d.off_course = true;
+      }
       record_event(d, Phase::kReverse);
       AvoidanceEvent& e = d.outcome.events.back();
       const math::Vec3 estimated = d_est.normalized();
@@ -92,15 +126,22 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
             d.outcome.distance_travelled - d.outcome.path_to_detection;
       }
       if (d.v_B.x() > -p.reverse_speed) return true;
-      d.set_points.speed = 0;  // stop reversing, turn towards the mirrored velocity
+      d.set_points.speed = 0;  // stop reversing, turn to the bearing steered to
       d.set_points.bearing = d.pending_bearing;
       record_event(d, Phase::kTurn);
       return false;
     case Phase::kTurn:
+      if (d.turn_waits) {
+        if (std::abs(d.v_B.x()) >= p.settle_speed_tolerance) return false;
+        d.set_points.bearing = d.pending_bearing;
+        d.turn_waits = false;
+      }
       if (std::abs(control::heading_error(d.set_points.bearing, d.imu.yaw)) < p.bearing_tolerance &&
           std::abs(d.imu.r) < p.rate_tolerance) {
         d.set_points.speed = p.cruise_speed;
+        d.armed = false;
         d.armed_from = d.t + p.rearm_delay;
+        d.turn_end_distance = d.outcome.distance_travelled;
         record_event(d, Phase::kCruise);
       }
       return false;

@@ -103,10 +103,15 @@ struct Data {
       filtered_voltage;          // the detector's high-pass filtered input: U, or U - U_pred [V]
   Eigen::VectorXd last_voltage;  // that input at the previous controller tick [V]
   Phase phase = Phase::kCruise;
-  double armed_from = 0;       // detection allowed from this time [s]
-  double pending_bearing = 0;  // bearing of the mirrored velocity [rad]
-  Eigen::VectorXd thrust;      // per-thruster force [N], held between ticks
-  SelfMotion self_motion;      // the compensated detector's estimate (sim/self_motion.h)
+  bool armed = true;             // detection on (off from a turn's end until the re-arm rule)
+  double armed_from = 0;         // Rearm::kDelay: detection allowed from this time [s]
+  double pending_bearing = 0;    // bearing the manoeuvre turns to [rad]
+  bool turn_waits = false;       // the turn back on course waits for the hull to stop
+  bool off_course = false;       // steered away from course_bearing by a manoeuvre
+  double course_bearing = 0;     // the bearing held before the first detection [rad]
+  double turn_end_distance = 0;  // distance_travelled when the last turn ended [m]
+  Eigen::VectorXd thrust;        // per-thruster force [N], held between ticks
+  SelfMotion self_motion;        // the compensated detector's estimate (sim/self_motion.h)
   // Stage 5: wrench about G in body axes [N, N m] and the resulting accelerations.
   math::Vec6 tau_thrust = math::Vec6::Zero();
   math::Vec6 tau_drag = math::Vec6::Zero();

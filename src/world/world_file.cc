@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <set>
 
 #include "geometry/shape_check.h"
@@ -158,6 +159,23 @@ void read_sensor_settings(MapReader m, model::SensorSettings& s) {
   m.finish();
 }
 
+// A key whose value names one of `choices` (by `name`); `expected` says what each means.
+template <typename E>
+void read_choice(MapReader& r, const char* key, E& out, const char* (*name)(E),
+                 std::initializer_list<E> choices, const char* expected) {
+  std::string value = name(out);
+  r.read(key, value, false);
+  for (E c : choices) {
+    if (value == name(c)) {
+      out = c;
+      return;
+    }
+  }
+  std::string message = "expected ";
+  message.append(expected).append("; got '").append(value).append("'");
+  r.fail(key, message);
+}
+
 // The closed-loop mission: initial set points, timed changes, the controller's rate.
 void read_mission(MapReader m, model::Mission& mission) {
   mission.enabled = true;
@@ -186,42 +204,27 @@ void read_mission(MapReader m, model::Mission& mission) {
     a.enabled = true;
     r.read("enabled", a.enabled, false);
     r.read("filter_tau", a.filter_tau, Range::kPositive, false);
-    std::string criterion = control::criterion_name(a.criterion);
-    r.read("criterion", criterion, false);
-    if (criterion == "both") {
-      a.criterion = control::DetectionCriterion::kBoth;
-    } else if (criterion == "norm") {
-      a.criterion = control::DetectionCriterion::kNorm;
-    } else {
-      r.fail("criterion",
-             "expected both (the paper's: difference and norm) or norm; got '" + criterion + "'");
+    read_choice(r, "criterion", a.criterion, control::criterion_name,
+                {control::DetectionCriterion::kBoth, control::DetectionCriterion::kNorm},
+                "both (the paper's: difference and norm) or norm");
+    read_choice(r, "detector", a.detector, control::detector_name,
+                {control::Detector::kPaper, control::Detector::kCompensated},
+                "paper (the voltages themselves) or compensated (less the vehicle's own motion)");
+    read_choice(r, "estimator", a.estimator, control::estimator_name,
+                {control::Estimator::kPopulation, control::Estimator::kPattern},
+                "population (the paper's) or pattern");
+    if (a.estimator == control::Estimator::kPattern &&
+        a.detector != control::Detector::kCompensated) {
+      r.fail("estimator",
+             "pattern needs `detector: compensated` (it fits the residual of the vehicle's own "
+             "motion)");
     }
-    std::string detector = control::detector_name(a.detector);
-    r.read("detector", detector, false);
-    if (detector == "paper") {
-      a.detector = control::Detector::kPaper;
-    } else if (detector == "compensated") {
-      a.detector = control::Detector::kCompensated;
-    } else {
-      r.fail("detector",
-             "expected paper (the voltages themselves) or compensated (less the vehicle's own "
-             "motion); got '" +
-                 detector + "'");
-    }
-    std::string estimator = control::estimator_name(a.estimator);
-    r.read("estimator", estimator, false);
-    if (estimator == "population") {
-      a.estimator = control::Estimator::kPopulation;
-    } else if (estimator == "pattern") {
-      if (a.detector != control::Detector::kCompensated) {
-        r.fail("estimator",
-               "pattern needs `detector: compensated` (it fits the residual of the vehicle's own "
-               "motion)");
-      }
-      a.estimator = control::Estimator::kPattern;
-    } else {
-      r.fail("estimator", "expected population (the paper's) or pattern; got '" + estimator + "'");
-    }
+    read_choice(r, "steering", a.steering, control::steering_name,
+                {control::Steering::kMirror, control::Steering::kAlong},
+                "mirror (the paper's mirrored velocity) or along (along the obstacle)");
+    read_choice(r, "rearm", a.rearm, control::rearm_name,
+                {control::Rearm::kDelay, control::Rearm::kSettled},
+                "delay (rearm_delay after the turn) or settled (once the cruise has settled)");
     double diff_mv = 1e3 * a.difference_threshold, norm_mv = 1e3 * a.norm_threshold;
     r.read("difference_threshold_mv", diff_mv, Range::kNonNegative, false);
     r.read("norm_threshold_mv", norm_mv, Range::kNonNegative, false);
@@ -234,6 +237,8 @@ void read_mission(MapReader m, model::Mission& mission) {
     r.read("rate_tolerance", a.rate_tolerance, Range::kPositive, false);
     r.read("cruise_speed", a.cruise_speed, Range::kNonNegative, false);
     r.read("rearm_delay", a.rearm_delay, Range::kNonNegative, false);
+    r.read("settle_speed_tolerance", a.settle_speed_tolerance, Range::kPositive, false);
+    r.read("resume_distance", a.resume_distance, Range::kPositive);
     r.finish();
   }
   if (m.has("imu")) {

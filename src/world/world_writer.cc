@@ -188,7 +188,12 @@ std::string resolved_world_yaml(const model::Model& m) {
       << math::rad_to_deg(a.bearing_tolerance);
     e << YAML::Key << "rate_tolerance" << YAML::Value << a.rate_tolerance;
     e << YAML::Key << "cruise_speed" << YAML::Value << a.cruise_speed;
-    e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay << YAML::EndMap;
+    e << YAML::Key << "rearm_delay" << YAML::Value << a.rearm_delay;
+    e << YAML::Key << "steering" << YAML::Value << control::steering_name(a.steering);
+    e << YAML::Key << "rearm" << YAML::Value << control::rearm_name(a.rearm);
+    e << YAML::Key << "settle_speed_tolerance" << YAML::Value << a.settle_speed_tolerance;
+    if (a.resume_distance) e << YAML::Key << "resume_distance" << YAML::Value << *a.resume_distance;
+    e << YAML::EndMap;
     {
       e << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
       for (const ImuChannelKey& key : kImuChannelKeys) {

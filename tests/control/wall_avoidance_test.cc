@@ -135,5 +135,28 @@ TEST(MirrorVelocity, ReflectsTheComponentAlongD) {
   EXPECT_NEAR((mirror_velocity({0.1, 0, 0}, {1, 0, 0}) - math::Vec3(-0.1, 0, 0)).norm(), 0, 1e-15);
 }
 
+// Along the wall: the part of V in the plane perpendicular to d, perpendicular to d, the
+// shortest turn away from it (the turn is 90° less the incidence, where the mirror's is 180°
+// less twice the incidence); straight at the wall, the left of it.
+TEST(AlongVelocity, KeepsThePartInTheTangentPlane) {
+  const math::Vec3 V(0.1, 0, 0);
+  for (double incidence_deg : {10.0, 30.0, 45.0, 60.0, 80.0}) {
+    const double a = incidence_deg * M_PI / 180;
+    const math::Vec3 d(std::cos(a), -std::sin(a), 0);  // the wall lies ahead and to the right
+    const math::Vec3 along = along_velocity(V, d);
+    EXPECT_NEAR(along.dot(d), 0, 1e-16);
+    EXPECT_NEAR(along.norm(), V.norm() * std::sin(a), 1e-16);
+    const double turn = std::atan2(along.y(), along.x());
+    EXPECT_NEAR(turn, M_PI / 2 - a, 1e-12) << incidence_deg;
+    const math::Vec3 mirrored = steer_away(Steering::kMirror, V, d);
+    EXPECT_NEAR(std::atan2(mirrored.y(), mirrored.x()), M_PI - 2 * a, 1e-12) << incidence_deg;
+    EXPECT_EQ(steer_away(Steering::kAlong, V, d), along);
+  }
+  // Head-on: nothing of V lies in the plane; the unit vector to the left.
+  EXPECT_NEAR((along_velocity(V, {2, 0, 0}) - math::Vec3(0, 1, 0)).norm(), 0, 1e-15);
+  // A vertical d leaves a horizontal V as it is.
+  EXPECT_EQ(along_velocity(V, {0, 0, -1}), V);
+}
+
 }  // namespace
 }  // namespace snookie::control

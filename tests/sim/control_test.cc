@@ -8,7 +8,9 @@
 #include <numbers>
 #include <string>
 
+#include "control/autopilot.h"
 #include "math/arrays.h"
+#include "math/rotation.h"
 #include "sim/step.h"
 #include "world/world_file.h"
 
@@ -16,7 +18,9 @@ namespace snookie::sim {
 namespace {
 
 model::Model fig9(const std::string& name) {
-  return world::load_world(std::string(SNOOKIE_WORLDS_DIR) + "/" + name + ".yaml");
+  std::string path = SNOOKIE_WORLDS_DIR;
+  path.append("/").append(name).append(".yaml");
+  return world::load_world(path);
 }
 
 // §VI in the Fig. 9 worlds at 30°, 45° and 60° incidence: the wall is detected, the hull never
@@ -145,6 +149,131 @@ TEST(WallAvoidance, TheCorridorIsLeftByTurningRound) {
   EXPECT_EQ(paper.outcome.events[3].phase, Phase::kReverse);
   EXPECT_LT(paper.outcome.events[3].position[0],
             0);  // the second detection fires outside the corridor
+}
+
+// The compensated detector's pattern estimate with `steering: along`: at every Fig. 9 wall
+// (0-60° incidence) the turn is to the wall's tangent nearest the heading (head-on: to the
+// left), 90° less the incidence instead of round; with a settled cruise re-arming the detector
+// Snookie then swims along the wall for the rest of two minutes without another detection.
+TEST(WallAvoidance, AlongSteeringSwimsAlongTheWall) {
+  for (const char* name : {"fig9_wall00", "fig9_wall30", "fig9_wall45", "fig9_wall60"}) {
+    model::Model m = fig9(name);
+    m.sim.duration = 120;
+    control::AvoidanceParams& a = m.mission.avoidance;
+    a.detector = control::Detector::kCompensated;
+    a.estimator = control::Estimator::kPattern;
+    a.steering = control::Steering::kAlong;
+    a.rearm = control::Rearm::kSettled;
+    Data d = make_data(m);
+    run(m, d);
+    EXPECT_EQ(d.outcome.result, Result::kOk) << name;
+    EXPECT_GT(d.outcome.min_clearance, 0.01) << name;
+    ASSERT_EQ(d.outcome.events.size(), 3u) << name;  // one manoeuvre in two minutes
+    const math::Vec3 n = std::get<geometry::Wall>(m.obstacles[0].shape).normal;
+    math::Vec3 along = math::Vec3::UnitX() - n.x() * n;  // the heading's part along the wall
+    if (along.norm() < 1e-9) along = math::Vec3::UnitZ().cross(-n);
+    const double expected = std::atan2(along.y(), along.x());
+    const double b = d.outcome.events[0].desired_bearing;
+    EXPECT_NEAR(b, expected, math::deg_to_rad(1.0)) << name;
+    EXPECT_NEAR(control::heading_error(expected, d.imu.yaw), 0, math::deg_to_rad(5.0)) << name;
+    std::printf("%s: along the wall at %.1f deg (tangent %.1f deg), clearance %.3f m\n", name,
+                math::rad_to_deg(b), math::rad_to_deg(expected), d.outcome.min_clearance);
+  }
+}
+
+// Re-armed by a clock, the paper's own detector fires at walls that are not there: the
+// sideslip the turn leaves (quadratic drag alone damps it, hyperbolically) drifts its voltages.
+// `rearm: settled` waits for a settled cruise instead. The compensated detector predicts the
+// sideslip's flow, so its rule leaves the sway out: it re-arms while the hull still crabs, and
+// makes no false detection. The paper's detector needs the sideslip itself gone, which takes
+// longer than the two minutes (13.5 mm/s at 120 s): it stays blind, and so makes no false
+// detection either. The rule is checked where it acts, at each re-arm.
+TEST(WallAvoidance, ASettledCruiseRearmsTheDetector) {
+  model::Model m = fig9("fig9_wall45");
+  m.sim.duration = 120;
+  auto false_detections = [](const Data& d) {
+    int n = 0;
+    for (const AvoidanceEvent& e : d.outcome.events)
+      n += e.phase == Phase::kReverse && !std::isfinite(e.obstacle_distance);
+    return n;
+  };
+  Data clock = make_data(m);
+  run(m, clock);
+  EXPECT_GE(false_detections(clock), 3);
+
+  m.mission.avoidance.rearm = control::Rearm::kSettled;
+  for (const control::Detector detector :
+       {control::Detector::kCompensated, control::Detector::kPaper}) {
+    m.mission.avoidance.detector = detector;
+    const char* name = control::detector_name(detector);
+    Data d = make_data(m);
+    int rearms = 0;
+    double sideslip_at_rearm = 0;
+    bool armed = d.armed;
+    const long steps = std::lround(m.sim.duration / m.sim.dt);
+    while (!d.done && d.step_count < steps) {
+      const math::Vec3 v = d.v_B;  // read at the step's start, as the controller reads it
+      step(m, d);
+      if (d.armed && !armed) {
+        ++rearms;
+        EXPECT_LT(std::abs(v.x() - m.mission.avoidance.cruise_speed), 0.005) << name << d.t;
+        EXPECT_LT(std::abs(d.imu.r), m.mission.avoidance.rate_tolerance) << name << d.t;
+        sideslip_at_rearm = std::max(sideslip_at_rearm, std::abs(v.y()));
+      }
+      armed = d.armed;
+    }
+    EXPECT_EQ(d.outcome.result, Result::kOk) << name;
+    EXPECT_EQ(false_detections(d), 0) << name;
+    if (detector == control::Detector::kCompensated) {
+      EXPECT_GE(rearms, 1);
+      EXPECT_GT(sideslip_at_rearm, 0.02);  // re-armed while crabbing
+    } else {
+      EXPECT_EQ(rearms, 0);
+      EXPECT_GT(std::abs(d.v_B.y()), 0.005);  // the sideslip it waits for is still there
+    }
+    std::printf(
+        "fig9_wall45, 120 s, %s detector re-armed by a settled cruise: %d re-arm(s) "
+        "(sideslip then up to %.3f m/s), %d false detections; sideslip at the end "
+        "%.4f m/s\n",
+        name, rearms, sideslip_at_rearm, false_detections(d), std::abs(d.v_B.y()));
+  }
+  std::printf("re-armed by the clock, the paper's detector: %d false detections\n",
+              false_detections(clock));
+}
+
+// A pile just off the path to a goal plane: steering along it takes Snookie past its side,
+// and `resume_distance` turns it back on course once a metre clear, so the goal is reached;
+// without it Snookie keeps the new bearing and times out.
+TEST(WallAvoidance, ResumesTheCourseOnceClearOfAPile) {
+  const std::string yaml = R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], velocity: [0.1, 0, 0]}
+goal: {plane: {point: [4, 0, 0], normal: [1, 0, 0]}}
+obstacles:
+  - {name: pile, type: cylinder, center: [1.5, 0.05, -2], axis: [0, 0, 1], radius: 0.1, length: 4}
+mission:
+  speed: 0.1
+  depth: 2.0
+  avoidance: {criterion: norm, detector: compensated, estimator: pattern, steering: along,
+              rearm: settled, resume_distance: 1.0}
+simulation: {duration: 120, dt: 0.001}
+output: {record_interval: 1.0e9}
+)";
+  model::Model m = world::load_world_string(yaml, "<test>", SNOOKIE_WORLDS_DIR);
+  Data d = make_data(m);
+  run(m, d);
+  EXPECT_EQ(d.outcome.result, Result::kReached);
+  EXPECT_GT(d.outcome.min_clearance, 0.01);
+  ASSERT_EQ(d.outcome.events.size(), 5u);  // reverse, turn, cruise; turn back, cruise
+  EXPECT_EQ(d.outcome.events[3].phase, Phase::kTurn);
+  // The pile lies left of the path: the turn is to the right, along its tangent.
+  EXPECT_LT(d.outcome.events[0].desired_bearing, -math::deg_to_rad(60));
+  EXPECT_NEAR(d.imu.yaw, 0, math::deg_to_rad(5.0));  // back on course
+
+  m.mission.avoidance.resume_distance.reset();
+  Data kept = make_data(m);
+  run(m, kept);
+  EXPECT_EQ(kept.outcome.result, Result::kTimeout);
 }
 
 // Issue requirement for the thermistor integrators: `fast` agrees with the paper's 0.01 ms

@@ -166,6 +166,17 @@ TEST_F(CliTest, MissingWorldFileExitsTwo) {
   EXPECT_EQ(snookie("info " + quote(world.string())).status, 2);
 }
 
+// A spec named without a directory (run from the folder it is in) runs like any other.
+TEST_F(CliTest, BatchRunOfASpecInTheWorkingDirectory) {
+  write_world("walls.yaml", "base: " + (kWorlds / "fig9_wall45.yaml").string() +
+                                "\nruns_per_point: 2\nvary:\n  mission.speed: {uniform: [0.08, "
+                                "0.12]}\n");
+  const Result run =
+      snookie("-q batch run walls.yaml -o walls.sqlite", "cd " + quote(dir_.string()) + " &&");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir_ / "walls.sqlite"));
+}
+
 // A generated field: each run's piles are placed again by replay from the results file's spec
 // and seed alone, the drawn speed has a REAL column of its own, and a region too full for its
 // count fails at its generator before any results file is written.

@@ -147,9 +147,12 @@ int batch_run_command(const BatchOptions& o) {
       info.runs_per_point = per_point;
       info.base_world = spec.base_world;
       info.base_name = spec.base_name;
-      info.base_dir = std::filesystem::absolute(spec.base_dir).string();
-      info.spec_dir =
-          std::filesystem::absolute(std::filesystem::path(o.spec).parent_path()).string();
+      // A bare file name's directory is empty, which std::filesystem::absolute refuses.
+      auto absolute_dir = [](std::filesystem::path dir) {
+        return std::filesystem::absolute(dir.empty() ? "." : dir).lexically_normal().string();
+      };
+      info.base_dir = absolute_dir(spec.base_dir);
+      info.spec_dir = absolute_dir(std::filesystem::path(o.spec).parent_path());
       info.drawn_keys = batch::drawn_keys(spec);
       info.shard = shard;
       info.shards = shards;
