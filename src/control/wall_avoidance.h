@@ -39,7 +39,7 @@ const char* steering_name(Steering s);  // "mirror", "along"
 
 // What arms detection again after a manoeuvre. kDelay: a clock, `rearm_delay` after the turn.
 // kSettled: the first tick at which the cruise has settled: the body velocity within
-// `settle_speed_tolerance` of (cruise_speed, 0, 0) (the sway left out for the compensated
+// `settle_speed_tolerance` of (speed set point, 0, 0) (the sway left out for the compensated
 // detector, which predicts the sideslip's flow), the bearing within `bearing_tolerance` of its
 // set point and |r| below `rate_tolerance`. Both rules start the filter afresh.
 enum class Rearm { kDelay, kSettled };
@@ -66,7 +66,8 @@ struct AvoidanceParams {
   Rearm rearm = Rearm::kDelay;
   double settle_speed_tolerance = 0.005;  // kSettled, and a stop before turning back [m/s]
   // After this much cruise [m] since the last turn without another detection, the bearing
-  // returns to the course held before the first detection. None: the new bearing is kept (§VI).
+  // returns to the course: the one held before the first detection, or the mission's latest
+  // bearing change since. None: the new bearing is kept (§VI).
   std::optional<double> resume_distance;
 };
 

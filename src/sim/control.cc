@@ -26,11 +26,11 @@ void record_event(Data& d, Phase phase) {
 }
 
 // Rearm::kSettled: the cruise after a turn has settled: the body velocity (the "translational
-// data" the speed loop reads) at the cruise speed, the bearing and yaw rate (IMU) steady. The
+// data" the speed loop reads) at the speed set point, the bearing and yaw rate (IMU) steady. The
 // paper's detector also needs the sideslip gone, whose slow decay drifts its voltages; the
 // compensated one predicts it.
 bool settled(const control::AvoidanceParams& p, const Data& d) {
-  math::Vec3 off = d.v_B - math::Vec3(p.cruise_speed, 0, 0);
+  math::Vec3 off = d.v_B - math::Vec3(d.set_points.speed, 0, 0);
   if (p.detector == control::Detector::kCompensated) off.y() = 0;
   return off.norm() < p.settle_speed_tolerance &&
          std::abs(control::heading_error(d.set_points.bearing, d.imu.yaw)) < p.bearing_tolerance &&
@@ -66,6 +66,7 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
         d.turn_waits = true;
         d.off_course = false;
         record_event(d, Phase::kTurn);
+        d.outcome.events.back().desired_bearing = d.course_bearing;
         return false;
       }
       if (!d.armed) {
@@ -132,6 +133,7 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
       return false;
     case Phase::kTurn:
       if (d.turn_waits) {
+        d.set_points.speed = 0;  // a set-point change does not end the stop
         if (std::abs(d.v_B.x()) >= p.settle_speed_tolerance) return false;
         d.set_points.bearing = d.pending_bearing;
         d.turn_waits = false;
@@ -167,7 +169,11 @@ void autopilot_tick(const model::Model& m, Data& d) {
     const model::SetPointChange& c = changes[d.next_change++];
     if (c.speed) d.set_points.speed = *c.speed;
     if (c.depth) d.set_points.depth = *c.depth;
-    if (c.bearing) d.set_points.bearing = *c.bearing;
+    if (c.bearing) {
+      d.set_points.bearing = *c.bearing;
+      d.course_bearing = *c.bearing;  // the course an avoidance manoeuvre returns to
+      if (d.turn_waits) d.pending_bearing = *c.bearing;
+    }
     if (c.pitch) d.set_points.pitch = *c.pitch;
   }
   const hydro::DragParams& drag = m.vehicle.drag;

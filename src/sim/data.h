@@ -108,7 +108,7 @@ struct Data {
   double pending_bearing = 0;    // bearing the manoeuvre turns to [rad]
   bool turn_waits = false;       // the turn back on course waits for the hull to stop
   bool off_course = false;       // steered away from course_bearing by a manoeuvre
-  double course_bearing = 0;     // the bearing held before the first detection [rad]
+  double course_bearing = 0;     // the mission's bearing, which a manoeuvre returns to [rad]
   double turn_end_distance = 0;  // distance_travelled when the last turn ended [m]
   Eigen::VectorXd thrust;        // per-thruster force [N], held between ticks
   SelfMotion self_motion;        // the compensated detector's estimate (sim/self_motion.h)

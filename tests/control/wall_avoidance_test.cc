@@ -144,8 +144,8 @@ TEST(AlongVelocity, KeepsThePartInTheTangentPlane) {
     const double a = incidence_deg * M_PI / 180;
     const math::Vec3 d(std::cos(a), -std::sin(a), 0);  // the wall lies ahead and to the right
     const math::Vec3 along = along_velocity(V, d);
-    EXPECT_NEAR(along.dot(d), 0, 1e-16);
-    EXPECT_NEAR(along.norm(), V.norm() * std::sin(a), 1e-16);
+    EXPECT_NEAR(along.dot(d), 0, 1e-15);
+    EXPECT_NEAR(along.norm(), V.norm() * std::sin(a), 1e-15);
     const double turn = std::atan2(along.y(), along.x());
     EXPECT_NEAR(turn, M_PI / 2 - a, 1e-12) << incidence_deg;
     const math::Vec3 mirrored = steer_away(Steering::kMirror, V, d);

@@ -261,11 +261,27 @@ output: {record_interval: 1.0e9}
 )";
   model::Model m = world::load_world_string(yaml, "<test>", SNOOKIE_WORLDS_DIR);
   Data d = make_data(m);
-  run(m, d);
+  // The turn back on course starts only once the hull has stopped.
+  int turns_back = 0;
+  const long steps = std::lround(m.sim.duration / m.sim.dt);
+  while (!d.done && d.step_count < steps) {
+    const double bearing = d.set_points.bearing, surge = d.v_B.x();
+    step(m, d);
+    if (d.outcome.events.size() >= 4 && bearing < -0.1 && d.set_points.bearing == 0) {
+      ++turns_back;
+      EXPECT_LT(std::abs(surge), m.mission.avoidance.settle_speed_tolerance) << d.t;
+    }
+  }
+  EXPECT_EQ(turns_back, 1);
   EXPECT_EQ(d.outcome.result, Result::kReached);
   EXPECT_GT(d.outcome.min_clearance, 0.01);
   ASSERT_EQ(d.outcome.events.size(), 5u);  // reverse, turn, cruise; turn back, cruise
   EXPECT_EQ(d.outcome.events[3].phase, Phase::kTurn);
+  EXPECT_EQ(d.outcome.events[3].desired_bearing, 0);
+  // ... a metre of cruise after the first turn's end (a straight line: the displacement).
+  const math::Vec3 cruise_start = math::from_array(d.outcome.events[2].position);
+  const math::Vec3 turn_back = math::from_array(d.outcome.events[3].position);
+  EXPECT_NEAR((turn_back - cruise_start).norm(), 1.0, 0.02);
   // The pile lies left of the path: the turn is to the right, along its tangent.
   EXPECT_LT(d.outcome.events[0].desired_bearing, -math::deg_to_rad(60));
   EXPECT_NEAR(d.imu.yaw, 0, math::deg_to_rad(5.0));  // back on course

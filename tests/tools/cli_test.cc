@@ -62,7 +62,8 @@ class CliTest : public testing::Test {
   test::TempDir tmp_{"snookie-cli-test"};
 
   // Runs `snookie <args>` (args already quoted) with stdout and stderr captured in files, and
-  // with the environment's `env` ("NAME=value ...", quoted) added.
+  // with `env` put before the command: variables ("NAME=value ...", quoted), or a shell prefix
+  // such as "cd DIR &&".
   Result snookie(const std::string& args, const std::string& env = "") const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     const std::string cmd = env + " " + quote(SNOOKIE_CLI) + " " + args + " >" +

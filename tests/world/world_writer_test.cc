@@ -141,6 +141,23 @@ void expect_same_mission(const model::Mission& a, const model::Mission& b) {
     expect_same_set_point(c.bearing, e.bearing, what + ".bearing");
     expect_same_set_point(c.pitch, e.pitch, what + ".pitch");
   }
+  const control::AvoidanceParams &p = a.avoidance, &q = b.avoidance;
+  EXPECT_EQ(p.enabled, q.enabled);
+  EXPECT_EQ(p.filter_tau, q.filter_tau);
+  EXPECT_EQ(p.criterion, q.criterion);
+  EXPECT_EQ(p.detector, q.detector);
+  EXPECT_EQ(p.estimator, q.estimator);
+  EXPECT_NEAR(p.difference_threshold, q.difference_threshold, kTol);  // through millivolts
+  EXPECT_NEAR(p.norm_threshold, q.norm_threshold, kTol);
+  EXPECT_EQ(p.reverse_speed, q.reverse_speed);
+  EXPECT_NEAR(p.bearing_tolerance, q.bearing_tolerance, kTol);
+  EXPECT_EQ(p.rate_tolerance, q.rate_tolerance);
+  EXPECT_EQ(p.cruise_speed, q.cruise_speed);
+  EXPECT_EQ(p.rearm_delay, q.rearm_delay);
+  EXPECT_EQ(p.steering, q.steering);
+  EXPECT_EQ(p.rearm, q.rearm);
+  EXPECT_EQ(p.settle_speed_tolerance, q.settle_speed_tolerance);
+  EXPECT_EQ(p.resume_distance, q.resume_distance);
 }
 
 // Every field of the Model that the world file determines.
@@ -270,6 +287,11 @@ mission:
   bearing_deg: -30
   pitch_deg: 5
   control_rate_hz: 40
+  avoidance: {filter_tau: 1.5, criterion: norm, detector: compensated, estimator: pattern,
+              difference_threshold_mv: 0.8, norm_threshold_mv: 1.2, reverse_speed: 0.05,
+              bearing_tolerance_deg: 4, rate_tolerance: 0.04, cruise_speed: 0.12,
+              rearm_delay: 3, steering: along, rearm: settled, settle_speed_tolerance: 0.004,
+              resume_distance: 1.5}
   changes:
     - {t: 0.5, depth: 3}
     - {t: 2, bearing_deg: 135, speed: 0.2}
@@ -286,6 +308,8 @@ TEST(WorldWriter, RoundTripsAMissionAndAutopilotGains) {
   ASSERT_EQ(m.vehicle.params.autopilot.depth.kp, 15.0);
   ASSERT_EQ(m.vehicle.params.autopilot.depth.kd, control::AutopilotGains{}.depth.kd);
   ASSERT_EQ(m.vehicle.params.autopilot.speed.limit, control::AutopilotGains{}.speed.limit);
+  ASSERT_EQ(m.mission.avoidance.steering, control::Steering::kAlong);
+  ASSERT_EQ(m.mission.avoidance.resume_distance, 1.5);
   const std::string text = resolved_world_yaml(m);
   SCOPED_TRACE(text);
   model::Model r;

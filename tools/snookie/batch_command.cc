@@ -149,7 +149,7 @@ int batch_run_command(const BatchOptions& o) {
       info.base_name = spec.base_name;
       // A bare file name's directory is empty, which std::filesystem::absolute refuses.
       auto absolute_dir = [](std::filesystem::path dir) {
-        return std::filesystem::absolute(dir.empty() ? "." : dir).lexically_normal().string();
+        return std::filesystem::absolute(dir.empty() ? "." : dir).string();
       };
       info.base_dir = absolute_dir(spec.base_dir);
       info.spec_dir = absolute_dir(std::filesystem::path(o.spec).parent_path());
