@@ -9,6 +9,7 @@ option(SNOOKIE_WERROR "Treat warnings as errors" OFF)
 option(SNOOKIE_BUILD_FUZZ "Build the libFuzzer targets (clang only; see docs/fuzzing.md)" OFF)
 option(SNOOKIE_SHARED "Build libsnookie as a shared library (else static)" ON)
 option(SNOOKIE_MPI "Run batches over MPI ranks when MPI is found" ON)
+option(SNOOKIE_PYTHON "Build the Python module when pybind11 and NumPy are found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -78,6 +79,25 @@ if(SNOOKIE_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
+set(SNOOKIE_HAVE_PYTHON OFF)
+if(SNOOKIE_PYTHON)
+  # Debian's interpreter, which has NumPy: another python3 may come first on PATH
+  # (-DPython3_EXECUTABLE=... picks one on purpose).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    message(STATUS "Python module: for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, "
+                   "NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION})")
+    set(SNOOKIE_HAVE_PYTHON ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python module off: it needs python3-dev, python3-numpy and pybind11-dev for "
+                   "${Python3_EXECUTABLE}")
+  endif()
+endif()
 
 if(SNOOKIE_BUILD_TESTS)
   enable_testing()

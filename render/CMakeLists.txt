@@ -26,6 +26,8 @@ target_include_directories(snookie_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(snookie_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(snookie_render PRIVATE SNOOKIE_FONT_FILE="${SNOOKIE_FONT_FILE}")
 target_link_libraries(snookie_render PUBLIC snookie_lib PRIVATE PNG::PNG)
+# Linked into the Python extension too, a shared object.
+set_target_properties(snookie_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(SNOOKIE_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

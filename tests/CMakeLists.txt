@@ -95,6 +95,18 @@ add_test(NAME CheckLayers.TheTreeKeepsItsLayers
 add_test(NAME CheckLayers.FailsOnEachPlantedInclude
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh")
 
+# The Python module (pytest, one test per file), against the module in the build tree.
+if(SNOOKIE_HAVE_PYTHON)
+  file(GLOB _python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(file IN LISTS _python_tests)
+    get_filename_component(name "${file}" NAME_WE)
+    add_test(NAME Python.${name}
+             COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${file}")
+    set_tests_properties(Python.${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SNOOKIE_WORLDS_DIR=${PROJECT_SOURCE_DIR}/worlds;SNOOKIE_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data;SNOOKIE_CLI=$<TARGET_FILE:snookie>")
+  endforeach()
+endif()
+
 # Batches over MPI ranks and shards: the rows of one job, of two ranks and of two merged shards
 # are the same.
 if(SNOOKIE_HAVE_MPI AND SNOOKIE_MPIRUN)

@@ -31,7 +31,7 @@ LAYERS = [
     ("api", ["src/api/", "include/snookie/"]),
     ("render", ["render/"]),
     ("testing", ["tests/support/"]),
-    ("tools", ["tools/", "examples/"]),
+    ("tools", ["tools/", "examples/", "python/"]),
     ("tests", ["tests/"]),
 ]
 # Folders of one layer that must not include each other.
@@ -57,7 +57,8 @@ WALLS = [
     ("spdlog/", ["tools/snookie/"]),
     ("benchmark/", ["tools/bench/"]),
     ("gtest/", ["tests/", "examples/consumer/"]),
-    ("snookie/", ["tools/", "examples/", "tests/"]),  # the installed headers, as users see them
+    ("pybind11/", ["python/src/module.cc"]),
+    ("snookie/", ["tools/", "examples/", "tests/", "python/"]),  # the installed headers
 ]
 # The C, C++ and POSIX headers: allowed everywhere.
 SYSTEM = re.compile(
@@ -72,7 +73,7 @@ SYSTEM = re.compile(
     r"stdlib\.h|unistd\.h|sys/[a-z]+\.h)$")
 # Headers the build writes (src/CMakeLists.txt), and the layer each belongs to.
 GENERATED = {"snookie_revision.h": "base", "mesh/importer_paths.h": "mesh"}
-SOURCES = ("src", "include", "render", "tools", "tests", "examples")
+SOURCES = ("src", "include", "render", "tools", "tests", "examples", "python")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 

@@ -20,6 +20,8 @@ packages=(
   libassimp-dev          # obstacle meshes (OBJ, STL, PLY, glTF, OFF)
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core  # offscreen rendering, PNG, text
   ffmpeg                 # video encoding (frames piped to the command-line tool)
+  python3-dev python3-numpy pybind11-dev python3-pytest  # the Python module and its tests
+  python3-matplotlib     # the Python examples' plots
 )
 
 missing=()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "io/digest.h"
 #include "snookie/version.h"
@@ -18,36 +19,65 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
 }
 
+std::vector<TrajectoryColumn> trajectory_columns(const model::Model& m) {
+  std::vector<TrajectoryColumn> c;
+  c.push_back({"t_s", 0});
+  for (const char* name : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "roll_rad", "pitch_rad",
+                           "yaw_rad", "u_m_s", "v_m_s", "w_m_s", "p_rad_s", "q_rad_s", "r_rad_s"})
+    c.push_back({name, 9});
+  for (const model::Thruster& t : m.vehicle.params.thrusters) {
+    std::string name = "thrust_";
+    c.push_back({name.append(t.name).append("_N"), 6});
+  }
+  for (const model::Sensor& x : m.vehicle.sensors) {
+    for (const auto& [prefix, suffix, digits] :
+         {std::tuple{"vs_", "_m_s", 9}, {"T_", "_K", 9}, {"U_", "_V", 10}, {"dplane_", "_m", 9}}) {
+      // Voltages to 0.1 µV: wall signals are millivolts on a ~5 V baseline.
+      std::string name = prefix;
+      c.push_back({name.append(x.name).append(suffix), digits});
+    }
+  }
+  c.push_back({"phase", 1});  // a number keeps every cell numeric
+  for (const model::Sensor& x : m.vehicle.sensors) {
+    std::string name = "Uhp_";
+    c.push_back({name.append(x.name).append("_V"), 6});
+  }
+  return c;
+}
+
+void trajectory_values(const model::Model& m, const sim::Sample& r, std::vector<double>& out) {
+  out.clear();
+  out.insert(out.end(), {r.t, r.p_WB.x(), r.p_WB.y(), r.p_WB.z(), r.q_WB.w(), r.q_WB.x(),
+                         r.q_WB.y(), r.q_WB.z(), r.rpy.x(), r.rpy.y(), r.rpy.z(), r.v_B.x(),
+                         r.v_B.y(), r.v_B.z(), r.w_B.x(), r.w_B.y(), r.w_B.z()});
+  out.insert(out.end(), r.thrust.begin(), r.thrust.end());
+  const Eigen::Index n = static_cast<Eigen::Index>(m.vehicle.sensors.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.insert(out.end(), {r.sensor_speed[i], r.sensor_temperature[i], r.sensor_voltage[i],
+                           r.sensor_plane_distance[i]});
+  }
+  out.push_back(static_cast<int>(r.phase));
+  for (Eigen::Index i = 0; i < n; ++i)
+    out.push_back(i < r.sensor_filtered.size() ? r.sensor_filtered[i] : 0.0);
+}
+
 void write_trajectory_csv(const std::filesystem::path& file, const model::Model& m,
                           const sim::Data& d) {
-  std::string s =
-      "t_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_rad,pitch_rad,yaw_rad,"
-      "u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s";
-  for (const model::Thruster& t : m.vehicle.params.thrusters) s += ",thrust_" + t.name + "_N";
-  for (const model::Sensor& x : m.vehicle.sensors) {
-    s += ",vs_" + x.name + "_m_s,T_" + x.name + "_K,U_" + x.name + "_V,dplane_" + x.name + "_m";
-  }
-  // The avoidance phase as a number (0 cruise, 1 reverse, 2 turn) keeps every cell numeric.
-  s += ",phase";
-  for (const model::Sensor& x : m.vehicle.sensors) s += ",Uhp_" + x.name + "_V";
+  const std::vector<TrajectoryColumn> columns = trajectory_columns(m);
+  std::string s;
+  for (const TrajectoryColumn& c : columns) s.append(s.empty() ? "" : ",").append(c.name);
   s += '\n';
   auto out = std::back_inserter(s);
+  std::vector<double> values;
   for (const sim::Sample& r : d.trajectory) {
-    fmt::format_to(out, "{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", r.t, r.p_WB.x(),
-                   r.p_WB.y(), r.p_WB.z(), r.q_WB.w(), r.q_WB.x(), r.q_WB.y(), r.q_WB.z());
-    fmt::format_to(out, ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
-                   r.rpy.x(), r.rpy.y(), r.rpy.z(), r.v_B.x(), r.v_B.y(), r.v_B.z(), r.w_B.x(),
-                   r.w_B.y(), r.w_B.z());
-    for (Eigen::Index i = 0; i < r.thrust.size(); ++i) fmt::format_to(out, ",{:.6g}", r.thrust[i]);
-    for (Eigen::Index i = 0; i < r.sensor_voltage.size(); ++i) {
-      // Voltages to 0.1 µV: wall signals are millivolts on a ~5 V baseline.
-      fmt::format_to(out, ",{:.9g},{:.9g},{:.10g},{:.9g}", r.sensor_speed[i],
-                     r.sensor_temperature[i], r.sensor_voltage[i], r.sensor_plane_distance[i]);
-    }
-    fmt::format_to(out, ",{}", static_cast<int>(r.phase));
-    for (Eigen::Index i = 0; i < r.sensor_voltage.size(); ++i) {
-      const double f = i < r.sensor_filtered.size() ? r.sensor_filtered[i] : 0.0;
-      fmt::format_to(out, ",{:.6g}", f);
+    trajectory_values(m, r, values);
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) s += ',';
+      if (columns[i].digits == 0) {
+        fmt::format_to(out, "{:.6f}", values[i]);
+      } else {
+        fmt::format_to(out, "{:.{}g}", values[i], columns[i].digits);
+      }
     }
     s += '\n';
   }

@@ -45,9 +45,10 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
   const bool compensated = p.detector == control::Detector::kCompensated;
   if (compensated) estimate_self_motion(m, d);
   const Eigen::VectorXd& u = compensated ? d.self_motion.residual : d.sensor_voltage;
-  if (d.filtered_voltage.size() != u.size()) {
-    d.filtered_voltage = Eigen::VectorXd::Zero(u.size());
+  if (!d.filter_started) {  // the filter starts from the first tick's input
+    d.filtered_voltage = Eigen::VectorXd::Zero(u.size());  // in make_data's buffer
     d.last_voltage = u;
+    d.filter_started = true;
   }
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     d.filtered_voltage[i] =

@@ -20,6 +20,10 @@ Data make_data(const model::Model& model) {
   d.rng.seed(model.mission.imu_seed);
   d.thrust =
       Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.params.thrusters.size()));
+  if (model.mission.enabled && model.mission.avoidance.enabled) {
+    d.filtered_voltage =
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.vehicle.sensors.size()));
+  }
   d.world = std::make_unique<physics::BulletWorld>(model);  // takes d's state in each step
   settle_sensors(model, d);
   return d;
