@@ -1,6 +1,5 @@
 """Type stubs of snookie's extension module (python/src/module.cc). SI units throughout."""
 
-import enum
 from typing import Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -20,24 +19,32 @@ class InputError(ValueError):
     key: str  # the dotted key path ("obstacles[2].radius")
     message: str  # what was expected, without the location
 
-class Result(enum.Enum):
-    """How a run ended (or stands so far)."""
+class Result:
+    """How a run ended (or stands so far); a pybind11 enum."""
 
-    OK = ...
-    COLLISION = ...
-    DIVERGED = ...
-    REACHED = ...
-    TIMEOUT = ...
+    OK: Result
+    COLLISION: Result
+    DIVERGED: Result
+    REACHED: Result
+    TIMEOUT: Result
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
     @property
     def label(self) -> str:
         """'ok', 'collision', 'diverged', 'reached' or 'timeout', as summary.json has it."""
 
-class Phase(enum.Enum):
-    """Phase of the wall-avoidance manoeuvre (paper §VI)."""
+class Phase:
+    """Phase of the wall-avoidance manoeuvre (paper §VI); a pybind11 enum."""
 
-    CRUISE = ...
-    REVERSE = ...
-    TURN = ...
+    CRUISE: Phase
+    REVERSE: Phase
+    TURN: Phase
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
 
 class SetPoints:
     """The autopilot's set points (paper §V-D)."""

@@ -76,7 +76,13 @@ def _box(low, high):
                       dtype=np.float64)
 
 
-class AvoidanceEnv:
+try:  # with gymnasium, a gymnasium.Env (gymnasium.make and its wrappers expect one)
+    from gymnasium import Env as _EnvBase  # type: ignore
+except ImportError:
+    _EnvBase = object
+
+
+class AvoidanceEnv(_EnvBase):
     """One vehicle in worlds drawn from a field spec; see the module's docstring."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
@@ -99,7 +105,7 @@ class AvoidanceEnv:
             raise ValueError(f"action: expected 'setpoints' or 'thrusters', got {action!r}")
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
-        self.spec = core.FieldSpec.load(spec)
+        self.field_spec = core.FieldSpec.load(spec)
         self.action = action
         self.time_limit = time_limit
         self.filter_tau = filter_tau
@@ -138,9 +144,9 @@ class AvoidanceEnv:
             self._rng = np.random.default_rng(seed)
             self.action_space.seed(seed)
         options = options or {}
-        self.point = int(options.get("point", self._rng.integers(self.spec.grid_points)))
+        self.point = int(options.get("point", self._rng.integers(self.field_spec.grid_points)))
         self.run = int(options.get("run", self._rng.integers(2**31 - 1)))
-        world = self.spec.world(self.point, self.run)
+        world = self.field_spec.world(self.point, self.run)
         kwargs: dict[str, Any] = {"stop_on_contact": True, "record_interval": 0.1}
         if self.time_limit is not None:
             kwargs["duration"] = self.time_limit
@@ -178,6 +184,7 @@ class AvoidanceEnv:
         return self._require().render(*self.render_size)
 
     def close(self) -> None:
+        self._task = None
         self._sim = None
 
     def _require(self) -> core.Simulation:
@@ -189,8 +196,9 @@ class AvoidanceEnv:
 class VectorEnv:
     """n AvoidanceEnvs stepped together in C++ threads with the GIL released.
 
-    ``step(actions)`` (n rows) returns preallocated arrays (obs n × 16, rewards, terminated,
-    truncated) and a list of infos. An environment that ended is reset at the next ``step``
+    ``reset`` and ``step(actions)`` (n rows) return the vector's preallocated arrays (obs
+    n × 16, rewards, terminated, truncated; copy them to keep them past the next call) and a
+    list of infos. An environment that ended is reset at the next ``step``
     (its seed drawn from the vector's generator), whose row is then the new episode's first
     observation with reward 0 and neither flag set."""
 

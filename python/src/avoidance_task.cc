@@ -23,6 +23,7 @@ AvoidanceTask::AvoidanceTask(Simulation& sim, std::shared_ptr<HeldCommands> comm
   heading_y_ = std::sin(s.yaw);
   start_x_ = s.position[0];
   start_y_ = s.position[1];
+  yaw_ = s.yaw;
   const Eigen::VectorXd& u = Access::data(sim).sensor_voltage;
   last_voltage_.assign(u.data(), u.data() + u.size());
   filtered_.assign(last_voltage_.size(), 0.0);

@@ -7,8 +7,10 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -185,8 +187,13 @@ World spec_world(const world::FieldSpec& spec, long point, long run) {
 // Threads that run one job per index at once (the vector environment's engine), the GIL
 // released meanwhile: the calling thread and threads - 1 workers take the indices in turn. A
 // step of one environment takes microseconds, less than a thread takes to wake from sleep, so
-// idle workers spin for a while (kSpin) before they sleep. A Python controller takes the GIL
-// at its ticks, so it works here too, one at a time.
+// idle workers spin for up to kSpin before they sleep. A Python controller takes the GIL at
+// its ticks, so it works here too, one at a time.
+//
+// The indices are handed out through one atomic ticket, (call << 32) | next index: a thread
+// claims index i of call c only by moving the ticket from (c, i) to (c, i + 1), so that a
+// thread still looping from an earlier call cannot claim a job of the next one. Between calls
+// the ticket is closed (index kClosed), and only then do the job and its count change.
 class StepPool {
  public:
   explicit StepPool(int threads) : threads_(threads) {
@@ -197,55 +204,63 @@ class StepPool {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
-      generation_.fetch_add(1);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
   }
   int threads() const { return threads_; }
 
-  // job(i) for i in [0, n), spread over the threads; rethrows the first exception.
+  // job(i) for i in [0, n), spread over the threads; rethrows the first exception. Calls from
+  // several Python threads take turns.
   void run(size_t n, const std::function<void(size_t)>& job) {
+    if (n >= kClosed) throw py::value_error("too many jobs");
     {
       py::gil_scoped_release release;
-      job_ = &job;
-      count_ = n;
-      pending_.store(n);
+      std::lock_guard<std::mutex> turn(run_mutex_);
+      job_.store(&job, std::memory_order_relaxed);
+      count_.store(static_cast<std::uint32_t>(n), std::memory_order_relaxed);
+      pending_.store(n, std::memory_order_relaxed);
       error_ = nullptr;
-      next_.store(0);  // opens the jobs: a worker still looping from the last call takes them
+      const std::uint64_t call = (ticket_.load() >> 32) + 1;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        generation_.fetch_add(1, std::memory_order_release);
+        ticket_.store(call << 32, std::memory_order_release);
       }
       if (!workers_.empty() && n > 1) wake_.notify_all();
-      take_jobs();
-      for (long spin = 0; pending_.load(std::memory_order_acquire) != 0 && spin < kSpin; ++spin)
-        pause();
+      take_jobs(call);
+      spin([this] { return pending_.load(std::memory_order_acquire) == 0; });
       std::unique_lock<std::mutex> lock(mutex_);
       done_.wait(lock, [this] { return pending_.load() == 0; });
-      next_.store(kClosed);
+      ticket_.store((call << 32) | kClosed);
     }
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
-  static constexpr long kSpin = 200000;               // about 0.1 ms of pause instructions
-  static constexpr size_t kClosed = size_t{1} << 62;  // next_ between calls: no job to take
+  static constexpr std::uint64_t kClosed = 0xffffffffu;
+  static constexpr auto kSpin = std::chrono::microseconds(50);
 
-  static void pause() {
+  // Spins until done() or kSpin has passed.
+  template <typename Done>
+  static void spin(Done done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int k = 0; !done(); ++k) {
+      if ((k & 63) == 63 && std::chrono::steady_clock::now() > until) return;
 #if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#else
-    std::this_thread::yield();
+      __builtin_ia32_pause();
 #endif
+    }
   }
 
-  void take_jobs() {
+  void take_jobs(std::uint64_t call) {
     for (;;) {
-      const size_t i = next_.fetch_add(1, std::memory_order_acq_rel);
-      if (i >= count_) return;
+      std::uint64_t t = ticket_.load(std::memory_order_acquire);
+      if ((t >> 32) != call) return;
+      const std::uint64_t i = t & kClosed;
+      if (i >= count_.load(std::memory_order_relaxed)) return;
+      if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel)) continue;
       try {
-        (*job_)(i);
+        (*job_.load(std::memory_order_relaxed))(static_cast<size_t>(i));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!error_) error_ = std::current_exception();
@@ -258,30 +273,28 @@ class StepPool {
   }
 
   void work() {
-    long seen = 0;
+    std::uint64_t seen = 0;
     for (;;) {
-      for (long spin = 0; generation_.load(std::memory_order_acquire) == seen && spin < kSpin;
-           ++spin)
-        pause();
+      spin([&] { return (ticket_.load(std::memory_order_acquire) >> 32) != seen; });
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return generation_.load() != seen; });
+        wake_.wait(lock, [&] { return stop_ || (ticket_.load() >> 32) != seen; });
         if (stop_) return;
-        seen = generation_.load();
+        seen = ticket_.load() >> 32;
       }
-      take_jobs();
+      take_jobs(seen);
     }
   }
 
   int threads_ = 1;
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
+  std::mutex run_mutex_, mutex_;
   std::condition_variable wake_, done_;
   bool stop_ = false;
-  std::atomic<long> generation_{0};
-  const std::function<void(size_t)>* job_ = nullptr;
-  size_t count_ = 0;
-  std::atomic<size_t> next_{kClosed}, pending_{0};
+  std::atomic<std::uint64_t> ticket_{kClosed};  // call 0, closed
+  std::atomic<const std::function<void(size_t)>*> job_{nullptr};
+  std::atomic<std::uint32_t> count_{0};
+  std::atomic<size_t> pending_{0};
   std::exception_ptr error_;
 };
 
@@ -696,6 +709,8 @@ PYBIND11_MODULE(_snookie, m) {
       .def(
           "step",
           [](StepPool& pool, const std::vector<Simulation*>& sims, long n) {
+            for (const Simulation* sim : sims)
+              if (sim == nullptr) throw py::value_error("simulations: None in the list");
             std::vector<long> made(sims.size(), 0);
             pool.run(sims.size(), [&](size_t i) {
               while (made[i] < n && sims[i]->step()) ++made[i];
@@ -711,6 +726,8 @@ PYBIND11_MODULE(_snookie, m) {
              py::array_t<double>& obs, py::array_t<double>& rewards, py::array_t<bool>& terminated,
              py::array_t<bool>& truncated, const std::vector<bool>& active) {
             const py::ssize_t n = static_cast<py::ssize_t>(tasks.size());
+            for (const AvoidanceTask* t : tasks)
+              if (t == nullptr) throw py::value_error("tasks: None in the list (reset first)");
             if (static_cast<py::ssize_t>(active.size()) != n)
               throw py::value_error("active: one flag per task");
             py::ssize_t width = 0;

@@ -22,7 +22,8 @@ def test_python_evaluation_equals_the_batch(worlds, tmp_path):
                     "-o", str(results)], check=True)
     out = run([EXAMPLES / "evaluate_paper_controller.py", spec, "--runs", "4",
                "--compare", results]).stdout
-    assert "4 runs" in out and "0 outcomes differ" in out, out
+    assert "4 runs" in out and "batch: 4 of these runs" in out, out
+    assert "0 outcomes differ" in out, out
 
 
 def test_the_trainer_runs_and_draws_its_curve(tmp_path):

@@ -46,7 +46,10 @@ def test_a_view_outlives_the_python_simulation(worlds):
     del sim
     gc.collect()
     np.testing.assert_array_equal(voltage, expected)  # the view keeps the simulation alive
-    assert voltage.base is not None
+    owner = voltage.base
+    assert isinstance(owner, snookie.Simulation)
+    owner.step(100)  # and it is the live one: stepping it moves the old view
+    assert not np.array_equal(voltage, expected)
 
 
 def read_csv(path):
@@ -106,6 +109,33 @@ def test_a_python_controller_runs_at_the_control_rate(worlds):
     assert calls[0][1] == pytest.approx(2.0) and calls[0][2] == 8
     np.testing.assert_allclose(ours.position, theirs.position, rtol=0, atol=1e-12)
     assert 0 < ours.velocity[0] < 0.1  # drag slows the coasting hull
+
+
+def test_a_step_pool_steps_like_the_simulations_themselves(worlds):
+    world = fig9(worlds, duration=0.5)
+    pooled = [snookie.Simulation(world) for _ in range(3)]
+    alone = [snookie.Simulation(world) for _ in range(3)]
+    pool = snookie.StepPool(2)
+    assert pool.step(pooled, 200) == [200, 200, 200]
+    assert pool.step(pooled, 1000) == [300, 300, 300]  # to the end, and no further
+    for sim in alone:
+        sim.run()
+    for a, b in zip(pooled, alone):
+        np.testing.assert_array_equal(a.position, b.position)
+    assert pool.step([], 5) == []
+    with pytest.raises(ValueError):
+        pool.step([None], 1)
+
+
+def test_a_controller_that_raises_in_a_pool_raises_from_it(worlds):
+    def controller(inp):
+        raise RuntimeError("boom")
+
+    world = snookie.World.from_yaml("vehicle: {file: vehicles/snookie.yaml}\n",
+                                    base_dir=str(worlds))
+    sims = [snookie.Simulation(world), snookie.Simulation(world, controller=controller)]
+    with pytest.raises(RuntimeError, match="boom"):
+        snookie.StepPool(2).step(sims, 10)
 
 
 def test_a_controller_that_raises_stops_the_step(worlds):
