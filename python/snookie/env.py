@@ -159,23 +159,19 @@ class AvoidanceEnv(_EnvBase):
         self._task = core._AvoidanceTask(
             self._sim, self._commands, self.filter_tau, self.progress_weight,
             self.clearance_weight, self.clearance_range, self.collision_reward, self.goal_reward)
-        self._task.observe_start(self._obs)
-        return self._obs.copy(), self._info(False, False)
+        self._task.observe(self._obs)
+        return self._obs.copy(), self._info(False, False, self._sim.time)
 
     def step(self, action):
         """One controller period: (obs, reward, terminated, truncated, info)."""
         if self._task is None:
             raise RuntimeError("call reset() first")
         reward, terminated, truncated, t = self._task.step(action, self._obs)
-        outcome = self._sim.result.label if terminated or truncated else "ok"
-        info = {"time": t, "point": self.point, "run": self.run, "outcome": outcome}
-        return self._obs.copy(), reward, terminated, truncated, info
+        return self._obs.copy(), reward, terminated, truncated, self._info(terminated, truncated, t)
 
-    def _info(self, terminated: bool, truncated: bool) -> dict:
-        sim = self._require()
-        ended = terminated or truncated
-        return {"time": sim.time, "point": self.point, "run": self.run,
-                "outcome": sim.result.label if ended else "ok"}
+    def _info(self, terminated: bool, truncated: bool, time: float) -> dict:
+        outcome = self._require().result.label if terminated or truncated else "ok"
+        return {"time": time, "point": self.point, "run": self.run, "outcome": outcome}
 
     def render(self):
         """The episode so far as an RGB array (render_mode 'rgb_array'), else None."""
@@ -244,7 +240,7 @@ class VectorEnv:
                 self.terminated[i] = self.truncated[i] = False
                 self._needs_reset[i] = False
             else:
-                info = env._info(self.terminated[i], self.truncated[i])
+                info = env._info(self.terminated[i], self.truncated[i], env._sim.time)
                 self._needs_reset[i] = self.terminated[i] or self.truncated[i]
             infos.append(info)
         return self.observations, self.rewards, self.terminated, self.truncated, infos

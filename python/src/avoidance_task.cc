@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "api/access.h"
+#include "sim/stages.h"
 
 namespace snookie::python {
 
@@ -15,8 +16,7 @@ double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 AvoidanceTask::AvoidanceTask(Simulation& sim, std::shared_ptr<HeldCommands> commands,
                              const TaskParams& p)
     : sim_(sim), commands_(std::move(commands)), p_(p) {
-  const double rate = sim.world().mission().control_rate;
-  ticks_ = std::max(1, static_cast<int>(std::lround(1.0 / ((rate > 0 ? rate : 100.0) * sim.dt()))));
+  ticks_ = static_cast<int>(sim::steps_per_tick(Access::model(sim)));  // the controller's period
   decay_ = std::exp(-ticks_ * sim.dt() / p_.filter_tau);
   const State s = sim.state();
   heading_x_ = std::cos(s.yaw);
@@ -32,8 +32,6 @@ AvoidanceTask::AvoidanceTask(Simulation& sim, std::shared_ptr<HeldCommands> comm
 int AvoidanceTask::action_size() const {
   return commands_ ? static_cast<int>(commands_->commands().size()) : 2;
 }
-
-void AvoidanceTask::observe_start(double* obs) { observe(obs); }
 
 void AvoidanceTask::observe(double* obs) {
   const State s = sim_.state();

@@ -28,18 +28,15 @@ class AvoidanceTask {
   // must outlive the task.
   AvoidanceTask(Simulation& sim, std::shared_ptr<HeldCommands> commands, const TaskParams& p);
 
-  // The start's observation, into obs[kObservationSize].
-  void observe_start(double* obs);
+  // The observation now, into obs[kObservationSize] (at the start: the filter at zero).
+  void observe(double* obs);
   // One step: the action (2 set-point numbers or one command per thruster), one controller
   // period, then the observation, the reward and the flags.
   void step(const double* action, double* obs, double& reward, bool& terminated, bool& truncated);
   int action_size() const;
-  int ticks() const { return ticks_; }  // physics steps a step makes
   double time() const { return sim_.time(); }
 
  private:
-  void observe(double* obs);
-
   Simulation& sim_;
   std::shared_ptr<HeldCommands> commands_;
   TaskParams p_;

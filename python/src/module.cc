@@ -764,11 +764,10 @@ PYBIND11_MODULE(_snookie, m) {
            py::arg("simulation"), py::arg("commands"), py::arg("filter_tau"),
            py::arg("progress_weight"), py::arg("clearance_weight"), py::arg("clearance_range"),
            py::arg("collision_reward"), py::arg("goal_reward"), py::keep_alive<1, 2>())
-      .def_property_readonly("ticks", &AvoidanceTask::ticks)
       .def(
-          "observe_start",
+          "observe",
           [](AvoidanceTask& t, py::array_t<double>& obs) {
-            t.observe_start(output(obs, python::kObservationSize, 0, "obs"));
+            t.observe(output(obs, python::kObservationSize, 0, "obs"));
           },
           py::arg("obs").noconvert())
       .def(

@@ -45,10 +45,9 @@ bool avoid_walls(const model::Model& m, Data& d, double tick) {
   const bool compensated = p.detector == control::Detector::kCompensated;
   if (compensated) estimate_self_motion(m, d);
   const Eigen::VectorXd& u = compensated ? d.self_motion.residual : d.sensor_voltage;
-  if (!d.filter_started) {  // the filter starts from the first tick's input
+  if (d.last_voltage.size() == 0) {  // the first tick: the filter starts from its input
     d.filtered_voltage = Eigen::VectorXd::Zero(u.size());  // in make_data's buffer
     d.last_voltage = u;
-    d.filter_started = true;
   }
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     d.filtered_voltage[i] =

@@ -102,8 +102,7 @@ struct Data {
   // The detector's high-pass filtered input: U, or U - U_pred [V]. Sized by make_data when the
   // mission avoids walls (so that views of it stay valid), empty otherwise.
   Eigen::VectorXd filtered_voltage;
-  Eigen::VectorXd last_voltage;  // that input at the previous controller tick [V]
-  bool filter_started = false;   // the filter has had its first tick
+  Eigen::VectorXd last_voltage;  // that input at the previous tick [V]; empty before the first
   Phase phase = Phase::kCruise;
   bool armed = true;             // detection on (off from a turn's end until the re-arm rule)
   double armed_from = 0;         // Rearm::kDelay: detection allowed from this time [s]

@@ -17,6 +17,8 @@ void update_sensors(const model::Model& m, Data& d);
 void settle_sensors(const model::Model& m, Data& d);
 // 3: the IMU, read at the controller's ticks; sets d.tick (0 between ticks).
 void read_imu(const model::Model& m, Data& d);
+// The controller's period in physics steps: 1/control_rate rounded to whole steps, at least 1.
+long steps_per_tick(const model::Model& m);
 
 // 4: thruster forces for this step: an external controller or the autopilot at its ticks, or
 // the open-loop schedule.
