@@ -1,6 +1,6 @@
 """Type stubs of snookie's extension module (python/src/module.cc). SI units throughout."""
 
-from typing import Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -303,13 +303,16 @@ class StepPool:
         rewards: npt.NDArray[np.float64],
         terminated: npt.NDArray[np.bool_],
         truncated: npt.NDArray[np.bool_],
-        active: Sequence[bool],
-    ) -> None:
-        """One step of each active task, into the given rows (the vector environment's step)."""
+        ended: npt.NDArray[np.bool_],
+    ) -> tuple[list[Optional[dict[str, Any]]], list[int]]:
+        """One step of each task whose `ended` flag is not set, into the given rows; `ended`
+        becomes terminated or truncated. (infos, the indices skipped), None where skipped."""
 
 class _AvoidanceTask:
     """The per-step work of snookie.env.AvoidanceEnv (python/src/avoidance_task.h)."""
 
+    point: int
+    run: int
     def __init__(
         self,
         simulation: Simulation,
@@ -323,9 +326,11 @@ class _AvoidanceTask:
     ) -> None: ...
     def observe(self, obs: npt.NDArray[np.float64]) -> None: ...
     def step(
-        self, action: npt.ArrayLike, obs: npt.NDArray[np.float64]
-    ) -> tuple[float, bool, bool, float]:
-        """(reward, terminated, truncated, time)."""
+        self, action: npt.ArrayLike
+    ) -> tuple[npt.NDArray[np.float64], float, bool, bool, dict[str, Any]]:
+        """(obs, reward, terminated, truncated, info): the environment's step."""
+    def info(self, ended: bool) -> dict[str, Any]:
+        """The environment's info dict now."""
 
 class Thermistor:
     """Constants of eqs (1)-(4); the defaults are the paper's."""

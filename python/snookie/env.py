@@ -129,7 +129,6 @@ class AvoidanceEnv(_EnvBase):
         self._sim: Optional[core.Simulation] = None
         self._task = None
         self._commands = core.ThrusterCommands(6) if action == "thrusters" else None
-        self._obs = np.zeros(OBS_SIZE)
         self.point = 0
         self.run = 0
 
@@ -159,19 +158,19 @@ class AvoidanceEnv(_EnvBase):
         self._task = core._AvoidanceTask(
             self._sim, self._commands, self.filter_tau, self.progress_weight,
             self.clearance_weight, self.clearance_range, self.collision_reward, self.goal_reward)
-        self._task.observe(self._obs)
-        return self._obs.copy(), self._info(False, False, self._sim.time)
+        self._task.point, self._task.run = self.point, self.run
+        obs = np.zeros(OBS_SIZE)
+        self._task.observe(obs)
+        return obs, self._task.info(False)
 
     def step(self, action):
-        """One controller period: (obs, reward, terminated, truncated, info)."""
+        """One controller period: (obs, reward, terminated, truncated, info).
+
+        info: {"time": t [s], "point": p, "run": r, "outcome": "ok" or, once the episode has
+        ended, the run's result ("collision", "reached", "timeout", ...)}."""
         if self._task is None:
             raise RuntimeError("call reset() first")
-        reward, terminated, truncated, t = self._task.step(action, self._obs)
-        return self._obs.copy(), reward, terminated, truncated, self._info(terminated, truncated, t)
-
-    def _info(self, terminated: bool, truncated: bool, time: float) -> dict:
-        outcome = self._require().result.label if terminated or truncated else "ok"
-        return {"time": time, "point": self.point, "run": self.run, "outcome": outcome}
+        return self._task.step(action)
 
     def render(self):
         """The episode so far as an RGB array (render_mode 'rgb_array'), else None."""
@@ -210,7 +209,7 @@ class VectorEnv:
         self.rewards = np.zeros(n)
         self.terminated = np.zeros(n, dtype=bool)
         self.truncated = np.zeros(n, dtype=bool)
-        self._needs_reset = np.zeros(n, dtype=bool)
+        self._ended = np.zeros(n, dtype=bool)  # reset at the next step
         self._rng = np.random.default_rng()
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
@@ -222,27 +221,19 @@ class VectorEnv:
             obs, info = env.reset(seed=None if seed is None else seed + i, options=options)
             self.observations[i] = obs
             infos.append(info)
-        self._needs_reset[:] = False
+        self._ended[:] = False
         return self.observations, infos
 
     def step(self, actions):
-        actions = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
-        active = [not r for r in self._needs_reset]
-        tasks = [env._task for env in self.envs]
-        self.pool.step_tasks(tasks, actions, self.observations, self.rewards, self.terminated,
-                             self.truncated, active)
-        infos = []
-        for i, env in enumerate(self.envs):
-            if self._needs_reset[i]:
-                obs, info = env.reset(seed=int(self._rng.integers(2**31 - 1)))
-                self.observations[i] = obs
-                self.rewards[i] = 0.0
-                self.terminated[i] = self.truncated[i] = False
-                self._needs_reset[i] = False
-            else:
-                info = env._info(self.terminated[i], self.truncated[i], env._sim.time)
-                self._needs_reset[i] = self.terminated[i] or self.truncated[i]
-            infos.append(info)
+        tasks = [env._task for env in self.envs]  # an env may have been reset by hand
+        infos, skipped = self.pool.step_tasks(tasks, actions, self.observations,
+                                              self.rewards, self.terminated, self.truncated,
+                                              self._ended)
+        for i in skipped:
+            env = self.envs[i]
+            self.observations[i], infos[i] = env.reset(seed=int(self._rng.integers(2**31 - 1)))
+            self.rewards[i] = 0.0
+            self.terminated[i] = self.truncated[i] = self._ended[i] = False
         return self.observations, self.rewards, self.terminated, self.truncated, infos
 
     def close(self) -> None:

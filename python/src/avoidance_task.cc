@@ -33,6 +33,8 @@ int AvoidanceTask::action_size() const {
   return commands_ ? static_cast<int>(commands_->commands().size()) : 2;
 }
 
+Result AvoidanceTask::result() const { return Access::data(sim_).outcome.result; }
+
 void AvoidanceTask::observe(double* obs) {
   const State s = sim_.state();
   yaw_ = s.yaw;

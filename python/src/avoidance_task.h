@@ -35,6 +35,10 @@ class AvoidanceTask {
   void step(const double* action, double* obs, double& reward, bool& terminated, bool& truncated);
   int action_size() const;
   double time() const { return sim_.time(); }
+  Result result() const;
+
+  // The episode's place in its field spec, for the environment's info.
+  long point = 0, run = 0;
 
  private:
   Simulation& sim_;

@@ -184,6 +184,19 @@ World spec_world(const world::FieldSpec& spec, long point, long run) {
   return World::parse(spec.base_world, spec.base_name, spec.base_dir.string(), overrides);
 }
 
+// The environments' info: the time, the episode's place in its field spec and its outcome
+// ("ok" while it goes on). The keys are made once (and never freed: they outlive the module).
+py::dict episode_info(const AvoidanceTask& t, bool ended) {
+  static const py::str* const keys[] = {new py::str("time"), new py::str("point"),
+                                        new py::str("run"), new py::str("outcome")};
+  py::dict info;
+  info[*keys[0]] = t.time();
+  info[*keys[1]] = t.point;
+  info[*keys[2]] = t.run;
+  info[*keys[3]] = ended ? result_name(t.result()) : "ok";
+  return info;
+}
+
 // Threads that run one job per index at once (the vector environment's engine), the GIL
 // released meanwhile: the calling thread and threads - 1 workers take the indices in turn. A
 // step of one environment takes microseconds, less than a thread takes to wake from sleep, so
@@ -724,12 +737,10 @@ PYBIND11_MODULE(_snookie, m) {
           [](StepPool& pool, const std::vector<AvoidanceTask*>& tasks,
              const py::array_t<double, py::array::c_style | py::array::forcecast>& actions,
              py::array_t<double>& obs, py::array_t<double>& rewards, py::array_t<bool>& terminated,
-             py::array_t<bool>& truncated, const std::vector<bool>& active) {
+             py::array_t<bool>& truncated, py::array_t<bool>& ended) {
             const py::ssize_t n = static_cast<py::ssize_t>(tasks.size());
             for (const AvoidanceTask* t : tasks)
               if (t == nullptr) throw py::value_error("tasks: None in the list (reset first)");
-            if (static_cast<py::ssize_t>(active.size()) != n)
-              throw py::value_error("active: one flag per task");
             py::ssize_t width = 0;
             for (AvoidanceTask* t : tasks) width = std::max<py::ssize_t>(width, t->action_size());
             if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) < width)
@@ -741,15 +752,30 @@ PYBIND11_MODULE(_snookie, m) {
             double* r = output(rewards, n, 0, "rewards");
             bool* te = output(terminated, n, 0, "terminated");
             bool* tr = output(truncated, n, 0, "truncated");
+            bool* end = output(ended, n, 0, "ended");
+            const std::vector<bool> skip(end, end + n);
             pool.run(tasks.size(), [&](size_t i) {
-              if (!active[i]) return;
+              if (skip[i]) return;
               tasks[i]->step(a + i * stride, o + i * python::kObservationSize, r[i], te[i], tr[i]);
+              end[i] = te[i] || tr[i];
             });
+            py::list infos(n), skipped;  // a new list's items are null: each one is set
+            for (py::ssize_t i = 0; i < n; ++i) {
+              if (skip[static_cast<size_t>(i)]) {
+                infos[i] = py::none();
+                skipped.append(i);
+              } else {
+                infos[i] = episode_info(*tasks[static_cast<size_t>(i)], te[i] || tr[i]);
+              }
+            }
+            return py::make_tuple(std::move(infos), std::move(skipped));
           },
           py::arg("tasks"), py::arg("actions"), py::arg("obs").noconvert(),
           py::arg("rewards").noconvert(), py::arg("terminated").noconvert(),
-          py::arg("truncated").noconvert(), py::arg("active"),
-          "One step of each active task (the vector environment's step), into the given rows.");
+          py::arg("truncated").noconvert(), py::arg("ended").noconvert(),
+          "One step of each task whose `ended` flag is not set, into the given rows; `ended` "
+          "becomes terminated or truncated. (infos, the indices skipped), an info None where "
+          "skipped.");
 
   py::class_<AvoidanceTask>(m, "_AvoidanceTask",
                             "The per-step work of snookie.env.AvoidanceEnv (see its docstring).")
@@ -773,21 +799,25 @@ PYBIND11_MODULE(_snookie, m) {
       .def(
           "step",
           [](AvoidanceTask& t,
-             const py::array_t<double, py::array::c_style | py::array::forcecast>& action,
-             py::array_t<double>& obs) {
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
             if (action.ndim() != 1 || action.shape(0) != t.action_size())
               throw py::value_error("action: expected " + std::to_string(t.action_size()) +
                                     " numbers");
-            double* o = output(obs, python::kObservationSize, 0, "obs");
+            py::array_t<double> obs(python::kObservationSize);
+            double* o = obs.mutable_data();
             double reward = 0;
             bool terminated = false, truncated = false;
             {
               py::gil_scoped_release release;
               t.step(action.data(), o, reward, terminated, truncated);
             }
-            return py::make_tuple(reward, terminated, truncated, t.time());
+            return py::make_tuple(std::move(obs), reward, terminated, truncated,
+                                  episode_info(t, terminated || truncated));
           },
-          py::arg("action"), py::arg("obs").noconvert());
+          py::arg("action"), "(obs, reward, terminated, truncated, info): the environment's step.")
+      .def("info", &episode_info, py::arg("ended"), "The environment's info dict now.")
+      .def_readwrite("point", &AvoidanceTask::point)
+      .def_readwrite("run", &AvoidanceTask::run);
 
   py::class_<Thermistor>(m, "Thermistor", "Constants of eqs (1)-(4); the defaults are the paper's.")
       .def(py::init<>())

@@ -21,6 +21,7 @@ def test_reset_is_reproducible_and_draws_the_batch_world(walls):
     obs_b, info_b = env.reset(seed=3)
     traj_b = [env.step(a)[0] for a in actions]
     assert info_a == info_b
+    assert not np.array_equal(traj_a[0], traj_a[-1])  # each step returns its own array
     np.testing.assert_array_equal(obs_a, obs_b)
     np.testing.assert_array_equal(np.array(traj_a), np.array(traj_b))
     # The episode's world is the batch's run: the same wall as FieldSpec.world gives.
@@ -84,12 +85,13 @@ def test_the_vector_env_equals_single_envs(walls):
     rng = np.random.default_rng(0)
     for _ in range(100):
         actions = np.column_stack([rng.uniform(-0.3, 0.3, 2), rng.uniform(0.05, 0.15, 2)])
-        obs, rewards, term, trunc, _ = vec.step(actions)
+        obs, rewards, term, trunc, infos = vec.step(actions)
         for i, env in enumerate(singles):
-            o, r, t, u, _ = env.step(actions[i])
+            o, r, t, u, info = env.step(actions[i])
             np.testing.assert_array_equal(obs[i], o)
-            assert rewards[i] == r and term[i] == t and trunc[i] == u
+            assert rewards[i] == r and term[i] == t and trunc[i] == u and infos[i] == info
     assert trunc.all()  # both reached the 1 s limit at the 100th tick
+    assert [info["outcome"] for info in infos] == [env.simulation.result.label for env in singles]
     obs, rewards, term, trunc, infos = vec.step(np.zeros((2, 2)))  # auto-reset
     assert not trunc.any() and all(info["time"] == 0 for info in infos)
 
