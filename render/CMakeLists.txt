@@ -15,6 +15,7 @@ add_library(snookie_render STATIC
   dashboard.cc
   font.cc
   image.cc
+  line_plot.cc
   plot.cc
   run_record.cc
   scene.cc

@@ -17,6 +17,7 @@ else()
 endif()
 add_library(snookie_lib ${_snookie_kind}
   api/controller.cc
+  api/flow.cc
   api/sensor.cc
   api/simulation.cc
   api/world.cc
@@ -38,7 +39,11 @@ add_library(snookie_lib ${_snookie_kind}
   control/pd.cc
   control/wall_avoidance.cc
   flow/dipole.cc
+  flow/exact_flow.cc
+  flow/legendre.cc
   flow/mirror_images.cc
+  flow/sphere_wall.cc
+  flow/sphere_wall_table.cc
   geometry/nearest_surface.cc
   geometry/obstacle_index.cc
   geometry/obstacles.cc

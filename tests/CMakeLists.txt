@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(snookie_tests
   api/controller_test.cc
   api/error_test.cc
+  api/flow_test.cc
   api/sensor_test.cc
   api/simulation_test.cc
   api/world_test.cc
@@ -20,7 +21,11 @@ add_executable(snookie_tests
   control/pd_test.cc
   control/wall_avoidance_test.cc
   flow/dipole_test.cc
+  flow/exact_flow_test.cc
+  flow/legendre_test.cc
   flow/mirror_images_test.cc
+  flow/sphere_wall_table_test.cc
+  flow/sphere_wall_test.cc
   geometry/nearest_surface_test.cc
   geometry/obstacle_index_test.cc
   geometry/shape_check_test.cc

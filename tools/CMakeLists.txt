@@ -5,6 +5,7 @@ add_executable(snookie
   snookie/run_command.cc
   snookie/sensor_command.cc
   snookie/figure_command.cc
+  snookie/flow_command.cc
   snookie/batch_command.cc
   snookie/mpi_batch.cc
 )

@@ -50,6 +50,7 @@ struct DragRig {
   double dt = 1e-3;                   // [s]
   double water_temperature = 293.15;  // [K]
   SensorIntegrator integrator = SensorIntegrator::kFast;  // kPaper: the paper's 0.01 ms Euler steps
+  std::string flow_model = "mirror";  // as sensors.flow_model: mirror (the paper's) or exact
   std::vector<RigSensor> sensors;
 };
 

@@ -11,6 +11,7 @@
 #include "snookie/controller.h"
 #include "snookie/error.h"
 #include "snookie/outcome.h"
+#include "snookie/flow.h"
 #include "snookie/sensor.h"
 #include "snookie/simulation.h"
 #include "snookie/types.h"

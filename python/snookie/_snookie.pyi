@@ -381,6 +381,7 @@ class DragRig:
     half_window: float
     dt: float
     water_temperature: float
+    flow_model: str
     sensors: list[RigSensor]  # assign a new list
     def __init__(self) -> None: ...
 

@@ -860,6 +860,7 @@ PYBIND11_MODULE(_snookie, m) {
       .def_readwrite("half_window", &DragRig::half_window, "[s]")
       .def_readwrite("dt", &DragRig::dt, "[s]")
       .def_readwrite("water_temperature", &DragRig::water_temperature, "[K]")
+      .def_readwrite("flow_model", &DragRig::flow_model, "'mirror' (the paper's) or 'exact'")
       .def_readwrite("sensors", &DragRig::sensors, "a list of RigSensor (assign a new list)");
   m.def(
       "run_drag_rig",

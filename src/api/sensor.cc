@@ -69,7 +69,9 @@ DragRigTrace run_drag_rig(const DragRig& rig) {
     }
     r.sensors[i].thermistor = checked(s.thermistor, source + " " + key + ".thermistor");
   }
-  return sim::run_drag_rig(r, flow::MirrorSphereFlow());
+  const std::shared_ptr<const flow::FlowModel> flow = flow::make_flow_model(rig.flow_model);
+  need(flow != nullptr, "flow_model", "expected mirror or exact");
+  return sim::run_drag_rig(r, *flow);
 }
 
 double cylinder_offset_for_sensor_gap(double sphere_radius, double cylinder_radius, double gap) {

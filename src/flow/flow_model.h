@@ -52,7 +52,27 @@ class MirrorSphereFlow final : public FlowModel {
                   PointBatch& v) const override;
 };
 
-// A flow model by world-file name ("mirror"); nullptr for an unknown name.
+// The exact potential flow of the nose sphere near each plane (flow/sphere_wall.h): the mirror
+// model plus, per plane, the tabulated difference between the exact sphere-wall solution and the
+// mirror sphere (flow/sphere_wall_table.h). Each plane's difference is the one it makes alone:
+// the planes' mutual images are left out, as the mirror model leaves them out (docs/sensors.md).
+//
+// Untabulated (`tabulated` false), each call solves the sphere-wall problem at each plane's
+// distance instead (milliseconds a call, any h > 1): the reference for tools and tests.
+class ExactSphereFlow final : public FlowModel {
+ public:
+  explicit ExactSphereFlow(bool tabulated = true);  // the first tabulated one builds the table
+  std::string name() const override { return "exact"; }
+  math::Vec3 velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
+                      const math::Vec3& r) const override;
+  void velocities(const Nose& nose, const std::vector<TangentPlane>& planes, const PointBatch& r,
+                  PointBatch& v) const override;
+
+ private:
+  bool tabulated_;
+};
+
+// A flow model by world-file name ("mirror", "exact"); nullptr for an unknown name.
 std::shared_ptr<const FlowModel> make_flow_model(const std::string& name);
 
 }  // namespace snookie::flow

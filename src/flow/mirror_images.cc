@@ -38,6 +38,7 @@ void MirrorSphereFlow::velocities(const Nose& nose, const std::vector<TangentPla
 
 std::shared_ptr<const FlowModel> make_flow_model(const std::string& name) {
   if (name == "mirror") return std::make_shared<MirrorSphereFlow>();
+  if (name == "exact") return std::make_shared<ExactSphereFlow>();
   return nullptr;
 }
 

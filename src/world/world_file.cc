@@ -155,7 +155,7 @@ void read_sensor_settings(MapReader m, model::SensorSettings& s) {
   std::string flow = s.flow->name();
   m.read("flow_model", flow, false);
   s.flow = flow::make_flow_model(flow);
-  if (!s.flow) m.fail("flow_model", "expected mirror; got '" + flow + "'");
+  if (!s.flow) m.fail("flow_model", "expected mirror or exact; got '" + flow + "'");
   m.finish();
 }
 

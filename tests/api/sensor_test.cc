@@ -53,6 +53,30 @@ TEST(SensorApi, BadConstantsThrowNamingTheKey) {
   DragRig rig;
   rig.cylinder_offset = 0.1;  // the cylinder would cut the sphere's path
   EXPECT_THROW(run_drag_rig(rig), Error);
+  DragRig unknown;
+  unknown.flow_model = "panel";
+  try {
+    run_drag_rig(unknown);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "flow_model");
+  }
+}
+
+// Under the exact flow the rig starts at the same free-stream state (the cylinder is far) and
+// its peak is larger: the sphere answers its image's flow, which the mirror model leaves out.
+TEST(SensorApi, DragRigUnderTheExactFlow) {
+  DragRig rig;
+  rig.cylinder_offset =
+      cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, 0.015);
+  rig.sensors = {RigSensor{"left", M_PI / 2, 0, Thermistor{}}};
+  const DragRigTrace mirror = run_drag_rig(rig);
+  rig.flow_model = "exact";
+  const DragRigTrace exact = run_drag_rig(rig);
+  EXPECT_NEAR(exact.speed[0].front(), mirror.speed[0].front(), 1e-4);
+  const TraceSummary m = summarize(mirror.time, mirror.voltage[0]);
+  const TraceSummary e = summarize(exact.time, exact.voltage[0]);
+  EXPECT_GT(e.peak_change, 1.5 * m.peak_change);
 }
 
 // Far from the cylinder the sphere moves through still water: the slip at the equator is

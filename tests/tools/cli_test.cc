@@ -371,6 +371,23 @@ TEST_F(CliTest, InfoPrintsTheModelAsJson) {
   EXPECT_NE(t.out.find("mass"), std::string::npos);
 }
 
+TEST_F(CliTest, FlowCompareAsJsonAndOnAMalformedWorld) {
+  const Result r = snookie("flow compare --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("sensors").size(), 8U);
+  EXPECT_EQ(j.at("points").size(), 70U);  // 10 gaps from 1 mm to 1 m, 7 incidences
+  EXPECT_EQ(j.at("points").front().at("gap_m"), 0.001);
+  EXPECT_EQ(j.at("points").back().at("gap_m"), 1.0);
+  EXPECT_EQ(j.at("added_mass").size(), 7U);
+  EXPECT_NE(j.at("baseline").get<std::string>().find("free"), std::string::npos);
+  const fs::path world = kCorpus / "unknown_top_level_key.yaml";
+  const Result bad = snookie("flow compare --world " + quote(world.string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(world.string() + ":6:1"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out, "");
+}
+
 TEST_F(CliTest, InfoOnAMalformedWorldExitsTwo) {
   const fs::path world = kCorpus / "unknown_top_level_key.yaml";
   const Result r = snookie("info " + quote(world.string()) + " --json");
@@ -534,6 +551,15 @@ std::pair<int, int> png_size(const fs::path& file) {
 
 using testing_support::probe_video;
 
+TEST_F(CliTest, FlowComparePlots) {
+  const fs::path out = dir_ / "flow";
+  const Result r = snookie("-q flow compare --plots " + quote(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* png : {"flow_change_ratio.png", "flow_change.png", "added_mass.png"})
+    EXPECT_EQ(png_size(out / png), std::make_pair(1100, 700)) << png;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
 TEST_F(CliTest, RenderWritesPlotsAndViewsOfTheRequestedSize) {
   const fs::path run = dir_ / "fig9";
   ASSERT_EQ(snookie("-q run " + quote((kWorlds / "fig9_wall45.yaml").string()) + " -o " +
@@ -693,6 +719,18 @@ TEST_F(CliTest, FigureFig7WritesItsTraceAndSummary) {
 #ifdef SNOOKIE_HAVE_RENDER
   EXPECT_TRUE(fs::is_regular_file(out / "fig7.png"));
 #endif
+  // --flow exact: both models, side by side.
+  const fs::path both = dir_ / "fig7-exact";
+  const Result e = snookie("-q figure fig7 --flow exact -o " + quote(both.string()));
+  ASSERT_EQ(e.status, 0) << e.err;
+  const std::string csv2 = read(both / "fig7.csv");
+  EXPECT_EQ(csv2.substr(0, csv2.find('\n')), "t_s,U_mirror_V,vs_mirror_m_s,U_exact_V,vs_exact_m_s");
+  const nlohmann::json j2 = nlohmann::json::parse(read(both / "fig7.json"));
+  EXPECT_EQ(j2.at("flow_models").at("mirror"), j.at("sensor"));
+  EXPECT_GT(j2.at("flow_models").at("exact").at("peak_change_v").get<double>(),
+            j.at("sensor").at("peak_change_v").get<double>());
+  EXPECT_NE(j2.at("baseline").get<std::string>().find("first sample"), std::string::npos);
+  EXPECT_EQ(snookie("figure fig7 --flow panel -o " + quote((dir_ / "x").string())).status, 2);
 }
 
 }  // namespace

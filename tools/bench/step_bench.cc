@@ -64,10 +64,12 @@ void BM_Step(benchmark::State& state) {
 BENCHMARK(BM_Step);
 
 // Stages 1-3 alone (obstacles near the nose, flow at 8 sensors, thermistors) among the 10
-// obstacles; arguments: integrator (0 fast, 1 paper) and obstacle range [m] (1 is the default;
-// 5 puts 4 obstacles in range, each adding a mirror image per sensor).
+// obstacles; arguments: integrator (0 fast, 1 paper), obstacle range [m] (1 is the default;
+// 5 puts 4 obstacles in range, each adding a mirror image per sensor) and flow model (0 mirror,
+// 1 exact).
 void BM_SensorStage(benchmark::State& state) {
   Model m = ten_obstacle_model();
+  m.sensors.flow = snookie::flow::make_flow_model(state.range(2) ? "exact" : "mirror");
   m.sensors.integrator =
       state.range(0) ? snookie::SensorIntegrator::kPaper : snookie::SensorIntegrator::kFast;
   m.sensors.obstacle_range = static_cast<double>(state.range(1));
@@ -83,7 +85,43 @@ void BM_SensorStage(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SensorStage)->ArgsProduct({{0, 1}, {1, 5}})->ArgNames({"paper", "range_m"});
+BENCHMARK(BM_SensorStage)
+    ->ArgsProduct({{0, 1}, {1, 5}, {0, 1}})
+    ->ArgNames({"paper", "range_m", "exact"});
+
+// Stage 2 alone (the flow along the 8 sensors) near one wall, by flow model (0 mirror, 1 exact,
+// tabulated) and gap from the nose to the wall [mm], the nose moving obliquely at 0.2 m/s.
+void BM_SensorFlow(benchmark::State& state) {
+  const std::string yaml = std::string(R"(
+vehicle: {file: vehicles/snookie.yaml}
+start: {position: [0, 0, -2], heading_deg: 30, velocity: [0.2, 0, 0]}
+sensors: {obstacle_range: 2.0, flow_model: )") +
+                           (state.range(0) ? "exact" : "mirror") + R"(}
+obstacles:
+  - {name: wall, type: wall, point: [X, 0, 0], normal: [-1, 0, 0]}
+simulation: {duration: 1, dt: 0.001}
+)";
+  // The wall's x: the nose's centre plus its radius plus the gap, the hull's length ahead.
+  const Model probe = snookie::world::load_world_string(
+      std::string(yaml).replace(yaml.find('X'), 1, "100"), "<bench>", SNOOKIE_WORLDS_DIR);
+  snookie::sim::Data d0 = snookie::sim::make_data(probe);
+  snookie::sim::find_nearby_obstacles(probe, d0);
+  const double x = d0.p_WN.x() + probe.vehicle.params.radius + state.range(1) * 1e-3;
+  Model m = snookie::world::load_world_string(
+      std::string(yaml).replace(yaml.find('X'), 1, std::to_string(x)), "<bench>",
+      SNOOKIE_WORLDS_DIR);
+  snookie::sim::Data d = snookie::sim::make_data(m);
+  snookie::sim::find_nearby_obstacles(m, d);
+  for (auto _ : state) {
+    snookie::sim::compute_sensor_flow(m, d);
+    benchmark::DoNotOptimize(d.sensor_speed.data());
+  }
+  state.counters["nearby"] = static_cast<double>(d.nearby.size());
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SensorFlow)->ArgsProduct({{0, 1}, {10, 100, 1000}})->ArgNames({"exact", "gap_mm"});
 
 // One step without the lateral line (the vehicle's sensors removed): hull, 10 obstacles, Bullet.
 void BM_StepWithoutSensors(benchmark::State& state) {

@@ -46,10 +46,20 @@ struct FigureOptions {
   std::string world;   // fig9's world file
   std::string out_dir;
   bool paper_integrator = false;
+  std::string flow = "mirror";   // fig7, fig8: the flow model shown beside the mirror model
   std::vector<std::string> set;  // fig9: KEY=VALUE overrides of the world
 };
 void add_figure_options(CLI::App& app, FigureOptions& o);
 int figure_command(const FigureOptions& o);
+
+struct FlowOptions {
+  std::string world;  // whose vehicle
+  bool json = false;
+  std::string plots;  // folder for PNG plots
+  CLI::App* compare = nullptr;
+};
+void add_flow_options(CLI::App& app, FlowOptions& o);
+int flow_command(const FlowOptions& o);
 
 struct RenderOptions {
   std::string run_dir;

@@ -53,6 +53,17 @@ std::string csv(const std::vector<double>& t, const std::vector<std::string>& na
   return s;
 }
 
+// The flow models a drag-rig figure shows: the paper's, and beside it the one --flow names.
+std::vector<std::string> flow_models(const FigureOptions& o) {
+  if (o.flow == "mirror") return {"mirror"};
+  return {"mirror", o.flow};
+}
+
+// What the drag-rig figures' peak changes are measured from.
+constexpr const char* kBaseline =
+    "the first sample (t = -5 s, the sphere 0.5 m before its closest approach); free_stream_v "
+    "is the thermistor's steady state at the free sphere's slip, without the cylinder";
+
 int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   // Fig. 6/7: sphere 15 cm, 10 cm/s, cylinder 9 cm, sensor-cylinder gap 1.5 cm,
   // R0 = 1790 Ω, I = 18 mA.
@@ -67,9 +78,28 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   p.R0 = 1790;
   p.current = 0.018;
   rig.sensors = {equator_sensor("sensor", 0, p)};
-  const DragRigTrace tr = run_drag_rig(rig);
-  io::write_text(dir / "fig7.csv", csv(tr.time, {"U_V", "vs_m_s"}, {&tr.voltage[0], &tr.speed[0]}));
-  const TraceSummary s = summarize(tr.time, tr.voltage[0]);
+  // The free sphere's slip at the equator is 3/2 of its speed.
+  const double free_stream = thermistor_steady_state(p, 1.5 * rig.speed).voltage;
+  std::vector<DragRigTrace> traces;
+  std::vector<std::string> names;
+  std::vector<const std::vector<double>*> cols;
+  nlohmann::json models = nlohmann::json::object();
+  for (const std::string& model : flow_models(o)) {
+    rig.flow_model = model;
+    traces.push_back(run_drag_rig(rig));
+    const TraceSummary s = summarize(traces.back().time, traces.back().voltage[0]);
+    models[model] = summary_json(s);
+    spdlog::info("fig7 ({}): baseline {:.4f} V, peak change {:+.3f} mV at t = {:+.3f} s", model,
+                 s.baseline, 1e3 * s.peak_change, s.peak_time);
+  }
+  for (size_t k = 0; k < traces.size(); ++k) {
+    const std::string suffix = traces.size() > 1 ? "_" + flow_models(o)[k] : "";
+    names.push_back("U" + suffix + "_V");
+    names.push_back("vs" + suffix + "_m_s");
+    cols.push_back(&traces[k].voltage[0]);
+    cols.push_back(&traces[k].speed[0]);
+  }
+  io::write_text(dir / "fig7.csv", csv(traces[0].time, names, cols));
   nlohmann::json j = {{"figure", "fig7"},
                       {"setup",
                        {{"sphere_diameter_m", 0.15},
@@ -79,18 +109,21 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
                         {"R0_ohm", 1790},
                         {"current_a", 0.018},
                         {"integrator", integrator_name(integrator(o))}}},
-                      {"sensor", summary_json(s)}};
+                      {"baseline", kBaseline},
+                      {"free_stream_v", free_stream},
+                      {"sensor", models["mirror"]},
+                      {"flow_models", models}};
   io::write_text(dir / "fig7.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
+  std::vector<render::Trace> plotted;
+  for (size_t k = 0; k < traces.size(); ++k)
+    plotted.push_back({"sensor facing the cylinder, " + flow_models(o)[k] + " flow",
+                       &traces[k].voltage[0], render::series_color(k)});
   render::write_png(
       render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
-                         "U [V]", tr.time,
-                         {{"sensor facing the cylinder", &tr.voltage[0], render::series_color(0)}},
-                         "closest approach"),
+                         "U [V]", traces[0].time, plotted, "closest approach"),
       dir / "fig7.png");
 #endif
-  spdlog::info("fig7: baseline {:.4f} V, peak change {:+.3f} mV at t = {:+.3f} s", s.baseline,
-               1e3 * s.peak_change, s.peak_time);
   return 0;
 }
 
@@ -98,25 +131,36 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
   // Fig. 8: Snookie's nose (a sphere of 12.5 cm radius) passing the same cylinder; left and
   // right sensors; minimal sensor-surface gaps 1, 2, 4, 8 cm; Snookie's thermistors.
   const Thermistor p;
-  std::vector<std::string> names;
+  const double free_stream = thermistor_steady_state(p, 1.5 * 0.1).voltage;
+  std::vector<std::string> names, labels;
   std::vector<DragRigTrace> traces;
-  nlohmann::json per_gap = nlohmann::json::object();
-  for (int cm : {1, 2, 4, 8}) {
-    DragRig rig;
-    rig.sphere_radius = 0.125;
-    rig.cylinder_radius = 0.045;
-    rig.cylinder_offset =
-        cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
-    rig.integrator = integrator(o);
-    rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
-    traces.push_back(run_drag_rig(rig));
-    const TraceSummary l = summarize(traces.back().time, traces.back().voltage[0]);
-    const TraceSummary r = summarize(traces.back().time, traces.back().voltage[1]);
-    per_gap[fmt::format("{}cm", cm)] = {{"left", summary_json(l)}, {"right", summary_json(r)}};
-    names.push_back(fmt::format("U_left_{}cm_V", cm));
-    names.push_back(fmt::format("U_right_{}cm_V", cm));
-    spdlog::info("fig8 {} cm: left {:+.3f} mV, right {:+.3f} mV (peak change)", cm,
-                 1e3 * l.peak_change, 1e3 * r.peak_change);
+  nlohmann::json models = nlohmann::json::object();
+  const std::vector<std::string> shown = flow_models(o);
+  for (const std::string& model : shown) {
+    nlohmann::json per_gap = nlohmann::json::object();
+    for (int cm : {1, 2, 4, 8}) {
+      DragRig rig;
+      rig.sphere_radius = 0.125;
+      rig.cylinder_radius = 0.045;
+      rig.cylinder_offset =
+          cylinder_offset_for_sensor_gap(rig.sphere_radius, rig.cylinder_radius, cm * 0.01);
+      rig.integrator = integrator(o);
+      rig.flow_model = model;
+      rig.sensors = {equator_sensor("left", 0, p), equator_sensor("right", 180, p)};
+      traces.push_back(run_drag_rig(rig));
+      const TraceSummary l = summarize(traces.back().time, traces.back().voltage[0]);
+      const TraceSummary r = summarize(traces.back().time, traces.back().voltage[1]);
+      per_gap[fmt::format("{}cm", cm)] = {{"left", summary_json(l)}, {"right", summary_json(r)}};
+      const std::string suffix = shown.size() > 1 ? "_" + model : "";
+      names.push_back(fmt::format("U_left_{}cm{}_V", cm, suffix));
+      names.push_back(fmt::format("U_right_{}cm{}_V", cm, suffix));
+      const std::string label = shown.size() > 1 ? ", " + model : "";
+      labels.push_back(fmt::format("left sensor, gap {} cm{}", cm, label));
+      labels.push_back(fmt::format("right sensor, gap {} cm{}", cm, label));
+      spdlog::info("fig8 {} cm ({}): left {:+.3f} mV, right {:+.3f} mV (peak change)", cm, model,
+                   1e3 * l.peak_change, 1e3 * r.peak_change);
+    }
+    models[model] = per_gap;
   }
   std::vector<const std::vector<double>*> cols;
   for (const auto& t : traces) {
@@ -130,15 +174,15 @@ int fig8(const FigureOptions& o, const std::filesystem::path& dir) {
                         {"speed_m_s", 0.1},
                         {"cylinder_diameter_m", 0.09},
                         {"integrator", integrator_name(integrator(o))}}},
-                      {"gaps", per_gap}};
+                      {"baseline", kBaseline},
+                      {"free_stream_v", free_stream},
+                      {"gaps", models["mirror"]},
+                      {"flow_models", models}};
   io::write_text(dir / "fig8.json", j.dump(2) + "\n");
 #ifdef SNOOKIE_HAVE_RENDER
   std::vector<render::Trace> plotted;
-  for (size_t k = 0; k < names.size(); ++k) {
-    const int cm = 1 << (k / 2);
-    plotted.push_back({fmt::format("{} sensor, gap {} cm", k % 2 ? "right" : "left", cm), cols[k],
-                       render::series_color(k)});
-  }
+  for (size_t k = 0; k < labels.size(); ++k)
+    plotted.push_back({labels[k], cols[k], render::series_color(k)});
   render::write_png(render::trace_plot("Fig. 8: Snookie's nose passing the cylinder", "U [V]",
                                        traces[0].time, plotted, "closest approach"),
                     dir / "fig8.png");
@@ -194,6 +238,10 @@ void add_figure_options(CLI::App& app, FigureOptions& o) {
   app.add_option("-o,--out", o.out_dir, "Folder to write (default: out/<figure>)");
   app.add_flag("--paper-integrator", o.paper_integrator,
                "Integrate the thermistors with the paper's 0.01 ms Euler steps");
+  app.add_option("--flow", o.flow,
+                 "fig7, fig8: a flow model to show beside the paper's mirror model (exact)")
+      ->check(CLI::IsMember({"mirror", "exact"}))
+      ->capture_default_str();
   add_overrides_option(app, o.set);
 }
 

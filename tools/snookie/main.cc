@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
       app.add_subcommand("figure", "Reproduce a figure of the paper (fig7, fig8, fig9)");
   snookie::cli::add_figure_options(*figure, figure_opts);
 
+  snookie::cli::FlowOptions flow_opts;
+  CLI::App* flow = app.add_subcommand("flow", "The nose's flow models side by side");
+  snookie::cli::add_flow_options(*flow, flow_opts);
+
   snookie::cli::BatchOptions batch_opts;
   CLI::App* batch =
       app.add_subcommand("batch", "Evaluate over many worlds drawn from a field spec");
@@ -66,6 +70,7 @@ int main(int argc, char** argv) {
     if (*sensor) return snookie::cli::sensor_command(sensor_opts);
     if (*figure) return snookie::cli::figure_command(figure_opts);
     if (*batch) return snookie::cli::batch_command(batch_opts);
+    if (*flow) return snookie::cli::flow_command(flow_opts);
 #ifdef SNOOKIE_HAVE_RENDER
     if (*render) return snookie::cli::render_command(render_opts);
 #endif
