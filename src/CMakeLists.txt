@@ -42,6 +42,8 @@ add_library(snookie_lib ${_snookie_kind}
   flow/exact_flow.cc
   flow/legendre.cc
   flow/mirror_images.cc
+  flow/panel_method.cc
+  flow/source_panel.cc
   flow/sphere_wall.cc
   flow/sphere_wall_table.cc
   geometry/nearest_surface.cc

@@ -24,6 +24,8 @@ add_executable(snookie_tests
   flow/exact_flow_test.cc
   flow/legendre_test.cc
   flow/mirror_images_test.cc
+  flow/panel_method_test.cc
+  flow/source_panel_test.cc
   flow/sphere_wall_table_test.cc
   flow/sphere_wall_test.cc
   geometry/nearest_surface_test.cc

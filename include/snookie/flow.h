@@ -18,6 +18,10 @@ struct FlowComparisonOptions {
   double speed = 0.1;  // [m/s]; every v_s is proportional to it
   // Centre-to-wall distances over the nose radius for the added mass.
   std::vector<double> added_mass_h = {1.05, 1.1, 1.25, 1.5, 2, 3, 5};
+  // Also the whole hull (a capsule of the vehicle's radius and length) by the panel method, at
+  // the gaps of at least hull_min_gap (its panels are about 2 cm; a solve takes a second).
+  bool hull = false;
+  double hull_min_gap = 0.01;  // [m]
 };
 
 // One placement: the nose swimming level along body x, heading `incidence` away from the
@@ -25,6 +29,9 @@ struct FlowComparisonOptions {
 struct FlowComparisonPoint {
   double gap = 0, incidence_deg = 0;
   std::vector<double> free, mirror, exact;  // v_s per sensor [m/s]: no wall, each model
+  // With `hull`: the panel method's v_s on the hull and on the nose sphere alone (the same
+  // panels on the nose), each with the wall and without; empty below hull_min_gap.
+  std::vector<double> hull, hull_free, panel_sphere, panel_sphere_free;
 };
 
 // The added-mass coefficient C_m (the fluid's kinetic energy over a displaced sphere's moving

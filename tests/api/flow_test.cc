@@ -59,6 +59,31 @@ TEST(FlowComparison, AddedMassOfTheMirrorAndTheExactFlow) {
   EXPECT_NEAR(far.exact_parallel, far.series_parallel, 0.5 / std::pow(far.h, 6));
 }
 
+// The panel method on the nose sphere alone against the exact flow (independent methods):
+// the wall's change of v_s agrees to the panels' accuracy; the hull's readings come with it.
+TEST(FlowComparison, PanelMethodNoseSphereAgreesWithTheExactFlow) {
+  FlowComparisonOptions o;
+  o.gaps = {0.005, 0.1};
+  o.incidences_deg = {30};
+  o.hull = true;
+  const FlowComparison c = compare_flow_models(World(), o);
+  ASSERT_EQ(c.points.size(), 2U);
+  EXPECT_TRUE(c.points[0].hull.empty());  // below hull_min_gap
+  const FlowComparisonPoint& p = c.points[1];
+  ASSERT_EQ(p.hull.size(), 8U);
+  double err = 0, norm = 0;
+  for (size_t i = 0; i < 8; ++i) {
+    const double exact = p.exact[i] - p.free[i];
+    const double panels = p.panel_sphere[i] - p.panel_sphere_free[i];
+    err += std::pow(panels - exact, 2);
+    norm += exact * exact;
+    // The free stream at the sensors: (3/2) V sin 45 deg on the sphere, to the panels' accuracy.
+    EXPECT_NEAR(p.panel_sphere_free[i], p.free[i], 0.01 * p.free[i]);
+    EXPECT_NEAR(p.hull_free[i], p.free[i], 0.1 * p.free[i]);  // the hull's nose, a bit slower
+  }
+  EXPECT_LT(std::sqrt(err / norm), 0.1);
+}
+
 TEST(FlowComparison, BadOptionsThrowNamingTheKey) {
   const World w = World();
   FlowComparisonOptions o;

@@ -56,6 +56,7 @@ struct FlowOptions {
   std::string world;  // whose vehicle
   bool json = false;
   std::string plots;  // folder for PNG plots
+  bool hull = false;  // also the hull by the panel method
   CLI::App* compare = nullptr;
 };
 void add_flow_options(CLI::App& app, FlowOptions& o);

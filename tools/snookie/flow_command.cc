@@ -41,6 +41,23 @@ Change change(const FlowComparisonPoint& p) {
   return c;
 }
 
+// The hull's wall signal over the nose sphere's alone, both by the panel method on the same
+// nose panels: what the body behind the nose changes (its discretisation error cancels in part).
+struct HullChange {
+  double hull_norm = 0, sphere_norm = 0, ratio = 0;
+};
+HullChange hull_change(const FlowComparisonPoint& p) {
+  HullChange c;
+  for (size_t i = 0; i < p.hull.size(); ++i) {
+    c.hull_norm += std::pow(p.hull[i] - p.hull_free[i], 2);
+    c.sphere_norm += std::pow(p.panel_sphere[i] - p.panel_sphere_free[i], 2);
+  }
+  c.hull_norm = std::sqrt(c.hull_norm);
+  c.sphere_norm = std::sqrt(c.sphere_norm);
+  c.ratio = c.sphere_norm > 0 ? c.hull_norm / c.sphere_norm : std::nan("");
+  return c;
+}
+
 nlohmann::json to_json(const FlowComparison& c) {
   nlohmann::json j;
   j["radius_m"] = c.radius;
@@ -50,6 +67,9 @@ nlohmann::json to_json(const FlowComparison& c) {
   j["incidence"] = "angle between the velocity and the wall's normal, 0 head-on [deg]";
   j["baseline"] = "free: the same nose and motion with no obstacle (the free stream)";
   j["exact"] = "a direct solve of the sphere-wall problem at each gap (not the run's table)";
+  j["hull"] =
+      "with --hull: the panel method (about 2 cm panels) on the capsule and on the nose sphere "
+      "alone, each sensor reading its nearest panel; gaps from 1 cm";
   for (const FlowComparisonPoint& p : c.points) {
     const Change d = change(p);
     j["points"].push_back({{"gap_m", p.gap},
@@ -62,6 +82,17 @@ nlohmann::json to_json(const FlowComparison& c) {
                            {"mirror_change_norm_m_s", d.mirror_norm},
                            {"exact_change_norm_m_s", d.exact_norm},
                            {"mirror_over_exact", d.ratio}});
+    if (!p.hull.empty()) {
+      nlohmann::json& q = j["points"].back();
+      q["hull_m_s"] = p.hull;
+      q["hull_free_m_s"] = p.hull_free;
+      q["panel_sphere_m_s"] = p.panel_sphere;
+      q["panel_sphere_free_m_s"] = p.panel_sphere_free;
+      const HullChange hc = hull_change(p);
+      q["hull_change_norm_m_s"] = hc.hull_norm;
+      q["panel_sphere_change_norm_m_s"] = hc.sphere_norm;
+      q["hull_over_sphere"] = hc.ratio;
+    }
   }
   for (const AddedMassPoint& a : c.added_mass)
     j["added_mass"].push_back({{"h_over_a", a.h},
@@ -92,6 +123,30 @@ void print_table(const FlowComparison& c, const FlowComparisonOptions& o) {
       std::cout << fmt::format("{:>9.3f}", d.ratio);
     }
     std::cout << fmt::format("   {:.4g}\n", head_on * 1e3);
+  }
+  if (o.hull) {
+    std::cout << "\nThe hull's wall signal over the nose sphere's alone (panel method, the same "
+                 "nose panels):\n";
+    std::cout << fmt::format("{:>10}", "gap [m]");
+    for (double a : o.incidences_deg) std::cout << fmt::format("{:>9}", fmt::format("{:g} deg", a));
+    std::cout << "\n";
+    size_t q = 0;
+    for (double g : o.gaps) {
+      if (c.points[q].hull.empty()) {
+        q += o.incidences_deg.size();
+        continue;
+      }
+      std::cout << fmt::format("{:>10g}", g);
+      for (size_t i = 0; i < o.incidences_deg.size(); ++i, ++q)
+        std::cout << fmt::format("{:>9.3f}", hull_change(c.points[q]).ratio);
+      std::cout << "\n";
+    }
+    const FlowComparisonPoint& p0 = c.points.back();
+    if (!p0.hull_free.empty())
+      std::cout << fmt::format(
+          "Free stream at the first sensor: hull {:.4f} m/s, nose sphere (panels) {:.4f} m/s, "
+          "(3/2) V sin 45 = {:.4f} m/s\n",
+          p0.hull_free[0], p0.panel_sphere_free[0], 1.5 * c.speed * std::sin(M_PI / 4));
   }
   std::cout << "\nAdded-mass coefficient of the nose sphere (h: centre to wall over radius):\n";
   std::cout << fmt::format("{:>6} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9}\n", "h", "mirror n",
@@ -168,13 +223,16 @@ void add_flow_options(CLI::App& app, FlowOptions& o) {
       ->capture_default_str();
   compare->add_flag("--json", o.json, "Print JSON instead of tables");
   compare->add_option("--plots", o.plots, "Write PNG plots into this folder");
+  compare->add_flag("--hull", o.hull,
+                    "Also the whole hull by the panel method, gaps from 1 cm (about a minute)");
   o.compare = compare;
 }
 
 int flow_command(const FlowOptions& o) {
   const std::optional<World> world = load_world_or_report(o.world);
   if (!world) return kUsageError;
-  const FlowComparisonOptions options;
+  FlowComparisonOptions options;
+  options.hull = o.hull;
   FlowComparison c;
   try {
     c = compare_flow_models(*world, options);
