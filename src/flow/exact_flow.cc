@@ -59,9 +59,11 @@ math::Vec3 difference_off_surface(const WallFrame& f, const Nose& nose, const ma
 struct Solved {
   SphereWallSolution normal, parallel;
 };
+// Clamped to the table's range as the tabulated model is (no solve for a nose at the wall).
 Solved solve_difference(const WallFrame& f) {
-  return {difference_from_mirror(solve_sphere_wall(f.h, WallMotion::kNormal)),
-          difference_from_mirror(solve_sphere_wall(f.h, WallMotion::kParallel))};
+  const double h = std::max(f.h, SphereWallTable::kMinH);
+  return {difference_from_mirror(solve_sphere_wall(h, WallMotion::kNormal)),
+          difference_from_mirror(solve_sphere_wall(h, WallMotion::kParallel))};
 }
 
 // The difference at r on the surface (|r - N| = a to 1e-6; d = (r - N)/a), from the table; in

@@ -58,7 +58,8 @@ class MirrorSphereFlow final : public FlowModel {
 // the planes' mutual images are left out, as the mirror model leaves them out (docs/sensors.md).
 //
 // Untabulated (`tabulated` false), each call solves the sphere-wall problem at each plane's
-// distance instead (milliseconds a call, any h > 1): the reference for tools and tests.
+// distance instead (milliseconds a call): the reference for tools and tests. Both clamp h to
+// the table's range.
 class ExactSphereFlow final : public FlowModel {
  public:
   explicit ExactSphereFlow(bool tabulated = true);  // the first tabulated one builds the table

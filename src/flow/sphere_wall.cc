@@ -65,7 +65,7 @@ struct System {
 System assemble(double h, WallMotion motion, int order) {
   const int m = azimuthal_order(motion);
   const int L = order;
-  const GaussRule rule = gauss_legendre(2 * L + 40);
+  const GaussRule rule = gauss_legendre(L + 40);  // the image field is smooth on the sphere
   const auto Q = static_cast<Eigen::Index>(rule.x.size());
   Harmonics harmonics(m, L);
   Eigen::MatrixX3d grad(L, 3);

@@ -11,7 +11,8 @@ namespace {
 constexpr int kRows = 200;     // h values
 constexpr int kColumns = 400;  // s = sqrt(1 + z) values over [0, sqrt 2], at the cells' centres
 constexpr int kGhosts = 2;     // before s = 0: the functions are even in s
-constexpr int kStride = 6;     // the five functions and a zero, in pairs for SIMD
+constexpr double kTolerance = 1e-10;  // of each row's truncation, below its interpolation's
+constexpr int kStride = 6;            // the five functions and a zero, in pairs for SIMD
 
 // Four-point Lagrange weights at u in [0, 1) between the stencil's nodes 1 and 2 (of 0..3).
 void lagrange4(double u, double* w) {
@@ -39,9 +40,11 @@ SphereWallTable::SphereWallTable() {
   parallel_.resize(static_cast<size_t>(rows_));
   for (int i = 0; i < rows_; ++i) {
     const double h = 1 + std::exp(xi0_ + i * dxi_);
-    const SphereWallSolution n = difference_from_mirror(solve_sphere_wall(h, WallMotion::kNormal));
+    const int order = sphere_wall_order(h, kTolerance);
+    const SphereWallSolution n =
+        difference_from_mirror(solve_sphere_wall(h, WallMotion::kNormal, order));
     const SphereWallSolution p =
-        difference_from_mirror(solve_sphere_wall(h, WallMotion::kParallel));
+        difference_from_mirror(solve_sphere_wall(h, WallMotion::kParallel, order));
     normal_[static_cast<size_t>(i)] = n.A;
     parallel_[static_cast<size_t>(i)] = p.A;
     for (int j = 0; j < columns_; ++j) {

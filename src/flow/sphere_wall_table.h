@@ -7,9 +7,9 @@
 // motion the radial component and the polar one over sin(t); for parallel motion, with phi the
 // azimuth from the motion's direction, the radial component over sin(t) cos(phi), the polar one
 // over cos(phi) and the azimuthal one over sin(phi). The grid is uniform in ln(h - 1) from
-// h = 1.01 to 60 and in sqrt(1 + z), which resolves the side facing the wall, where the flow
+// h = 1.002 to 60 and in sqrt(1 + z), which resolves the side facing the wall, where the flow
 // changes fastest; four-point Lagrange interpolation in each. Beyond h = 60 the mirror model is
-// exact to 1e-6 |V|; below h = 1.01 (a gap under 1 % of the radius) the table's end is used.
+// exact to 1e-6 |V|; below h = 1.002 (a gap of 0.2 % of the radius) the table's end is used.
 // tests/flow/sphere_wall_table_test.cc measures the interpolation error.
 #pragma once
 
@@ -20,9 +20,9 @@ namespace snookie::flow {
 
 class SphereWallTable {
  public:
-  static constexpr double kMinH = 1.01, kMaxH = 60.0;
+  static constexpr double kMinH = 1.002, kMaxH = 60.0;
 
-  // The table, built at its first use (about half a second on one core), then shared.
+  // The table, built at its first use (about a second on one core), then shared.
   static const SphereWallTable& instance();
 
   // exact - mirror on the unit sphere, per unit speed of each motion [|V|].

@@ -41,35 +41,43 @@ Scene scene(std::mt19937& rng, double h) {
 Vec3 reference(const Scene& s, double h, const Vec3& r) {
   const Vec3 n = s.plane.normal, V = s.nose.velocity;
   const Vec3 along = V - V.dot(n) * n;
-  const Vec3 ex = along.normalized(), ey = n.cross(ex);
+  // With no parallel part, any direction in the wall's plane.
+  const bool oblique = along.norm() > 1e-12 * V.norm();
+  const Vec3 ex = oblique ? along.normalized() : n.unitOrthogonal(), ey = n.cross(ex);
   const Vec3 d = (r - s.nose.center) / kA;
   const Vec3 p(d.dot(ex), d.dot(ey), d.dot(n));
-  const Vec3 local =
-      V.dot(n) * sphere_wall_velocity(solve_sphere_wall(h, WallMotion::kNormal), p) +
-      along.norm() * sphere_wall_velocity(solve_sphere_wall(h, WallMotion::kParallel), p);
+  const Vec3 local = V.dot(n) * sphere_wall_velocity(solve_sphere_wall(h, WallMotion::kNormal), p) +
+                     (oblique ? along.norm() : 0.0) *
+                         sphere_wall_velocity(solve_sphere_wall(h, WallMotion::kParallel), p);
   return local.x() * ex + local.y() * ey + local.z() * n;
 }
 
-// Tabulated and untabulated (a solve per call), on the surface and off it.
+// Tabulated and untabulated (a solve per call), on the surface and off it, all round the nose
+// (its poles on the wall's normal among the points), for an oblique velocity and one normal to
+// the wall.
 TEST(ExactSphereFlow, IsTheSphereWallSolutionInTheWorldFrame) {
   for (bool tabulated : {true, false}) {
     const ExactSphereFlow exact(tabulated);
     std::mt19937 rng(5);
     for (double h : {1.03, 1.4, 3.0}) {
-      const Scene s = scene(rng, h);
-      const std::vector<TangentPlane> planes{s.plane};
-      for (int i = 0; i < 20; ++i) {
-        const Vec3 u = random_unit(rng);
-        if (u.dot(s.plane.normal) * h < -h + 1.0) continue;
-        for (double radius : {kA, 1.3 * kA}) {  // on the surface (the table) and off it
-          const Vec3 r = s.nose.center + radius * u;
-          if ((r - s.plane.point).dot(s.plane.normal) <= 0) continue;
-          const double tolerance = (!tabulated ? 1e-12
-                                    : h < 1.05 ? 1e-4
-                                               : 1e-6) *
-                                   s.nose.velocity.norm();
-          EXPECT_LT((exact.velocity(s.nose, planes, r) - reference(s, h, r)).norm(), tolerance)
-              << "h " << h << " radius " << radius << " tabulated " << tabulated;
+      for (bool normal_motion : {false, true}) {
+        Scene s = scene(rng, h);
+        if (normal_motion) s.nose.velocity = -0.3 * s.plane.normal;
+        const std::vector<TangentPlane> planes{s.plane};
+        std::vector<Vec3> directions{s.plane.normal, -s.plane.normal};
+        for (int i = 0; i < 30; ++i) directions.push_back(random_unit(rng));
+        for (const Vec3& u : directions) {
+          for (double radius : {kA, 1.3 * kA}) {  // on the surface (the table) and off it
+            const Vec3 r = s.nose.center + radius * u;
+            if ((r - s.plane.point).dot(s.plane.normal) <= 0) continue;
+            const double tolerance = (!tabulated ? 1e-12
+                                      : h < 1.05 ? 1e-4
+                                                 : 1e-6) *
+                                     s.nose.velocity.norm();
+            EXPECT_LT((exact.velocity(s.nose, planes, r) - reference(s, h, r)).norm(), tolerance)
+                << "h " << h << " radius " << radius << " tabulated " << tabulated << " normal "
+                << normal_motion << " u " << u.transpose();
+          }
         }
       }
     }

@@ -39,16 +39,40 @@ TEST(SphereWall, NoFluxOnTheSphere) {
   }
 }
 
-// The wall's: dphi/dz = 0 on z = -h, anywhere on it.
-TEST(SphereWall, NoFluxThroughTheWall) {
+// The velocity is the potential's gradient (central differences), for random coefficients up to
+// order 40 and both motions: the harmonics' gradients, their images and the reflection of the
+// gradient, independently of the solve.
+TEST(SphereWall, VelocityIsThePotentialsGradient) {
   std::mt19937 rng(2);
-  std::uniform_real_distribution<double> u(-4, 4);
-  for (double h : {1.02, 1.5}) {
-    for (WallMotion m : kMotions) {
-      const SphereWallSolution s = solve_sphere_wall(h, m);
-      for (int i = 0; i < 100; ++i)
-        EXPECT_LT(std::abs(sphere_wall_velocity(s, Vec3(u(rng), u(rng), -h)).z()), 1e-12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (WallMotion m : kMotions) {
+    SphereWallSolution s{1.4, m, Eigen::VectorXd(40)};
+    for (int l = 0; l < 40; ++l) s.A[l] = u(rng) * std::pow(0.8, l);
+    for (int i = 0; i < 50; ++i) {
+      const Vec3 p = on_sphere(rng) * (1.02 + 0.5 * std::abs(u(rng)));
+      if (p.z() < -1.3) continue;  // the water side, clear of the wall
+      const double e = 1e-6;
+      Vec3 g;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 d = e * Vec3::Unit(k);
+        g[k] = (sphere_wall_potential(s, p + d) - sphere_wall_potential(s, p - d)) / (2 * e);
+      }
+      EXPECT_LT((sphere_wall_velocity(s, p) - g).norm(), 1e-7 * (1 + g.norm())) << p.transpose();
     }
+  }
+}
+
+// Moving normal to the wall, the added mass has the image series of the sphere's successive
+// reflections in closed form: C_m = 1/2 + (3/2) sum_n>=1 [sinh(a) / sinh((n+1) a)]^3 with
+// cosh(a) = h (Milne-Thomson, Theoretical Hydrodynamics, 17.43).
+TEST(SphereWall, NormalAddedMassIsTheImageSeries) {
+  for (double h : {1.002, 1.01, 1.05, 1.2, 2.0, 4.0}) {
+    const double a = std::acosh(h);
+    double series = 0.5;
+    for (int n = 1; n < 5000; ++n)
+      series += 1.5 * std::pow(std::sinh(a) / std::sinh((n + 1) * a), 3);
+    EXPECT_NEAR(sphere_wall_added_mass(solve_sphere_wall(h, WallMotion::kNormal)), series, 1e-10)
+        << h;
   }
 }
 
@@ -119,7 +143,7 @@ TEST(SphereWall, ConvergesGeometricallyInTheOrder) {
         const Vec3 p(std::sin(t), 0, std::cos(t));
         err = std::max(err, (sphere_wall_velocity(s, p) - sphere_wall_velocity(best, p)).norm());
       }
-      if (previous > 0 && err > 1e-13) {
+      if (previous > 0 && err > 1e-11) {  // above the solves' rounding
         const double observed = std::pow(err / previous, 1.0 / (L / 2.0));
         EXPECT_LT(observed, rate * 1.15) << "h " << h << " L " << L;
       }
