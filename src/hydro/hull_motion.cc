@@ -34,9 +34,9 @@ HullState advance(const HullState& x, const Rate& k, double h) {
 
 HullWrench hull_wrench(const HullPlant& plant, const math::Quat& q_WB, const math::Vec6& nu) {
   const math::Vec3 v_centre = nu.head<3>() + nu.tail<3>().cross(plant.r_GB);
-  const math::Vec3 f_drag = drag_force(v_centre, plant.density, plant.drag);
+  const math::Vec6 drag = drag_wrench(v_centre, nu.tail<3>(), plant.density, plant.drag);
   HullWrench w;
-  w.drag << f_drag, plant.r_GB.cross(f_drag);
+  w.drag << drag.head<3>(), drag.tail<3>() + plant.r_GB.cross(drag.head<3>());  // about G
   w.restoring = restoring_wrench(q_WB, plant.weight, plant.buoyancy, plant.r_GB);
   return w;
 }

@@ -61,6 +61,9 @@ Vehicle build_vehicle(const VehicleParams& p, double water_density) {
   v.drag.c_side = p.c_side;
   v.drag.area_forward = pi * a * a;                          // A_f, eq (15)
   v.drag.area_side = pi * a * a + 2 * a * (length - 2 * a);  // A_s, eq (16)
+  v.drag.strip_theory = p.strip_theory;
+  v.drag.radius = a;
+  v.drag.length = length;
 
   v.thruster_matrix.resize(6, static_cast<Eigen::Index>(p.thrusters.size()));
   for (size_t i = 0; i < p.thrusters.size(); ++i) {

@@ -47,6 +47,9 @@ struct VehicleParams {
   // Laminar skin friction on the wetted area (docs/physics.md, "Skin friction"); not in the
   // paper's model, so off by default.
   bool skin_friction = false;
+  // Cross-flow drag by strip theory, which damps yaw and pitch (docs/physics.md, "Rotational
+  // damping"); not in the paper's model, so off by default.
+  bool strip_theory = false;
   std::vector<Thruster> thrusters;
   std::vector<SensorSpec> sensors;
   control::AutopilotGains autopilot;  // §V-D PD gains

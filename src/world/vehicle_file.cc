@@ -95,6 +95,7 @@ void read_vehicle(MapReader& map, model::VehicleParams& p, bool require_all) {
     d.read("c_forward", p.c_forward, Range::kNonNegative, require_all);
     d.read("c_side", p.c_side, Range::kNonNegative, require_all);
     d.read("skin_friction", p.skin_friction, false);
+    d.read("strip_theory", p.strip_theory, false);
     d.finish();
   }
   if (require_all || map.has("thrusters")) {

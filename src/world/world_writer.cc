@@ -32,7 +32,8 @@ void vehicle(YAML::Emitter& e, const model::VehicleParams& p) {
   key_vec(e, "cg_offset", p.cg_offset);
   e << YAML::Key << "drag" << YAML::Value << YAML::BeginMap << YAML::Key << "c_forward"
     << YAML::Value << p.c_forward << YAML::Key << "c_side" << YAML::Value << p.c_side << YAML::Key
-    << "skin_friction" << YAML::Value << p.skin_friction << YAML::EndMap;
+    << "skin_friction" << YAML::Value << p.skin_friction << YAML::Key << "strip_theory"
+    << YAML::Value << p.strip_theory << YAML::EndMap;
   e << YAML::Key << "thrusters" << YAML::Value << YAML::BeginSeq;
   for (const model::Thruster& t : p.thrusters) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t.name;

@@ -121,5 +121,77 @@ TEST(Drag, SkinFrictionAddsAlongTheVelocity) {
   EXPECT_EQ(drag_force(v, kRho, p), form);
 }
 
+DragParams strip_drag() {
+  DragParams p = snookie_drag();
+  p.strip_theory = true;
+  p.radius = 0.125;
+  p.length = 0.74;
+  return p;
+}
+
+// Without rotation every strip sees the same cross-flow, so the strips sum to eq (16) (the
+// widths integrate to A_s) and make no moment about the centre.
+TEST(Drag, StripTheoryWithoutRotationIsEq16) {
+  const DragParams p = strip_drag();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 20; ++i) {
+    const math::Vec3 v(u(rng), u(rng), u(rng));
+    const math::Vec6 w = drag_wrench(v, math::Vec3::Zero(), kRho, p);
+    const math::Vec3 f = drag_force(v, kRho, p);
+    EXPECT_LT((w.head<3>() - f).norm(), 1e-12 * f.norm());
+    EXPECT_LT(w.tail<3>().norm(), 1e-12 * f.norm());
+  }
+  // Off, the paper's model: no moment, whatever the rotation.
+  EXPECT_EQ(
+      drag_wrench(math::Vec3(0.1, 0.2, 0), math::Vec3(0, 0.3, 0.4), kRho, snookie_drag()).tail<3>(),
+      math::Vec3::Zero());
+}
+
+// Turning on the spot about the centre with rate w: each strip's cross-flow is w xi, so
+// M = -1/2 rho c_sd w|w| (integral of b |xi|^3), in closed form a c^4 + 4 I with c = L/2 - a and
+// I = integral_0^a sqrt(a^2 - s^2) (c + s)^3 ds = c^3 pi a^2/4 + c^2 a^3 + 3 c pi a^4/16 + 2
+// a^5/15.
+TEST(Drag, StripTheoryDampsATurnOnTheSpotAsTheClosedForm) {
+  const DragParams p = strip_drag();
+  const double a = 0.125, c = 0.74 / 2 - a, pi = std::numbers::pi;
+  const double I = c * c * c * pi * a * a / 4 + c * c * a * a * a +
+                   3 * c * pi * std::pow(a, 4) / 16 + 2 * std::pow(a, 5) / 15;
+  const double K = 0.5 * kRho * p.c_side * (a * std::pow(c, 4) + 4 * I);
+  for (double w : {0.5, -2.0}) {
+    const math::Vec6 yaw = drag_wrench(math::Vec3::Zero(), math::Vec3(0, 0, w), kRho, p);
+    EXPECT_NEAR(yaw[5], -K * w * std::abs(w), 1e-10 * K * w * w);  // 8-point Gauss on the caps
+    EXPECT_LT(yaw.head<5>().norm(), 1e-12 * K * w * w);
+    const math::Vec6 pitch = drag_wrench(math::Vec3::Zero(), math::Vec3(0, w, 0), kRho, p);
+    EXPECT_NEAR(pitch[4], -K * w * std::abs(w), 1e-10 * K * w * w);
+  }
+}
+
+// Turning while moving: against a brute-force sum of 200 000 strips.
+TEST(Drag, StripTheoryAgainstManyStrips) {
+  const DragParams p = strip_drag();
+  const double a = 0.125, L = 0.74, c = L / 2 - a;
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 10; ++i) {
+    const math::Vec3 v(u(rng), 0.3 * u(rng), 0.3 * u(rng)), w(u(rng), u(rng), u(rng));
+    math::Vec3 f = math::Vec3::Zero(), m = math::Vec3::Zero();
+    const int n = 200000;
+    for (int k = 0; k < n; ++k) {
+      const double xi = -L / 2 + L * (k + 0.5) / n, s = std::abs(xi) - c;
+      const double b = s <= 0 ? 2 * a : 2 * std::sqrt(std::max(0.0, a * a - s * s));
+      const math::Vec3 cross(0, v.y() + w.z() * xi, v.z() - w.y() * xi);
+      const math::Vec3 df = -0.5 * kRho * p.c_side * b * cross.norm() * cross * (L / n);
+      f += df;
+      m += math::Vec3(xi, 0, 0).cross(df);
+    }
+    const math::Vec6 got = drag_wrench(v, w, kRho, p);
+    const math::Vec3 f16 = drag_force(v, kRho, snookie_drag());
+    EXPECT_NEAR(got[0], f16[0], 1e-15);  // eq (15) stays
+    EXPECT_LT((got.segment<2>(1) - f.tail<2>()).norm(), 2e-4 * f.tail<2>().norm() + 1e-9);
+    EXPECT_LT((got.tail<3>() - m).norm(), 2e-4 * m.norm() + 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace snookie::hydro

@@ -684,5 +684,40 @@ simulation: {dt: 0.01, duration: 60}
   RecordProperty("max_speed_error_m_s", str(speed_error));
 }
 
+// Cross-flow drag by strip theory damps a turn on the spot that nothing else damps: coasting
+// from a yaw rate w0 about G (= the centre), (I_zz + mu66) w' = -K w|w| has
+// w = w0 / (1 + K w0 t/(I_zz + mu66)), K = 1/2 rho c_sd (integral of b |xi|^3)
+// (tests/hydro/drag_test.cc); at dt = 10 ms as the closed form. Without it the rate stays.
+TEST(FreeMotion, StripTheoryDampsASpinAsTheClosedForm) {
+  const std::string world = R"(
+vehicle: {file: vehicles/snookie.yaml, overrides: {drag: {strip_theory: STRIP}}}
+start: {position: [0, 0, -5], angular_velocity_deg_s: [0, 0, 60]}
+simulation: {dt: 0.01, duration: 30}
+)";
+  auto with = [&](const char* strip) {
+    std::string y = world;
+    y.replace(y.find("STRIP"), 5, strip);
+    return load(y);
+  };
+  const model::Model m = with("true");
+  const double a = 0.125, c = 0.74 / 2 - a, w0 = 60 * kPi / 180;
+  const double I = c * c * c * kPi * a * a / 4 + c * c * a * a * a +
+                   3 * c * kPi * std::pow(a, 4) / 16 + 2 * std::pow(a, 5) / 15;
+  const double K = 0.5 * m.water.density * 0.3 * (a * std::pow(c, 4) + 4 * I);
+  const double J = m.vehicle.mu(5, 5);  // I_zz + mu66, the virtual inertia in yaw
+  Data d = make_data(m);
+  double error = 0;
+  while (d.step_count < 3000) {
+    step(m, d);
+    error = std::max(error, std::abs(d.w_B.z() - w0 / (1 + K * w0 * d.t / J)));
+  }
+  EXPECT_LT(d.w_B.z(), 0.5 * w0);  // halved within 30 s
+  EXPECT_LT(error, 1e-9);
+  const model::Model paper = with("false");
+  Data e = make_data(paper);
+  while (e.step_count < 3000) step(paper, e);
+  EXPECT_NEAR(e.w_B.z(), w0, 1e-12);  // the paper's model: nothing damps it
+}
+
 }  // namespace
 }  // namespace snookie::sim

@@ -89,6 +89,17 @@ BENCHMARK(BM_SensorStage)
     ->ArgsProduct({{0, 1}, {1, 5}, {0, 1}})
     ->ArgNames({"paper", "range_m", "exact"});
 
+// One step of the open-loop manoeuvre in open water, with the paper's drag (strip:0) or with
+// cross-flow drag by strip theory (strip:1): what the option costs.
+void BM_ManoeuvreStep(benchmark::State& state) {
+  const std::vector<snookie::world::Override> strip = {
+      {"vehicle.overrides.drag.strip_theory", state.range(0) ? "true" : "false"}};
+  const Model m = snookie::world::load_world(
+      std::string(SNOOKIE_WORLDS_DIR) + "/open_loop_manoeuvre.yaml", strip);
+  time_steps(state, m, 10000);
+}
+BENCHMARK(BM_ManoeuvreStep)->Arg(0)->Arg(1)->ArgName("strip");
+
 // Stage 2 alone (the flow along the 8 sensors) near one wall, by flow model (0 mirror, 1 exact,
 // tabulated) and gap from the nose to the wall [mm], the nose moving obliquely at 0.2 m/s.
 void BM_SensorFlow(benchmark::State& state) {
