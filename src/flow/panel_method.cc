@@ -82,48 +82,60 @@ Profile capsule_profile(double a, double length, int rings, int cylinder_rings) 
 }
 
 PanelSolution::PanelSolution(std::vector<SourcePanel> panels, const math::Vec3& V,
-                             const std::optional<WallPlane>& wall)
-    : panels_(std::move(panels)), V_(V), wall_(wall) {
-  const auto n = static_cast<Eigen::Index>(panels_.size());
-  if (wall_) {
-    for (const SourcePanel& p : panels_) {
-      if ((p.centroid - wall_->point).dot(wall_->normal) <= 0)
-        throw std::invalid_argument("panel method: a panel lies on the wall's dry side");
-      images_.push_back(mirror(*wall_, p));
-    }
+                             const std::vector<WallPlane>& walls)
+    : panels_(std::move(panels)), V_(V) {
+  if (walls.size() > 2) throw std::invalid_argument("panel method: at most two walls");
+  if (walls.size() == 2 && std::abs(walls[0].normal.dot(walls[1].normal)) > 1e-12)
+    throw std::invalid_argument("panel method: two walls must meet at right angles");
+  for (const WallPlane& w : walls)
+    for (const SourcePanel& p : panels_)
+      if ((p.centroid - w.point).dot(w.normal) <= 0)
+        throw std::invalid_argument("panel method: a panel lies on a wall's dry side");
+  const auto mirrored = [](const std::vector<SourcePanel>& from, const WallPlane& w) {
+    std::vector<SourcePanel> out;
+    for (const SourcePanel& p : from) out.push_back(mirror(w, p));
+    return out;
+  };
+  if (!walls.empty()) images_.push_back(mirrored(panels_, walls[0]));
+  if (walls.size() == 2) {
+    images_.push_back(mirrored(panels_, walls[1]));
+    images_.push_back(mirrored(images_[0], walls[1]));  // the image of the image
   }
+  const auto n = static_cast<Eigen::Index>(panels_.size());
   Eigen::MatrixXd A(n, n);
   Eigen::VectorXd b(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const SourcePanel& pi = panels_[static_cast<size_t>(i)];
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const size_t k = static_cast<size_t>(j);
-      math::Vec3 v = source_panel_velocity(panels_[k], pi.centroid);
-      if (wall_) v += source_panel_velocity(images_[k], pi.centroid);
-      A(i, j) = v.dot(pi.normal);
-    }
+    for (Eigen::Index j = 0; j < n; ++j)
+      A(i, j) = induced(static_cast<size_t>(j), pi.centroid).dot(pi.normal);
     b[i] = V_.dot(pi.normal);
   }
   sigma_ = A.partialPivLu().solve(b);
 }
 
+math::Vec3 PanelSolution::induced(size_t j, const math::Vec3& x) const {
+  math::Vec3 v = source_panel_velocity(panels_[j], x);
+  for (const std::vector<SourcePanel>& image : images_) v += source_panel_velocity(image[j], x);
+  return v;
+}
+
+double PanelSolution::induced_potential(size_t j, const math::Vec3& x) const {
+  double phi = source_panel_potential(panels_[j], x);
+  for (const std::vector<SourcePanel>& image : images_) phi += source_panel_potential(image[j], x);
+  return phi;
+}
+
 math::Vec3 PanelSolution::velocity(const math::Vec3& x) const {
   math::Vec3 v = math::Vec3::Zero();
-  for (size_t j = 0; j < panels_.size(); ++j) {
-    math::Vec3 u = source_panel_velocity(panels_[j], x);
-    if (wall_) u += source_panel_velocity(images_[j], x);
-    v += sigma_[static_cast<Eigen::Index>(j)] * u;
-  }
+  for (size_t j = 0; j < panels_.size(); ++j)
+    v += sigma_[static_cast<Eigen::Index>(j)] * induced(j, x);
   return v;
 }
 
 double PanelSolution::potential(const math::Vec3& x) const {
   double phi = 0;
-  for (size_t j = 0; j < panels_.size(); ++j) {
-    double u = source_panel_potential(panels_[j], x);
-    if (wall_) u += source_panel_potential(images_[j], x);
-    phi += sigma_[static_cast<Eigen::Index>(j)] * u;
-  }
+  for (size_t j = 0; j < panels_.size(); ++j)
+    phi += sigma_[static_cast<Eigen::Index>(j)] * induced_potential(j, x);
   return phi;
 }
 

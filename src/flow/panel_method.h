@@ -41,10 +41,16 @@ struct WallPlane {
 
 class PanelSolution {
  public:
-  // The densities for the panels (world frame) translating with V, with the wall's images when
-  // there is a wall. Throws std::invalid_argument for a panel on the wall's dry side.
+  // The densities for the panels (world frame) translating with V, with the walls' images: no
+  // wall, one, or two at right angles (a corner: the images in each and the image of the image,
+  // which the reflections' commuting makes exact). Throws std::invalid_argument for a panel on a
+  // wall's dry side, more than two walls, or two that are not at right angles.
   PanelSolution(std::vector<SourcePanel> panels, const math::Vec3& V,
-                const std::optional<WallPlane>& wall);
+                const std::vector<WallPlane>& walls);
+  PanelSolution(std::vector<SourcePanel> panels, const math::Vec3& V,
+                const std::optional<WallPlane>& wall)
+      : PanelSolution(std::move(panels), V,
+                      wall ? std::vector<WallPlane>{*wall} : std::vector<WallPlane>{}) {}
 
   const std::vector<SourcePanel>& panels() const { return panels_; }
   const Eigen::VectorXd& sigma() const { return sigma_; }
@@ -62,10 +68,13 @@ class PanelSolution {
   double flux_residual() const;
 
  private:
+  // The velocity panel j (with its images) induces at x for unit density.
+  math::Vec3 induced(size_t j, const math::Vec3& x) const;
+  double induced_potential(size_t j, const math::Vec3& x) const;
+
   std::vector<SourcePanel> panels_;
   math::Vec3 V_;
-  std::optional<WallPlane> wall_;
-  std::vector<SourcePanel> images_;
+  std::vector<std::vector<SourcePanel>> images_;  // per image system, one per panel
   Eigen::VectorXd sigma_;
 };
 

@@ -76,6 +76,25 @@ TEST(PanelMethod, ProlateSpheroidAgainstLamb) {
   EXPECT_NEAR(s.added_mass() / (4 * M_PI / 3 * A * B * B), k1, 0.03 * k1);
 }
 
+// In a corner of two walls at right angles, the images in each wall and the image of the image
+// leave no flux through either wall.
+TEST(PanelMethod, NoFluxThroughTheWallsOfACorner) {
+  const std::vector<WallPlane> corner{{Vec3(-1.3, 0, 0), Vec3::UnitX()},
+                                      {Vec3(0, -1.2, 0), Vec3::UnitY()}};
+  const PanelSolution s(body_of_revolution(sphere_profile(1, 9), 18), Vec3(0.6, -0.8, 0.2), corner);
+  EXPECT_LT(s.flux_residual(), 1e-12);
+  for (double t : {-3.0, -0.5, 0.0, 0.7, 2.5}) {
+    for (double zz : {-1.0, 0.4}) {
+      EXPECT_LT(std::abs(s.velocity(Vec3(-1.3, t, zz)).x()), 1e-12);  // on the first wall
+      EXPECT_LT(std::abs(s.velocity(Vec3(t, -1.2, zz)).y()), 1e-12);  // on the second
+    }
+  }
+  EXPECT_THROW(
+      PanelSolution(s.panels(), Vec3::UnitX(),
+                    std::vector<WallPlane>{corner[0], {Vec3(0, -1.2, 0), Vec3(0.6, 0.8, 0)}}),
+      std::invalid_argument);  // not at right angles
+}
+
 TEST(PanelMethod, CapsuleProfileAndBadInput) {
   const Profile p = capsule_profile(0.125, 0.74, 5, 4);
   EXPECT_DOUBLE_EQ(p.x.front(), 0.37);
