@@ -31,7 +31,7 @@ add_dependencies(make_assets snookie_mesh_import)  # it reads back what it wrote
 
 if(SNOOKIE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(snookie_bench bench/step_bench.cc bench/batch_bench.cc)
+  add_executable(snookie_bench bench/step_bench.cc bench/batch_bench.cc bench/flow_bench.cc)
   target_link_libraries(snookie_bench PRIVATE snookie_lib benchmark::benchmark)
   target_compile_definitions(snookie_bench PRIVATE
     SNOOKIE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
