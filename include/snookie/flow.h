@@ -19,7 +19,8 @@ struct FlowComparisonOptions {
   // Centre-to-wall distances over the nose radius for the added mass.
   std::vector<double> added_mass_h = {1.05, 1.1, 1.25, 1.5, 2, 3, 5};
   // Also the whole hull (a capsule of the vehicle's radius and length) by the panel method, at
-  // the gaps of at least hull_min_gap (its panels are about 2 cm; a solve takes a second).
+  // the gaps of at least hull_min_gap (its nose panels are about 2 cm; a solve takes about a
+  // quarter of a second).
   bool hull = false;
   double hull_min_gap = 0.01;  // [m]
 };

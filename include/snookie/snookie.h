@@ -10,8 +10,8 @@
 
 #include "snookie/controller.h"
 #include "snookie/error.h"
-#include "snookie/outcome.h"
 #include "snookie/flow.h"
+#include "snookie/outcome.h"
 #include "snookie/sensor.h"
 #include "snookie/simulation.h"
 #include "snookie/types.h"

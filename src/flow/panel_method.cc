@@ -23,9 +23,18 @@ SourcePanel mirror(const WallPlane& w, const SourcePanel& p) {
 }  // namespace
 
 std::vector<SourcePanel> body_of_revolution(const Profile& profile, int segments, double azimuth0) {
-  if (profile.x.size() < 3 || profile.x.size() != profile.radius.size() || segments < 3)
+  const size_t n = profile.x.size();
+  if (n < 3 || n != profile.radius.size() || segments < 3)
     throw std::invalid_argument(
         "body_of_revolution: expected 3 or more profile points and segments");
+  // From the nose tip backwards: x falling, radius 0 at both ends and positive between.
+  bool ok = profile.radius.front() == 0 && profile.radius.back() == 0;
+  const double size = profile.x.front() - profile.x.back();
+  for (size_t k = 1; k < n; ++k) ok = ok && profile.x[k] < profile.x[k - 1] - 1e-9 * size;
+  for (size_t k = 1; k + 1 < n; ++k) ok = ok && profile.radius[k] > 0;
+  if (!ok)
+    throw std::invalid_argument(
+        "body_of_revolution: expected x falling from tip to tail, radius 0 only at the ends");
   const double step = 2 * M_PI / segments;
   // A point of the surface at profile point k and azimuth phi (from +y towards +z).
   auto at = [&](size_t k, double phi) {
@@ -69,11 +78,11 @@ Profile capsule_profile(double a, double length, int rings, int cylinder_rings) 
     p.x.push_back(half + a * std::cos(t));
     p.radius.push_back(i == 0 ? 0.0 : a * std::sin(t));
   }
-  for (int i = 1; i < cylinder_rings; ++i) {
+  for (int i = 1; i < cylinder_rings && half > 0; ++i) {  // none for a sphere (L = 2a)
     p.x.push_back(half - 2 * half * i / cylinder_rings);
     p.radius.push_back(a);
   }
-  for (int i = 0; i <= rings; ++i) {  // the tail, equator to tip
+  for (int i = half > 0 ? 0 : 1; i <= rings; ++i) {  // the tail, equator to tip
     const double t = 0.5 * M_PI * i / rings;
     p.x.push_back(-half - a * std::sin(t));
     p.radius.push_back(i == rings ? 0.0 : a * std::cos(t));
@@ -85,6 +94,9 @@ PanelSolution::PanelSolution(std::vector<SourcePanel> panels, const math::Vec3& 
                              const std::vector<WallPlane>& walls)
     : panels_(std::move(panels)), V_(V) {
   if (walls.size() > 2) throw std::invalid_argument("panel method: at most two walls");
+  for (const WallPlane& w : walls)
+    if (std::abs(w.normal.norm() - 1) > 1e-9)
+      throw std::invalid_argument("panel method: a wall's normal must be a unit vector");
   if (walls.size() == 2 && std::abs(walls[0].normal.dot(walls[1].normal)) > 1e-12)
     throw std::invalid_argument("panel method: two walls must meet at right angles");
   for (const WallPlane& w : walls)

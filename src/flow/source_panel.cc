@@ -1,6 +1,7 @@
 #include "flow/source_panel.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace snookie::flow {
 namespace {
@@ -29,6 +30,7 @@ struct Edge {
   double log;
   math::Vec3 nu;
   math::Vec3 start;
+  bool inside(const math::Vec3& x) const { return (start - x).dot(nu) >= 0; }
 };
 Edge edge(const SourcePanel& p, int k, const math::Vec3& x) {
   const math::Vec3& a = p.vertex[k];
@@ -41,12 +43,20 @@ Edge edge(const SourcePanel& p, int k, const math::Vec3& x) {
 
 }  // namespace
 
-SourcePanel make_source_panel(const math::Vec3& a, const math::Vec3& b, const math::Vec3& c,
-                              const math::Vec3& d) {
+SourcePanel make_source_panel(const math::Vec3& a0, const math::Vec3& b0, const math::Vec3& c0,
+                              const math::Vec3& d0) {
   SourcePanel p;
+  p.count = (d0 - c0).norm() == 0 || (d0 - a0).norm() == 0 ? 3 : 4;
+  math::Vec3 a = a0, b = b0, c = c0, d = d0;
+  if (p.count == 4) {
+    // A quadrilateral onto its mean plane (the normal from its diagonals, through the vertices'
+    // mean), so that the formulas' planar polygon is the one the vertices describe.
+    const math::Vec3 n = (c - a).cross(d - b).normalized(), m = (a + b + c + d) / 4;
+    for (math::Vec3* v : {&a, &b, &c, &d}) *v -= (*v - m).dot(n) * n;
+  }
   p.vertex = {a, b, c, d};
-  p.count = (d - c).norm() == 0 || (d - a).norm() == 0 ? 3 : 4;
   const math::Vec3 n = p.count == 3 ? (b - a).cross(c - a) : (c - a).cross(d - b);
+  if (!(n.norm() > 0)) throw std::invalid_argument("source panel: degenerate (no area)");
   p.area = n.norm() / 2;
   p.normal = n.normalized();
   // The centroid of the area: the triangles' centroids weighted by their areas.
@@ -72,9 +82,16 @@ math::Vec3 source_panel_velocity(const SourcePanel& p, const math::Vec3& x) {
     in_plane += e.log * e.nu;
   }
   const double z = (x - p.centroid).dot(p.normal);
-  // On the panel's plane the solid angle jumps: the limit from above, inside the polygon 2 pi.
-  const double omega = z == 0 ? 2 * M_PI * (polygon_solid_angle(p, x + 1e-9 * p.normal) > M_PI)
-                              : polygon_solid_angle(p, x);
+  // On the panel's plane (to rounding) the solid angle jumps: the limit from the normal's side
+  // is 2 pi inside the polygon and 0 outside it.
+  double omega;
+  if (std::abs(z) <= 1e-12 * std::sqrt(p.area)) {
+    bool inside = true;
+    for (int k = 0; k < p.count; ++k) inside = inside && edge(p, k, x).inside(x);
+    omega = inside ? 2 * M_PI : 0.0;
+  } else {
+    omega = polygon_solid_angle(p, x);
+  }
   return (in_plane + omega * p.normal) / kFourPi;
 }
 

@@ -24,7 +24,8 @@ struct SourcePanel {
 };
 
 // The panel through these vertices (3 or 4; a 4th equal to the 3rd makes a triangle), its
-// normal from their order.
+// normal from their order; four vertices are projected onto their mean plane. Throws
+// std::invalid_argument for a panel without area.
 SourcePanel make_source_panel(const math::Vec3& a, const math::Vec3& b, const math::Vec3& c,
                               const math::Vec3& d);
 SourcePanel make_source_panel(const math::Vec3& a, const math::Vec3& b, const math::Vec3& c);

@@ -106,6 +106,16 @@ TEST(PanelMethod, CapsuleProfileAndBadInput) {
   EXPECT_THROW(PanelSolution(panels, Vec3::UnitX(), WallPlane{Vec3(0.3, 0, 0), Vec3::UnitX()}),
                std::invalid_argument);  // the wall cuts the body
   EXPECT_THROW(body_of_revolution(Profile{{0, 1}, {0, 0}}, 8), std::invalid_argument);
+  EXPECT_THROW(body_of_revolution(Profile{{-1, 0, 1}, {0, 1, 0}}, 8),
+               std::invalid_argument);  // tail first: the normals would point inwards
+  // A capsule as short as its diameter is a sphere: no cylinder, a closed surface
+  // (sum of n A = 0) of a sphere's added mass.
+  const std::vector<SourcePanel> ball = body_of_revolution(capsule_profile(1, 2, 9, 4), 18);
+  Vec3 closed = Vec3::Zero();
+  for (const SourcePanel& q : ball) closed += q.area * q.normal;
+  EXPECT_LT(closed.norm(), 1e-12);
+  EXPECT_NEAR(PanelSolution(ball, Vec3::UnitX(), std::nullopt).added_mass() / (4 * M_PI / 3), 0.5,
+              0.05);
 }
 
 }  // namespace

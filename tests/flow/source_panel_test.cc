@@ -72,5 +72,28 @@ TEST(SourcePanel, JumpAcrossTheSheetAndFarField) {
               1e-5 * p.area / (4 * M_PI * (x - p.centroid).norm()));
 }
 
+// Anywhere on the panel's plane the normal velocity is the limit from the normal's side: 1/2
+// inside the polygon, 0 outside it; a slightly twisted quadrilateral is flattened onto its mean
+// plane, so that it keeps its own term of 1/2.
+TEST(SourcePanel, OnItsPlaneInsideAndOutsideAndTwisted) {
+  const SourcePanel p = tilted_quad();
+  const Vec3 e1 = (p.vertex[1] - p.vertex[0]), e2 = (p.vertex[3] - p.vertex[0]);
+  for (double s : {0.2, 0.5, 0.8}) {
+    for (double t : {0.2, 0.5, 0.8}) {
+      const Vec3 inside = p.vertex[0] + s * e1 + t * e2;
+      EXPECT_NEAR(source_panel_velocity(p, inside).dot(p.normal), 0.5, 1e-12) << s << " " << t;
+    }
+  }
+  const Vec3 outside = p.vertex[0] - 0.5 * e1 + 0.3 * e2;
+  EXPECT_NEAR(source_panel_velocity(p, outside).dot(p.normal), 0, 1e-12);
+  const SourcePanel twisted =
+      make_source_panel(Vec3(0, 0, 0), Vec3(1, 0, 1e-6), Vec3(1, 1, 0), Vec3(0, 1, 1e-6));
+  EXPECT_NEAR(source_panel_velocity(twisted, twisted.centroid).dot(twisted.normal), 0.5, 1e-12);
+  for (const Vec3& v : twisted.vertex)
+    EXPECT_NEAR((v - twisted.centroid).dot(twisted.normal), 0, 1e-15);
+  EXPECT_THROW(make_source_panel(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)),
+               std::invalid_argument);  // no area
+}
+
 }  // namespace
 }  // namespace snookie::flow

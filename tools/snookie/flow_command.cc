@@ -224,7 +224,7 @@ void add_flow_options(CLI::App& app, FlowOptions& o) {
   compare->add_flag("--json", o.json, "Print JSON instead of tables");
   compare->add_option("--plots", o.plots, "Write PNG plots into this folder");
   compare->add_flag("--hull", o.hull,
-                    "Also the whole hull by the panel method, gaps from 1 cm (about a minute)");
+                    "Also the whole hull by the panel method, gaps from 1 cm (about 15 s)");
   o.compare = compare;
 }
 
