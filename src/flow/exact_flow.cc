@@ -29,8 +29,7 @@ WallFrame wall_frame(const Nose& nose, const TangentPlane& p, bool tabulated) {
     f.ex = along / f.parallel_speed;
   } else {
     f.parallel_speed = 0;
-    const math::Vec3 t = std::abs(f.n.x()) < 0.9 ? math::Vec3::UnitX() : math::Vec3::UnitY();
-    f.ex = (t - t.dot(f.n) * f.n).normalized();
+    f.ex = f.n.unitOrthogonal();
   }
   f.ey = f.n.cross(f.ex);
   if (tabulated) f.rows = SphereWallTable::instance().rows(f.h);
@@ -95,21 +94,10 @@ ExactSphereFlow::ExactSphereFlow(bool tabulated) : tabulated_(tabulated) {
 
 math::Vec3 ExactSphereFlow::velocity(const Nose& nose, const std::vector<TangentPlane>& planes,
                                      const math::Vec3& r) const {
-  math::Vec3 v = MirrorSphereFlow().velocity(nose, planes, r);
-  const math::Vec3 d = (r - nose.center) / nose.radius;
-  for (const TangentPlane& p : planes) {
-    const WallFrame f = wall_frame(nose, p, tabulated_);
-    if (f.h >= SphereWallTable::kMaxH) continue;  // the mirror is exact to 1e-6 |V| there
-    if (!tabulated_) {
-      const Solved s = solve_difference(f);
-      v += difference(f, s.normal, s.parallel, nose, r);
-    } else if (on_surface(d)) {
-      v += difference_on_surface(SphereWallTable::instance(), f, d);
-    } else {
-      v += difference_off_surface(f, nose, r);
-    }
-  }
-  return v;
+  // The batch's first row: one set of per-plane work (and, untabulated, one solve a plane).
+  PointBatch rows = r.transpose().replicate<kBatch, 1>(), v;
+  velocities(nose, planes, rows, v);
+  return v.row(0).transpose();
 }
 
 void ExactSphereFlow::velocities(const Nose& nose, const std::vector<TangentPlane>& planes,

@@ -5,14 +5,23 @@
 
 namespace snookie::hydro {
 
-math::Vec3 drag_force(const math::Vec3& v_B, double density, const DragParams& p) {
+namespace {
+
+// Eq (15) and the skin friction: the drag strip theory leaves as it is.
+math::Vec3 forward_and_friction(const math::Vec3& v_B, double density, const DragParams& p) {
   const double q_f = 0.5 * density * p.c_forward * p.area_forward;
+  const math::Vec3 forward(-q_f * std::abs(v_B.x()) * v_B.x(), 0, 0);
+  if (p.skin_friction == 0) return forward;
+  return forward - p.skin_friction * std::sqrt(v_B.norm()) * v_B;
+}
+
+}  // namespace
+
+math::Vec3 drag_force(const math::Vec3& v_B, double density, const DragParams& p) {
   const double q_s = 0.5 * density * p.c_side * p.area_side;
   const double v_side = std::sqrt(v_B.y() * v_B.y() + v_B.z() * v_B.z());
-  const math::Vec3 form(-q_f * std::abs(v_B.x()) * v_B.x(), -q_s * v_B.y() * v_side,
-                        -q_s * v_B.z() * v_side);
-  if (p.skin_friction == 0) return form;
-  return form - p.skin_friction * std::sqrt(v_B.norm()) * v_B;
+  return forward_and_friction(v_B, density, p) +
+         math::Vec3(0, -q_s * v_B.y() * v_side, -q_s * v_B.z() * v_side);
 }
 
 namespace {
@@ -51,13 +60,12 @@ void add_cylinder(const math::Vec3& v, const math::Vec3& w, double a, double lo,
 math::Vec6 drag_wrench(const math::Vec3& v_B, const math::Vec3& w_B, double density,
                        const DragParams& p) {
   math::Vec6 out = math::Vec6::Zero();
-  out.head<3>() = drag_force(v_B, density, p);
-  if (!p.strip_theory) return out;
+  if (!p.strip_theory) {
+    out.head<3>() = drag_force(v_B, density, p);
+    return out;
+  }
   // The strips replace eq (16); eq (15) and the skin friction stay.
-  const double q_s = 0.5 * density * p.c_side * p.area_side;
-  const double v_side = std::sqrt(v_B.y() * v_B.y() + v_B.z() * v_B.z());
-  out[1] += q_s * v_B.y() * v_side;
-  out[2] += q_s * v_B.z() * v_side;
+  out.head<3>() = forward_and_friction(v_B, density, p);
   const double a = p.radius, c = p.length / 2 - a;  // the caps' centres at ±c
   math::Vec3 force = math::Vec3::Zero(), moment = math::Vec3::Zero();
   // The cylinder, split where the cross-flow's magnitude is least (its kink when it vanishes).

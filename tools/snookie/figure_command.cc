@@ -84,7 +84,8 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
   std::vector<std::string> names;
   std::vector<const std::vector<double>*> cols;
   nlohmann::json models = nlohmann::json::object();
-  for (const std::string& model : flow_models(o)) {
+  const std::vector<std::string> shown = flow_models(o);
+  for (const std::string& model : shown) {
     rig.flow_model = model;
     traces.push_back(run_drag_rig(rig));
     const TraceSummary s = summarize(traces.back().time, traces.back().voltage[0]);
@@ -93,7 +94,7 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
                  s.baseline, 1e3 * s.peak_change, s.peak_time);
   }
   for (size_t k = 0; k < traces.size(); ++k) {
-    const std::string suffix = traces.size() > 1 ? "_" + flow_models(o)[k] : "";
+    const std::string suffix = traces.size() > 1 ? "_" + shown[k] : "";
     names.push_back("U" + suffix + "_V");
     names.push_back("vs" + suffix + "_m_s");
     cols.push_back(&traces[k].voltage[0]);
@@ -117,8 +118,8 @@ int fig7(const FigureOptions& o, const std::filesystem::path& dir) {
 #ifdef SNOOKIE_HAVE_RENDER
   std::vector<render::Trace> plotted;
   for (size_t k = 0; k < traces.size(); ++k)
-    plotted.push_back({"sensor facing the cylinder, " + flow_models(o)[k] + " flow",
-                       &traces[k].voltage[0], render::series_color(k)});
+    plotted.push_back({"sensor facing the cylinder, " + shown[k] + " flow", &traces[k].voltage[0],
+                       render::series_color(k)});
   render::write_png(
       render::trace_plot("Fig. 7: sphere (15 cm) dragged past a cylinder (9 cm), sensor gap 1.5 cm",
                          "U [V]", traces[0].time, plotted, "closest approach"),

@@ -21,41 +21,33 @@
 namespace snookie::cli {
 namespace {
 
-// The wall's change of v_s over the sensors (its Euclidean norm over the array) and the ratio
-// mirror / exact of those norms: how much of the exact wall signal the mirror model gives.
+// The wall's change of v_s under two models (each with and without the wall), its Euclidean norm
+// over the sensors, and the ratio of the norms: mirror over exact (how much of the exact wall
+// signal the mirror model gives), or the hull over the nose sphere alone by the same panels
+// (what the body behind the nose changes; the discretisation error cancels in part).
 struct Change {
-  std::vector<double> mirror, exact;
-  double mirror_norm = 0, exact_norm = 0, ratio = 0;
+  std::vector<double> a, b;  // per sensor [m/s]
+  double a_norm = 0, b_norm = 0, ratio = 0;
 };
-Change change(const FlowComparisonPoint& p) {
+Change change(const std::vector<double>& a, const std::vector<double>& a_free,
+              const std::vector<double>& b, const std::vector<double>& b_free) {
   Change c;
-  for (size_t i = 0; i < p.free.size(); ++i) {
-    c.mirror.push_back(p.mirror[i] - p.free[i]);
-    c.exact.push_back(p.exact[i] - p.free[i]);
-    c.mirror_norm += c.mirror.back() * c.mirror.back();
-    c.exact_norm += c.exact.back() * c.exact.back();
+  for (size_t i = 0; i < a.size(); ++i) {
+    c.a.push_back(a[i] - a_free[i]);
+    c.b.push_back(b[i] - b_free[i]);
+    c.a_norm += c.a.back() * c.a.back();
+    c.b_norm += c.b.back() * c.b.back();
   }
-  c.mirror_norm = std::sqrt(c.mirror_norm);
-  c.exact_norm = std::sqrt(c.exact_norm);
-  c.ratio = c.exact_norm > 0 ? c.mirror_norm / c.exact_norm : std::nan("");
+  c.a_norm = std::sqrt(c.a_norm);
+  c.b_norm = std::sqrt(c.b_norm);
+  c.ratio = c.b_norm > 0 ? c.a_norm / c.b_norm : std::nan("");
   return c;
 }
-
-// The hull's wall signal over the nose sphere's alone, both by the panel method on the same
-// nose panels: what the body behind the nose changes (its discretisation error cancels in part).
-struct HullChange {
-  double hull_norm = 0, sphere_norm = 0, ratio = 0;
-};
-HullChange hull_change(const FlowComparisonPoint& p) {
-  HullChange c;
-  for (size_t i = 0; i < p.hull.size(); ++i) {
-    c.hull_norm += std::pow(p.hull[i] - p.hull_free[i], 2);
-    c.sphere_norm += std::pow(p.panel_sphere[i] - p.panel_sphere_free[i], 2);
-  }
-  c.hull_norm = std::sqrt(c.hull_norm);
-  c.sphere_norm = std::sqrt(c.sphere_norm);
-  c.ratio = c.sphere_norm > 0 ? c.hull_norm / c.sphere_norm : std::nan("");
-  return c;
+Change mirror_change(const FlowComparisonPoint& p) {
+  return change(p.mirror, p.free, p.exact, p.free);
+}
+Change hull_change(const FlowComparisonPoint& p) {
+  return change(p.hull, p.hull_free, p.panel_sphere, p.panel_sphere_free);
 }
 
 nlohmann::json to_json(const FlowComparison& c) {
@@ -71,16 +63,16 @@ nlohmann::json to_json(const FlowComparison& c) {
       "with --hull: the panel method (about 2 cm panels) on the capsule and on the nose sphere "
       "alone, each sensor reading its nearest panel; gaps from 1 cm";
   for (const FlowComparisonPoint& p : c.points) {
-    const Change d = change(p);
+    const Change d = mirror_change(p);
     j["points"].push_back({{"gap_m", p.gap},
                            {"incidence_deg", p.incidence_deg},
                            {"free_m_s", p.free},
                            {"mirror_m_s", p.mirror},
                            {"exact_m_s", p.exact},
-                           {"mirror_change_m_s", d.mirror},
-                           {"exact_change_m_s", d.exact},
-                           {"mirror_change_norm_m_s", d.mirror_norm},
-                           {"exact_change_norm_m_s", d.exact_norm},
+                           {"mirror_change_m_s", d.a},
+                           {"exact_change_m_s", d.b},
+                           {"mirror_change_norm_m_s", d.a_norm},
+                           {"exact_change_norm_m_s", d.b_norm},
                            {"mirror_over_exact", d.ratio}});
     if (!p.hull.empty()) {
       nlohmann::json& q = j["points"].back();
@@ -88,9 +80,9 @@ nlohmann::json to_json(const FlowComparison& c) {
       q["hull_free_m_s"] = p.hull_free;
       q["panel_sphere_m_s"] = p.panel_sphere;
       q["panel_sphere_free_m_s"] = p.panel_sphere_free;
-      const HullChange hc = hull_change(p);
-      q["hull_change_norm_m_s"] = hc.hull_norm;
-      q["panel_sphere_change_norm_m_s"] = hc.sphere_norm;
+      const Change hc = hull_change(p);
+      q["hull_change_norm_m_s"] = hc.a_norm;
+      q["panel_sphere_change_norm_m_s"] = hc.b_norm;
       q["hull_over_sphere"] = hc.ratio;
     }
   }
@@ -118,8 +110,8 @@ void print_table(const FlowComparison& c, const FlowComparisonOptions& o) {
     std::cout << fmt::format("{:>10g}", g);
     double head_on = 0;
     for (size_t i = 0; i < o.incidences_deg.size(); ++i, ++k) {
-      const Change d = change(c.points[k]);
-      if (i == 0) head_on = d.exact_norm;
+      const Change d = mirror_change(c.points[k]);
+      if (i == 0) head_on = d.b_norm;
       std::cout << fmt::format("{:>9.3f}", d.ratio);
     }
     std::cout << fmt::format("   {:.4g}\n", head_on * 1e3);
@@ -167,14 +159,14 @@ void write_plots(const FlowComparison& c, const FlowComparisonOptions& o,
     render::LineSeries e{fmt::format("exact, {:g} deg", o.incidences_deg[i]), {}, {}};
     render::LineSeries m{fmt::format("mirror, {:g} deg", o.incidences_deg[i]), {}, {}, true};
     for (size_t g = 0; g < o.gaps.size(); ++g) {
-      const Change d = change(c.points[g * n + i]);
+      const Change d = mirror_change(c.points[g * n + i]);
       const double x = std::log10(o.gaps[g]);
       r.x.push_back(x);
       r.y.push_back(d.ratio);
       e.x.push_back(x);
-      e.y.push_back(std::log10(d.exact_norm * 1e3));
+      e.y.push_back(std::log10(d.b_norm * 1e3));
       m.x.push_back(x);
-      m.y.push_back(std::log10(d.mirror_norm * 1e3));
+      m.y.push_back(std::log10(d.a_norm * 1e3));
     }
     ratio.push_back(r);
     if (i == 0 || i + 1 == n || 2 * i + 1 == n) {  // head-on, grazing and the middle
